@@ -1,0 +1,1 @@
+"""RL baselines: zoo-format hyperparameters and reference agents (``bioloco_gym.agents``)."""

@@ -1,0 +1,1 @@
+"""Gait metrics and plots from contact and oscillator time series (no simulator needed)."""

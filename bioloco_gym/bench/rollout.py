@@ -1,0 +1,112 @@
+"""One rollout of an env under a policy, recorded as the time series that gait analysis reads."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import gymnasium as gym
+import numpy as np
+
+
+class Policy(Protocol):
+    """SB3's ``predict`` interface, which hand-tuned and learned policies share."""
+
+    def predict(
+        self, observation: np.ndarray, state: Any = None, episode_start: Any = None, deterministic: bool = True
+    ) -> tuple[np.ndarray, Any]: ...
+
+
+@dataclass
+class Rollout:
+    """Recorded series of one episode.
+
+    Attributes:
+        contacts: (T_samples, legs) foot contact at the sensor sample rate.
+        sample_dt: Seconds per contact row.
+        step_dt: Seconds per env step.
+        x_velocity: (steps,) forward speed per step, m/s.
+        power: (steps,) mean actuator power per step, W.
+        cpg: (steps, ...) oscillator outputs per step (empty for body envs).
+        fallen: Whether the episode ended in a fall.
+        unstable: Whether the physics went unstable.
+        weight: Robot weight m g, N.
+        infos: Extra per-step series requested by ``record``.
+    """
+
+    contacts: np.ndarray
+    sample_dt: float
+    step_dt: float
+    x_velocity: np.ndarray
+    power: np.ndarray
+    cpg: np.ndarray
+    fallen: bool
+    unstable: bool
+    weight: float
+    infos: dict[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def duration(self) -> float:
+        """Simulated seconds."""
+        return len(self.x_velocity) * self.step_dt
+
+    @property
+    def distance(self) -> float:
+        """Forward distance, m."""
+        return float(np.sum(self.x_velocity) * self.step_dt)
+
+
+def rollout(
+    env: gym.Env[Any, Any],
+    policy: Policy,
+    seconds: float,
+    *,
+    seed: int | None = 0,
+    record: tuple[str, ...] = (),
+    action_override: Any = None,
+) -> Rollout:
+    """Run ``policy`` on ``env`` for ``seconds`` of simulated time (or until the episode ends).
+
+    Args:
+        env: A bioloco env (made with ``gym.make``).
+        policy: Anything with SB3's ``predict``.
+        seconds: Simulated duration.
+        seed: Reset seed.
+        record: Extra ``info`` keys to keep per step.
+        action_override: Optional callable ``(step, action) -> action`` (e.g. to pause the CPGs).
+    """
+    body = env.unwrapped
+    obs, info = env.reset(seed=seed)
+    n_steps = int(round(seconds / body.dt))
+    contacts, xv, power, cpg = [], [], [], []
+    extra: dict[str, list[Any]] = {k: [] for k in record}
+    fallen = unstable = False
+    state = None
+    for i in range(n_steps):
+        action, state = policy.predict(obs, state=state, deterministic=True)
+        if action_override is not None:
+            action = action_override(i, action)
+        obs, _, terminated, truncated, info = env.step(action)
+        contacts.append(info["foot_contact_samples"])
+        xv.append(info["x_velocity"])
+        power.append(info["power"])
+        if "cpg" in info:
+            cpg.append(info["cpg"])
+        for k in record:
+            extra[k].append(info[k])
+        if terminated or truncated:
+            fallen = bool(info.get("fallen", False))
+            unstable = bool(info.get("physics_unstable", False))
+            break
+    return Rollout(
+        contacts=np.concatenate(contacts) if contacts else np.zeros((0, len(body.leg_names)), bool),
+        sample_dt=body.sample_dt,
+        step_dt=body.dt,
+        x_velocity=np.asarray(xv),
+        power=np.asarray(power),
+        cpg=np.asarray(cpg),
+        fallen=fallen,
+        unstable=unstable,
+        weight=body.weight,
+        infos={k: np.asarray(v) for k, v in extra.items()},
+    )

@@ -1,0 +1,303 @@
+"""The body-env base class: MuJoCo loading, the tick loop, sensing at a fixed rate, safety and rendering.
+
+A body env knows its robot only. Time is organised in three nested clocks, all fixed per env and stated on
+each env card:
+
+* physics substep: ``model.opt.timestep``;
+* sensor sample: ``substeps_per_sample`` substeps; power and foot contact are sampled at this rate, as the
+  real robots' sensor buses do (Lilibot: 180 Hz), and handed to analysis in ``info``;
+* control tick: ``samples_per_tick`` samples; actuator commands change only at ticks. Controller wrappers
+  drive the body through :meth:`MujocoBodyEnv.tick` so that a neural controller runs at its paper's rate;
+* env step: ``ticks_per_step`` ticks (``dt``); :meth:`MujocoBodyEnv.step` holds one command for all of them.
+"""
+
+from __future__ import annotations
+
+from abc import abstractmethod
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+from gymnasium import spaces
+
+from bioloco_gym.assets import asset_path
+
+
+@dataclass(frozen=True, kw_only=True)
+class Clock:
+    """The nested clocks of a body env (see the module docstring).
+
+    Attributes:
+        substeps_per_sample: Physics substeps per sensor sample.
+        samples_per_tick: Sensor samples per control tick.
+        ticks_per_step: Control ticks per env step.
+    """
+
+    substeps_per_sample: int
+    samples_per_tick: int
+    ticks_per_step: int
+
+    def __post_init__(self) -> None:
+        for name in ("substeps_per_sample", "samples_per_tick", "ticks_per_step"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be a positive integer")
+
+
+class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
+    """Shared machinery of every body env; subclasses add the robot.
+
+    Subclasses provide the model XML, sensors, observation, reward terms and termination. Actions are
+    normalised actuator commands in [-1, 1] mapped linearly onto the actuators' ``ctrlrange``.
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {
+        "render_modes": ["human", "rgb_array", "depth_array"],
+        "render_fps": 20,
+    }
+    #: Leg names in the order of ``info["foot_contact"]``.
+    leg_names: tuple[str, ...] = ()
+    #: Reward weights, the one place where terms are weighted (see :meth:`reward_terms`).
+    reward_weights: ClassVar[dict[str, float]] = {}
+
+    def __init__(
+        self,
+        *,
+        model: mujoco.MjModel,
+        clock: Clock,
+        render_mode: str | None = None,
+        camera: str = "track",
+        render_size: tuple[int, int] = (480, 640),
+    ) -> None:
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(
+                f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}"
+            )
+        self.model = model
+        self.data = mujoco.MjData(model)
+        self.clock = clock
+        self.render_mode = render_mode
+        self._camera = camera
+        self._render_size = render_size
+        self._renderer: mujoco.Renderer | None = None
+        self._viewer: Any = None
+        self.metadata = {**self.metadata, "render_fps": int(round(1.0 / self.dt))}
+
+        lo, hi = model.actuator_ctrlrange.T.copy()
+        self._ctrl_mid = 0.5 * (lo + hi)
+        self._ctrl_half = 0.5 * (hi - lo)
+        self.action_space = spaces.Box(-1.0, 1.0, (model.nu,), dtype=np.float32)
+        self._init_qpos = self.data.qpos.copy()
+        self._init_qvel = self.data.qvel.copy()
+
+        n_samples = clock.samples_per_tick * clock.ticks_per_step
+        self._contact_samples = np.zeros((n_samples, len(self.leg_names)), dtype=bool)
+        self._power_samples = np.zeros(n_samples)
+        self._sample_index = 0
+        self._unstable = False
+        self._last_obs: np.ndarray | None = None
+
+    # ----------------------------------------------------------------------------------------- clocks
+    @property
+    def sample_dt(self) -> float:
+        """Seconds between sensor samples."""
+        return float(self.model.opt.timestep) * self.clock.substeps_per_sample
+
+    @property
+    def tick_dt(self) -> float:
+        """Seconds per control tick."""
+        return self.sample_dt * self.clock.samples_per_tick
+
+    @property
+    def dt(self) -> float:
+        """Seconds per env step."""
+        return self.tick_dt * self.clock.ticks_per_step
+
+    # ---------------------------------------------------------------------------------- robot hooks
+    @abstractmethod
+    def _observation(self) -> np.ndarray:
+        """The observation from simulated sensors."""
+
+    @abstractmethod
+    def _sample_sensors(self) -> None:
+        """Read the sensors that run at the sample rate; update per-sample filters."""
+
+    @abstractmethod
+    def foot_contact(self) -> np.ndarray:
+        """Current foot contact flags from the simulated foot sensors, one per leg."""
+
+    @abstractmethod
+    def power(self) -> float:
+        """Electrical power drawn by the actuators now, W (the actuator model's; see the env card)."""
+
+    @abstractmethod
+    def reward_terms(self, x_velocity: float, energy: float, fallen: bool) -> dict[str, float]:
+        """Unweighted reward terms of one env step; weighted once by :attr:`reward_weights`."""
+
+    @abstractmethod
+    def has_fallen(self) -> bool:
+        """Whether the robot has fallen (the episode ends)."""
+
+    def _reset_robot(self) -> None:
+        """Hook for robot-specific reset (sensor filters, noise); called after qpos is reset."""
+
+    def _before_substeps(self) -> None:
+        """Hook run once per sample before the physics substeps (e.g. moving a tilting plane)."""
+
+    def _extra_info(self) -> dict[str, Any]:
+        """Robot-specific entries of ``info``."""
+        return {}
+
+    # --------------------------------------------------------------------------------- command path
+    def command_from_action(self, action: np.ndarray) -> np.ndarray:
+        """Map a normalised action in [-1, 1] to actuator controls.
+
+        Raises:
+            ValueError: if the action has the wrong shape or holds NaN or infinity.
+        """
+        action = np.asarray(action, dtype=np.float64)
+        if action.shape != self.action_space.shape:
+            raise ValueError(f"action must have shape {self.action_space.shape}, got {action.shape}")
+        if not np.all(np.isfinite(action)):
+            raise ValueError("action holds NaN or infinite values")
+        return self._ctrl_mid + self._ctrl_half * np.clip(action, -1.0, 1.0)
+
+    def tick(self, ctrl: np.ndarray) -> None:
+        """Hold actuator controls ``ctrl`` for one control tick, sampling sensors and power on the way.
+
+        Controller wrappers call this once per neural tick; :meth:`step` calls it ``ticks_per_step`` times.
+        """
+        if self._unstable:
+            return
+        np.clip(ctrl, *self.model.actuator_ctrlrange.T, out=self.data.ctrl)
+        substeps = self.clock.substeps_per_sample
+        for _ in range(self.clock.samples_per_tick):
+            self._before_substeps()
+            mujoco.mj_step(self.model, self.data, nstep=substeps)
+            if not self._physics_ok():
+                self._unstable = True
+                return
+            self._sample_sensors()
+            i = self._sample_index % len(self._power_samples)
+            self._contact_samples[i] = self.foot_contact()
+            self._power_samples[i] = self.power()
+            self._sample_index += 1
+
+    def _physics_ok(self) -> bool:
+        warnings = self.data.warning
+        bad = (
+            warnings[mujoco.mjtWarning.mjWARN_BADQACC].number
+            + warnings[mujoco.mjtWarning.mjWARN_BADQPOS].number
+            + warnings[mujoco.mjtWarning.mjWARN_BADQVEL].number
+        )
+        return bad == 0 and bool(np.isfinite(self.data.qpos).all() and np.isfinite(self.data.qvel).all())
+
+    def begin_step(self) -> None:
+        """Start the sample buffers of a new env step (called by :meth:`step` and controller wrappers)."""
+        self._sample_index = 0
+        self._x_start = float(self.data.qpos[0])
+
+    def finish_step(self) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        """Observation, reward, termination and info at the end of an env step."""
+        n = max(self._sample_index, 1)
+        if self._unstable:
+            obs = self._last_obs if self._last_obs is not None else np.zeros(self.observation_space.shape)
+            info = self._base_info(n)
+            info["physics_unstable"] = True
+            return obs.astype(np.float32), 0.0, True, False, info
+        obs = np.nan_to_num(self._observation(), posinf=1e6, neginf=-1e6).astype(np.float32)
+        self._last_obs = obs
+        fallen = self.has_fallen()
+        info = self._base_info(n)
+        energy = float(np.sum(self._power_samples[:n])) * self.sample_dt
+        terms = self.reward_terms(info["x_velocity"], energy, fallen)
+        reward = float(sum(self.reward_weights[k] * v for k, v in terms.items()))
+        info.update({f"reward_{k}": v for k, v in terms.items()})
+        info["fallen"] = fallen
+        info["physics_unstable"] = False
+        if self.render_mode == "human":
+            self.render()
+        return obs, reward, fallen, False, info
+
+    def _base_info(self, n: int) -> dict[str, Any]:
+        distance = float(self.data.qpos[0]) - self._x_start
+        return {
+            "foot_contact": self.foot_contact(),
+            "foot_contact_samples": self._contact_samples[:n].copy(),
+            "x_velocity": distance / (n * self.sample_dt),
+            "power": float(np.mean(self._power_samples[:n])),
+            "fallen": False,
+            "time": float(self.data.time),
+            **self._extra_info(),
+        }
+
+    # ------------------------------------------------------------------------------------- gym API
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
+        super().reset(seed=seed)
+        mujoco.mj_resetData(self.model, self.data)
+        self.data.qpos[:] = self._init_qpos
+        self.data.qvel[:] = self._init_qvel
+        self._unstable = False
+        self._reset_robot()
+        mujoco.mj_forward(self.model, self.data)
+        self._sample_sensors()
+        self.begin_step()
+        obs = np.nan_to_num(self._observation()).astype(np.float32)
+        self._last_obs = obs
+        info = self._base_info(1)
+        info["x_velocity"] = 0.0
+        info["power"] = 0.0
+        info["physics_unstable"] = False
+        return obs, info
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        ctrl = self.command_from_action(action)
+        self.begin_step()
+        for _ in range(self.clock.ticks_per_step):
+            self.tick(ctrl)
+        return self.finish_step()
+
+    def render(self) -> np.ndarray | None:
+        if self.render_mode is None:
+            gym.logger.warn("render() called without a render_mode")
+            return None
+        if self.render_mode == "human":
+            if self._viewer is None:
+                import mujoco.viewer
+
+                self._viewer = mujoco.viewer.launch_passive(self.model, self.data)
+            self._viewer.sync()
+            return None
+        if self._renderer is None:
+            height, width = self._render_size
+            self._renderer = mujoco.Renderer(self.model, height, width)
+        self._renderer.update_scene(self.data, camera=self._camera)
+        if self.render_mode == "depth_array":
+            self._renderer.enable_depth_rendering()
+            frame = self._renderer.render()
+            self._renderer.disable_depth_rendering()
+            return frame
+        return self._renderer.render()
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+        if self._viewer is not None:
+            self._viewer.close()
+            self._viewer = None
+
+
+def load_scene(robot: str, scene: str, robot_xml: str) -> mujoco.MjModel:
+    """Compile ``envs_assets/<robot>/scene_<scene>.xml`` with ``<robot>.xml`` supplied from memory.
+
+    The scene includes the robot file by name; the generated robot MJCF is handed to MuJoCo through the
+    asset dictionary, so one scene file serves every generated variant of the robot.
+    """
+    path = asset_path(robot, f"scene_{scene}.xml")
+    return mujoco.MjModel.from_xml_string(
+        path.read_text(), assets={f"{robot}.xml": robot_xml.encode()}
+    )

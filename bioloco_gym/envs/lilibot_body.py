@@ -1,0 +1,274 @@
+"""``BioLoco/LilibotBody-v0``: Lilibot's body with its compliant servos, no neural controller.
+
+Env card
+--------
+Lilibot (Sun et al., "Small-sized Reconfigurable Quadruped Robot with Multiple Sensory Feedback",
+Front. Neurorobot.; seed 004): 2.5 kg, four 3-joint legs (hip 1 abduction, hip 2 pitch, knee), T feet.
+
+Action (12, Box(-1, 1)): joint position targets of ``LF, RF, LH, RH`` x ``hip1, hip2, knee``, mapped linearly
+onto the joint ranges of :data:`bioloco_gym.envs.lilibot_model.JOINT_RANGES` (rad, 0 = standing).
+
+Observation (45, float32):
+
+=========  =====================================================  ======
+index      quantity                                               unit
+=========  =====================================================  ======
+0-11       joint positions (encoders), leg-major                  rad
+12-23      joint velocities                                       rad/s
+24-35      motor currents (torque / K_t, servo-frame sign)        A
+36-37      body roll, pitch from the IMU (right side down,
+           nose down positive)                                    rad
+38-40      IMU angular rates                                      rad/s
+41-44      foot force sensor / (m g), with sensor noise           1
+=========  =====================================================  ======
+
+Reward: ``forward_velocity`` (m/s, trunk over ground) weighted +1; ``power`` (W per N of weight, i.e.
+P / (m g)) weighted -0.2; ``fall`` (1 on the step the robot falls) weighted -5. Each term is in
+``info["reward_<term>"]``.
+
+Starting state: standing posture (all joints 0) with the feet 2 mm above the ground; nothing random.
+Randomness enters only through the foot force sensor noise (``grf_noise_n``, seeded by ``reset(seed)``),
+which stands for the real robot's sensor noise and breaks the left-right symmetry (modelling notes).
+
+Episode end: trunk below 7 cm or tilted over 60 degrees (``info["fallen"]``); unstable physics
+(``info["physics_unstable"]``). No time limit of its own: the registration sets 1000 steps (50 s).
+
+Clocks: physics 2.5 ms (implicitfast); sensors sampled every 2 substeps (200 Hz, the real robot reads
+61 signals at 180 Hz); control tick 25 ms (40 Hz, Lilibot repository rate); env step 2 ticks = 50 ms.
+
+Power (``info["power"]``): supply voltage times the summed servo currents, P = V Σ (|τ_j| / K_t + I_0),
+the paper's E = I V t (eq. 5) with V = 12 V, K_t = 1.78 N·m/A, I_0 = 0.04 A (XM430-W350 data sheet).
+
+Arguments: ``leg_config`` (``all_elbow``, ``all_knee``, ``outward``, ``inward``), ``terrain`` (``flat``,
+``tilt_plane``), ``tilt_schedule`` (keyframes ``(t, pitch_deg, roll_deg)``), ``payload_kg`` (0-1.25),
+``grf_noise_n`` (N, standard deviation), ``render_mode``.
+
+Version history: v0, first release.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any, ClassVar
+
+import mujoco
+import numpy as np
+from gymnasium import spaces
+
+from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene
+from bioloco_gym.envs.lilibot_model import LEG_NAMES, knee_directions, robot_xml
+
+#: Supply voltage (V), motor torque constant (N·m/A) and standby current (A) of an XM430-W350.
+SUPPLY_VOLTAGE = 12.0
+TORQUE_CONSTANT = 1.78
+STANDBY_CURRENT = 0.04
+
+#: Default tilting-plane schedule: (time s, plane pitch deg, plane roll deg), linearly interpolated.
+#: Pitch first, then roll, as the stages (ii) and (iii) of the paper's Fig. 11.
+DEFAULT_TILT_SCHEDULE: tuple[tuple[float, float, float], ...] = (
+    (0.0, 0.0, 0.0),
+    (2.0, 0.0, 0.0),
+    (4.0, 10.0, 0.0),
+    (14.0, 10.0, 0.0),
+    (16.0, 0.0, 0.0),
+    (18.0, 0.0, 0.0),
+    (20.0, 0.0, 10.0),
+    (30.0, 0.0, 10.0),
+    (32.0, 0.0, 0.0),
+)
+
+TERRAINS = ("flat", "tilt_plane")
+
+
+def _roll_pitch(quat: np.ndarray) -> tuple[float, float]:
+    """Roll (right side down positive) and pitch (nose down positive) of a body quaternion (w, x, y, z)."""
+    w, x, y, z = quat
+    roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))
+    return float(roll), float(pitch)
+
+
+class LilibotBodyEnv(MujocoBodyEnv):
+    """Lilibot body env; see the module docstring (env card)."""
+
+    leg_names: tuple[str, ...] = LEG_NAMES
+    reward_weights: ClassVar[dict[str, float]] = {
+        "forward_velocity": 1.0,
+        "power": -0.2,
+        "fall": -5.0,
+    }
+    #: Nominal weight m g of the paper's robot (2.5 kg), used to normalise foot force.
+    nominal_weight = 25.0
+
+    def __init__(
+        self,
+        *,
+        leg_config: str = "all_elbow",
+        terrain: str = "flat",
+        tilt_schedule: Sequence[Sequence[float]] | None = None,
+        payload_kg: float = 0.0,
+        grf_noise_n: float = 0.3,
+        render_mode: str | None = None,
+    ) -> None:
+        if terrain not in TERRAINS:
+            raise ValueError(f"terrain must be one of {list(TERRAINS)}, got {terrain!r}")
+        if grf_noise_n < 0:
+            raise ValueError(f"grf_noise_n must be >= 0, got {grf_noise_n}")
+        self.leg_config = leg_config
+        self.knee_direction = knee_directions(leg_config)
+        self.terrain = terrain
+        self.payload_kg = float(payload_kg)
+        self.grf_noise_n = float(grf_noise_n)
+        schedule = np.asarray(tilt_schedule or DEFAULT_TILT_SCHEDULE, dtype=np.float64)
+        if schedule.ndim != 2 or schedule.shape[1] != 3 or np.any(np.diff(schedule[:, 0]) < 0):
+            raise ValueError("tilt_schedule must be rows (time_s, pitch_deg, roll_deg) with rising times")
+        self.tilt_schedule = schedule
+        model = load_scene("lilibot", terrain, robot_xml(leg_config, payload_kg=payload_kg))
+        super().__init__(
+            model=model,
+            clock=Clock(substeps_per_sample=2, samples_per_tick=5, ticks_per_step=2),
+            render_mode=render_mode,
+        )
+
+        def ids(kind: mujoco.mjtObj, names: Sequence[str]) -> np.ndarray:
+            return np.array([mujoco.mj_name2id(model, kind, n) for n in names])
+
+        joints = [f"{leg}_{j}" for leg in LEG_NAMES for j in ("hip1", "hip2", "knee")]
+        joint_ids = ids(mujoco.mjtObj.mjOBJ_JOINT, joints)
+        self._qpos_idx = model.jnt_qposadr[joint_ids]
+        self._qvel_idx = model.jnt_dofadr[joint_ids]
+        touch = ids(mujoco.mjtObj.mjOBJ_SENSOR, [f"{leg}_foot_force" for leg in LEG_NAMES])
+        self._touch_adr = model.sensor_adr[touch]
+        imu_quat = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, "imu_quat")
+        gyro = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, "imu_gyro")
+        self._quat_adr = slice(model.sensor_adr[imu_quat], model.sensor_adr[imu_quat] + 4)
+        self._gyro_adr = slice(model.sensor_adr[gyro], model.sensor_adr[gyro] + 3)
+        self._trunk_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "trunk")
+        self._plane_mocap = (
+            int(model.body_mocapid[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "tilt_plane")])
+            if terrain == "tilt_plane"
+            else -1
+        )
+        # Mirrored servo mounting: the current a left-side servo reports has the opposite sign
+        # (the paper's eq. 3 compensates with k = -1.1 on the left legs).
+        self._current_sign = np.repeat([1.0 if leg[0] == "R" else -1.0 for leg in LEG_NAMES], 3)
+        self.weight = float(model.body_subtreemass[self._trunk_id]) * 9.81
+        self.foot_force = np.zeros(len(LEG_NAMES))
+        self.contact_threshold_n = 1.0
+        self.observation_space = spaces.Box(-np.inf, np.inf, (45,), dtype=np.float32)
+
+    # ---------------------------------------------------------------------------------- sensing
+    def _sample_sensors(self) -> None:
+        raw = self.data.sensordata[self._touch_adr]
+        noise = self.np_random.normal(0.0, self.grf_noise_n, len(raw)) if self.grf_noise_n else 0.0
+        self.foot_force = np.maximum(raw + noise, 0.0)
+
+    def foot_contact(self) -> np.ndarray:
+        return self.foot_force > self.contact_threshold_n
+
+    @property
+    def joint_positions(self) -> np.ndarray:
+        """Encoder angles (rad), leg-major ``(LF, RF, LH, RH) x (hip1, hip2, knee)``."""
+        return self.data.qpos[self._qpos_idx]
+
+    @property
+    def joint_velocities(self) -> np.ndarray:
+        """Encoder velocities (rad/s)."""
+        return self.data.qvel[self._qvel_idx]
+
+    @property
+    def motor_currents(self) -> np.ndarray:
+        """Servo-reported currents (A), signed in each servo's own (mirrored) frame."""
+        return self._current_sign * self.data.actuator_force / TORQUE_CONSTANT
+
+    @property
+    def inclination(self) -> tuple[float, float]:
+        """IMU roll and pitch (rad)."""
+        return _roll_pitch(self.data.sensordata[self._quat_adr])
+
+    @property
+    def gyro(self) -> np.ndarray:
+        """IMU angular rates (rad/s)."""
+        return self.data.sensordata[self._gyro_adr]
+
+    def knee_current_grf(self) -> np.ndarray:
+        """GRF estimate from the knee currents, the paper's eqs. 1-4, legs ``LF, RF, LH, RH``.
+
+        f_i = clip(k_i tau_i + b_i(v), 0, 1.2) with tau_i the knee current (A) and v the knee velocity (rad/s).
+        The paper indexes legs RF, RH, LF, LH as 0-3: k = 1.1 for the right legs and -1.1 for the left ones,
+        b = -0.3 + 1.2 v for RF and LH and -0.25 + 1.2 v for RH and LF.
+        """
+        knee = slice(2, None, 3)
+        current = self.motor_currents[knee]
+        velocity = self.joint_velocities[knee]
+        k = np.array([-1.1, 1.1, -1.1, 1.1])  # LF, RF, LH, RH
+        b0 = np.array([-0.25, -0.3, -0.3, -0.25])
+        # Stance loads the knee in extension; the sign below makes that a positive current in the
+        # right-leg frame, so the paper's k > 0 reads load as positive there.
+        return np.clip(k * -current + b0 + 1.2 * velocity, 0.0, 1.2)
+
+    def power(self) -> float:
+        current = np.abs(self.data.actuator_force) / TORQUE_CONSTANT + STANDBY_CURRENT
+        return SUPPLY_VOLTAGE * float(current.sum())
+
+    def _observation(self) -> np.ndarray:
+        roll, pitch = self.inclination
+        return np.concatenate(
+            [
+                self.joint_positions,
+                self.joint_velocities,
+                self.motor_currents,
+                (roll, pitch),
+                self.gyro,
+                self.foot_force / self.nominal_weight,
+            ]
+        )
+
+    # ---------------------------------------------------------------------------- task pieces
+    def has_fallen(self) -> bool:
+        height = self.data.xpos[self._trunk_id, 2]
+        if self.terrain == "tilt_plane":
+            height += 0.3 if height < -0.05 else 0.0
+        up_z = self.data.xmat[self._trunk_id, 8]
+        return bool(height < 0.07 or up_z < 0.5)
+
+    def reward_terms(self, x_velocity: float, energy: float, fallen: bool) -> dict[str, float]:
+        return {
+            "forward_velocity": x_velocity,
+            "power": energy / self.dt / self.weight,
+            "fall": float(fallen),
+        }
+
+    def _extra_info(self) -> dict[str, Any]:
+        roll, pitch = self.inclination
+        return {
+            "foot_force": self.foot_force.copy(),
+            "roll": roll,
+            "pitch": pitch,
+            "plane_pitch_roll": self.plane_angles(float(self.data.time)),
+        }
+
+    # ---------------------------------------------------------------------------- tilt plane
+    def plane_angles(self, t: float) -> tuple[float, float]:
+        """Plane pitch and roll (rad) from the schedule at time ``t``; zero on flat ground."""
+        if self._plane_mocap < 0:
+            return 0.0, 0.0
+        s = self.tilt_schedule
+        return (
+            float(np.deg2rad(np.interp(t, s[:, 0], s[:, 1]))),
+            float(np.deg2rad(np.interp(t, s[:, 0], s[:, 2]))),
+        )
+
+    def _before_substeps(self) -> None:
+        if self._plane_mocap < 0:
+            return
+        pitch, roll = self.plane_angles(float(self.data.time))
+        quat = np.empty(4)
+        # Roll about x, then pitch about y (nose down positive = rotation about +y).
+        mujoco.mju_euler2Quat(quat, np.array([roll, pitch, 0.0]), "XYZ")
+        self.data.mocap_quat[self._plane_mocap] = quat
+
+    def _reset_robot(self) -> None:
+        self.foot_force = np.zeros(len(LEG_NAMES))
+        if self._plane_mocap >= 0:
+            self.data.mocap_quat[self._plane_mocap] = (1.0, 0.0, 0.0, 0.0)

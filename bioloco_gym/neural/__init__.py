@@ -1,0 +1,1 @@
+"""Pure neural models: frozen parameter dataclasses and ``step(state, params, inputs)`` functions."""

@@ -1,0 +1,49 @@
+"""Hand-tuned policies: the paper's parameter values behind SB3's ``predict`` interface."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from bioloco_gym.presets import Preset, preset_for
+
+
+class HandTunedPolicy:
+    """Applies a preset's parameter values at every step, through the same API as an SB3 model.
+
+    Args:
+        action: The normalised action that encodes the preset.
+        preset: The preset it encodes.
+    """
+
+    def __init__(self, action: np.ndarray, preset: Preset) -> None:
+        self.action = np.asarray(action, dtype=np.float32)
+        self.preset = preset
+
+    def predict(
+        self,
+        observation: np.ndarray,
+        state: Any = None,
+        episode_start: np.ndarray | None = None,
+        deterministic: bool = True,
+    ) -> tuple[np.ndarray, Any]:
+        """SB3-compatible: the preset's action, batched like ``observation``."""
+        obs = np.asarray(observation)
+        if obs.ndim >= 2:  # a VecEnv batch
+            return np.tile(self.action, (obs.shape[0], 1)), state
+        return self.action.copy(), state
+
+
+def hand_tuned(env: gym.Env[Any, Any]) -> HandTunedPolicy:
+    """The paper's hand-tuned parameters for a controller env, as an SB3-style policy.
+
+    Raises:
+        ValueError: if the env is a body env or has no preset.
+    """
+    if env.spec is None:
+        raise ValueError("hand_tuned needs an env made with gym.make (it looks the preset up by id)")
+    preset = preset_for(env.spec.id)
+    param_map = env.get_wrapper_attr("params")
+    return HandTunedPolicy(param_map.to_action(dict(preset.values)), preset)

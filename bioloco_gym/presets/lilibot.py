@@ -1,0 +1,28 @@
+"""Hand-tuned parameters of Lilibot's controller (Sun et al., seed 004)."""
+
+from bioloco_gym.presets.base import Preset, register_preset
+
+LILIBOT_SUN_2020 = register_preset(
+    Preset(
+        name="lilibot_sun_2020",
+        env_id="BioLoco/Lilibot-v0",
+        values={
+            "mi": 0.08,
+            "feedback_gain": 0.2,
+            "hip_amplitude": 0.15,
+            "knee_amplitude": 0.15,
+            "vestibular_gain": 1.0,
+        },
+        sources={
+            "mi": "controllers.md 5.1: CPGMi = 0.08 in all of the lab's 2021 configs (seed Fig. 6 gives the "
+            "weights W11 = W22 = 1.4, W12 = -W21 = 0.18 + MI, B = 0.01)",
+            "feedback_gain": "fill-in: the seed does not state gamma; the lab's code uses 0.004-0.03 on a "
+            "different force scale; 0.2 on F/(m g) is the centre of the working window measured in "
+            "modelling-notes.md (0.1-0.3)",
+            "hip_amplitude": "controllers.md 5.4: VRN input 0.04 gives hip +-0.115 rad, the Lilibot demo node "
+            "+-0.2 rad; 0.15 rad lies between (modelling-notes.md prototype value)",
+            "knee_amplitude": "controllers.md 5.4: Lilibot demo node +-0.15 rad",
+            "vestibular_gain": "controllers.md 5.5: the lab's reflex weights at scale 1",
+        },
+    )
+)

@@ -1,0 +1,26 @@
+"""The registered env ids (ARCHITECTURE.md section 2); imported by ``bioloco_gym/__init__.py``."""
+
+from __future__ import annotations
+
+from gymnasium.envs.registration import register, registry
+
+#: Controller envs (action = named controller parameters), by id.
+CONTROLLER_ENVS: dict[str, str] = {
+    "BioLoco/Lilibot-v0": "bioloco_gym.controllers.lilibot:make_lilibot",
+}
+#: Body envs (action = normalised actuator commands), by id.
+BODY_ENVS: dict[str, str] = {
+    "BioLoco/LilibotBody-v0": "bioloco_gym.envs.lilibot_body:LilibotBodyEnv",
+}
+#: Steps per episode of each id (Lilibot: 1000 x 50 ms = 50 s).
+MAX_EPISODE_STEPS: dict[str, int] = {
+    "BioLoco/Lilibot-v0": 1000,
+    "BioLoco/LilibotBody-v0": 1000,
+}
+
+
+def register_all() -> None:
+    """Register every id once (importing the package twice must not warn)."""
+    for env_id, entry_point in {**CONTROLLER_ENVS, **BODY_ENVS}.items():
+        if env_id not in registry:
+            register(id=env_id, entry_point=entry_point, max_episode_steps=MAX_EPISODE_STEPS[env_id])

@@ -1,0 +1,1 @@
+"""RL baselines: training, evaluation and learning curves on stable-baselines3."""
