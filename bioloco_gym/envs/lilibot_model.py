@@ -97,7 +97,7 @@ class TrunkGeometry:
     mass: float = 1.7
     hip_x: float = 0.11
     hip_y: float = 0.0875
-    com_offset_x: float = 0.0
+    com_offset_x: float = -0.02
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -108,7 +108,9 @@ class ServoModel:
     position PD whose output torque is tracked ideally by the current loop and saturates at the stall torque.
 
     Attributes:
-        kp: Effective position stiffness, N·m/rad.
+        kp: Effective position stiffness of hip 2 and knee, N·m/rad.
+        hip1_kp: Stiffness of hip 1, which the paper holds at a fixed position; a stiff servo rather than a
+            removed joint keeps the 12-joint action space of the body env.
         kv: Effective velocity damping, N·m·s/rad.
         torque_limit: Stall torque, N·m (XM430: 4.2).
         armature: Reflected rotor inertia, kg·m².
@@ -116,6 +118,7 @@ class ServoModel:
     """
 
     kp: float = 10.0
+    hip1_kp: float = 200.0
     kv: float = 0.15
     torque_limit: float = 4.2
     armature: float = 0.002
@@ -220,8 +223,9 @@ def robot_xml(
         else ""
     )
     t = servo.torque_limit
+    stiffness = {"hip1": servo.hip1_kp, "hip2": servo.kp, "knee": servo.kp}
     actuators = "\n".join(
-        f'    <position name="{n}_{j}" joint="{n}_{j}" kp="{servo.kp}" kv="{servo.kv}"'
+        f'    <position name="{n}_{j}" joint="{n}_{j}" kp="{stiffness[j]}" kv="{servo.kv}"'
         f' ctrlrange="{JOINT_RANGES[j][0]:.4f} {JOINT_RANGES[j][1]:.4f}" forcerange="{-t} {t}"/>'
         for n in LEG_NAMES
         for j in ("hip1", "hip2", "knee")

@@ -7,15 +7,17 @@ LILIBOT_SUN_2020 = register_preset(
         name="lilibot_sun_2020",
         env_id="BioLoco/Lilibot-v0",
         values={
-            "mi": 0.08,
+            "mi": 0.05,
             "feedback_gain": 0.2,
             "hip_amplitude": 0.15,
             "knee_amplitude": 0.15,
             "vestibular_gain": 1.0,
         },
         sources={
-            "mi": "controllers.md 5.1: CPGMi = 0.08 in all of the lab's 2021 configs (seed Fig. 6 gives the "
-            "weights W11 = W22 = 1.4, W12 = -W21 = 0.18 + MI, B = 0.01)",
+            "mi": "fill-in: the seed's Fig. 6 gives W12 = 0.21 (MI = 0.03) and the lab's 2021 configs MI = 0.08 "
+            "(controllers.md 5.1); at this env's 40 Hz tick MI = 0.05 (free cycle 68 ticks, 0.59 Hz) is the "
+            "value at which the trot emerged in all four orientations (README, Lilibot tuning); the paper's "
+            "0.85 Hz is not matched",
             "feedback_gain": "fill-in: the seed does not state gamma; the lab's code uses 0.004-0.03 on a "
             "different force scale; 0.2 on F/(m g) is the centre of the working window measured in "
             "modelling-notes.md (0.1-0.3)",
