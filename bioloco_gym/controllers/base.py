@@ -104,7 +104,7 @@ class ControllerWrapper(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarr
         self.action_space = spaces.Box(-1.0, 1.0, (len(self.param_specs),), dtype=np.float32)
         n_extra = self.controller_observation().shape[0]
         n_body = env.observation_space.shape[0]
-        self.observation_space = spaces.Box(-np.inf, np.inf, (n_body + n_extra,), dtype=np.float32)
+        self.observation_space = body.observation_box(n_body + n_extra)
 
     @abstractmethod
     def reset_controller(self, rng: np.random.Generator) -> None:

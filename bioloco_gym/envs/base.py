@@ -58,6 +58,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     }
     #: Leg names in the order of ``info["foot_contact"]``.
     leg_names: tuple[str, ...] = ()
+    #: Every observation element is clipped to +-OBS_LIMIT (only unstable physics gets near it).
+    OBS_LIMIT = 1000.0
     #: Reward weights, the one place where terms are weighted (see :meth:`reward_terms`).
     reward_weights: ClassVar[dict[str, float]] = {}
 
@@ -184,6 +186,14 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             self._power_samples[i] = self.power()
             self._sample_index += 1
 
+    def observation_box(self, size: int) -> spaces.Box:
+        """The observation space of ``size`` elements within the clip limit."""
+        return spaces.Box(-self.OBS_LIMIT, self.OBS_LIMIT, (size,), dtype=np.float32)
+
+    def _clipped_observation(self) -> np.ndarray:
+        obs = np.nan_to_num(self._observation(), nan=0.0, posinf=self.OBS_LIMIT, neginf=-self.OBS_LIMIT)
+        return np.clip(obs, -self.OBS_LIMIT, self.OBS_LIMIT).astype(np.float32)
+
     def _physics_ok(self) -> bool:
         warnings = self.data.warning
         bad = (
@@ -206,7 +216,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             info = self._base_info(n)
             info["physics_unstable"] = True
             return obs.astype(np.float32), 0.0, True, False, info
-        obs = np.nan_to_num(self._observation(), posinf=1e6, neginf=-1e6).astype(np.float32)
+        obs = self._clipped_observation()
         self._last_obs = obs
         fallen = self.has_fallen()
         info = self._base_info(n)
@@ -245,7 +255,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         mujoco.mj_forward(self.model, self.data)
         self._sample_sensors()
         self.begin_step()
-        obs = np.nan_to_num(self._observation()).astype(np.float32)
+        obs = self._clipped_observation()
         self._last_obs = obs
         info = self._base_info(1)
         info["x_velocity"] = 0.0

@@ -53,7 +53,6 @@ from typing import Any, ClassVar
 
 import mujoco
 import numpy as np
-from gymnasium import spaces
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene
 from bioloco_gym.envs.lilibot_model import LEG_NAMES, knee_directions, robot_xml
@@ -155,7 +154,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         self.weight = float(model.body_subtreemass[self._trunk_id]) * 9.81
         self.foot_force = np.zeros(len(LEG_NAMES))
         self.contact_threshold_n = 1.0
-        self.observation_space = spaces.Box(-np.inf, np.inf, (45,), dtype=np.float32)
+        self.observation_space = self.observation_box(45)
 
     # ---------------------------------------------------------------------------------- sensing
     def _sample_sensors(self) -> None:

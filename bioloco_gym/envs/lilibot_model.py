@@ -97,7 +97,7 @@ class TrunkGeometry:
     mass: float = 1.7
     hip_x: float = 0.11
     hip_y: float = 0.0875
-    com_offset_x: float = -0.02
+    com_offset_x: float = -0.022
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -216,9 +216,11 @@ def robot_xml(
     knees = knee_directions(leg_config)
     legs = "".join(_leg_xml(n, knees[n], leg, trunk, servo) for n in LEG_NAMES)
     lx, ly, lz = (0.5 * v for v in trunk.size)
+    # The payload is a body of its own: the trunk's explicit <inertial> would ignore a geom's mass.
     payload = (
-        f'\n      <geom name="payload" type="box" size="0.06 0.05 0.02" pos="0 0 {lz + 0.02:.3f}"'
-        f' mass="{payload_kg}" rgba="0.8 0.5 0.1 1" contype="2" conaffinity="1"/>'
+        f'\n      <body name="payload" pos="0 0 {lz + 0.02:.3f}">'
+        f'\n        <geom name="payload" type="box" size="0.06 0.05 0.02" mass="{payload_kg}"'
+        f' rgba="0.8 0.5 0.1 1" contype="2" conaffinity="1"/>\n      </body>'
         if payload_kg > 0
         else ""
     )

@@ -22,7 +22,7 @@ LILIBOT_SUN_2020 = register_preset(
             "different force scale; 0.2 on F/(m g) is the centre of the working window measured in "
             "modelling-notes.md (0.1-0.3)",
             "hip_amplitude": "controllers.md 5.4: VRN input 0.04 gives hip +-0.115 rad, the Lilibot demo node "
-            "+-0.2 rad; 0.15 rad lies between (modelling-notes.md prototype value)",
+            "+-0.2 rad; 0.18 rad lies between (modelling-notes.md prototype value)",
             "knee_amplitude": "controllers.md 5.4: Lilibot demo node +-0.15 rad",
             "vestibular_gain": "controllers.md 5.5: the lab's reflex weights at scale 1",
         },

@@ -1,0 +1,173 @@
+"""ARCHITECTURE.md section 3, over every registered id."""
+
+import pickle
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env as gym_check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+import bioloco_gym
+from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
+
+ALL_IDS = sorted({**CONTROLLER_ENVS, **BODY_ENVS})
+
+
+def _rollout(env, n=30, seed=3):
+    obs, _ = env.reset(seed=seed)
+    rng = np.random.default_rng(0)
+    trace = [obs]
+    for _ in range(n):
+        obs, reward, terminated, truncated, info = env.step(rng.uniform(-1, 1, env.action_space.shape))
+        trace.append(np.append(obs, reward))
+        if terminated or truncated:
+            break
+    return trace
+
+
+#: The one checker warning the README lists: a controller env *is* a wrapper over its body env.
+WRAPPED_WARNING = "is different from the unwrapped version"
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
+def test_gymnasium_checker(env_id):
+    env = gym.make(env_id)
+    target = env.unwrapped if env_id in BODY_ENVS else env.env.env.env  # controller below gym.make's wrappers
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        gym_check_env(target, skip_render_check=True)
+    unexpected = [str(w.message) for w in caught if WRAPPED_WARNING not in str(w.message)]
+    assert not unexpected
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
+def test_sb3_checker(env_id):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        sb3_check_env(gym.make(env_id), warn=True)
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
+def test_same_seed_same_rollout(env_id):
+    a, b = _rollout(gym.make(env_id)), _rollout(gym.make(env_id))
+    assert len(a) == len(b)
+    for x, y in zip(a, b):
+        np.testing.assert_array_equal(x, y)
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
+def test_pickle_round_trip_continues_identically(env_id):
+    env = gym.make(env_id)
+    env.reset(seed=1)
+    env.step(np.zeros(env.action_space.shape))
+    clone = pickle.loads(pickle.dumps(env))
+    action = np.full(env.action_space.shape, 0.3)
+    np.testing.assert_array_equal(env.step(action)[0], clone.step(action)[0])
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
+def test_nan_action_raises(env_id):
+    env = gym.make(env_id)
+    env.reset(seed=0)
+    action = np.zeros(env.action_space.shape)
+    action[0] = np.nan
+    with pytest.raises(ValueError, match="NaN"):
+        env.step(action)
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
+def test_info_contract(env_id):
+    env = gym.make(env_id)
+    env.reset(seed=0)
+    _, _, _, _, info = env.step(np.zeros(env.action_space.shape))
+    legs = env.unwrapped.leg_names
+    assert info["foot_contact"].dtype == bool and info["foot_contact"].shape == (len(legs),)
+    assert np.isfinite(info["x_velocity"]) and info["power"] > 0
+    assert info["fallen"] in (True, False)
+    if env_id in CONTROLLER_ENVS:
+        assert np.asarray(info["cpg"]).shape == (len(legs), 2)
+        names = env.get_wrapper_attr("param_names")
+        assert len(names) == env.action_space.shape[0]
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
+def test_reward_is_weighted_sum_of_terms(env_id):
+    env = gym.make(env_id)
+    env.reset(seed=0)
+    weights = env.unwrapped.reward_weights
+    for _ in range(5):
+        _, reward, _, _, info = env.step(env.action_space.sample())
+        assert reward == pytest.approx(sum(w * info[f"reward_{k}"] for k, w in weights.items()))
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
+def test_no_constant_observation_element(env_id):
+    env = gym.make(env_id)
+    trace = np.array([t[: env.observation_space.shape[0]] for t in _rollout(env, n=60)])
+    constant = np.flatnonzero(np.ptp(trace, axis=0) == 0)
+    assert constant.size == 0, f"constant observation indices {constant}"
+
+
+def test_bad_leg_config_lists_valid_names():
+    with pytest.raises(ValueError) as err:
+        gym.make("BioLoco/Lilibot-v0", leg_config="sideways")
+    for name in ("all_elbow", "all_knee", "outward", "inward"):
+        assert name in str(err.value)
+
+
+@pytest.mark.parametrize(
+    "kwargs, needle",
+    [
+        ({"terrain": "ice"}, "tilt_plane"),
+        ({"cpg_init": "zero"}, "in_phase"),
+        ({"payload_kg": 2.0}, "1.25"),
+        ({"render_mode": "video"}, "rgb_array"),
+        ({"grf_source": "magic"}, "knee_current"),
+    ],
+)
+def test_bad_kwargs_raise_value_error(kwargs, needle):
+    with pytest.raises(ValueError, match=needle):
+        gym.make("BioLoco/Lilibot-v0", **kwargs)
+
+
+def test_make_without_import_prefix():
+    env = gym.make("bioloco_gym:BioLoco/Lilibot-v0")
+    assert env.action_space.shape == (5,)
+
+
+def test_hand_tuned_has_sb3_predict_and_cites_sources():
+    env = gym.make("BioLoco/Lilibot-v0")
+    policy = bioloco_gym.hand_tuned(env)
+    obs, _ = env.reset(seed=0)
+    action, state = policy.predict(obs, state=None, episode_start=None, deterministic=True)
+    assert action.shape == env.action_space.shape and state is None
+    assert set(policy.preset.sources) == set(env.get_wrapper_attr("param_names"))
+    batch, _ = policy.predict(np.stack([obs, obs]))
+    assert batch.shape == (2, 5)
+
+
+def test_hand_tuned_refuses_body_env():
+    with pytest.raises(ValueError, match="Lilibot-v0"):
+        bioloco_gym.hand_tuned(gym.make("BioLoco/LilibotBody-v0"))
+
+
+def test_feedback_false_changes_only_gamma():
+    on, off = gym.make("BioLoco/Lilibot-v0"), gym.make("BioLoco/Lilibot-v0", feedback=False)
+    for env in (on, off):
+        env.reset(seed=0)
+    action = bioloco_gym.hand_tuned(on).action
+    _, _, _, _, info_on = on.step(action)
+    _, _, _, _, info_off = off.step(action)
+    assert info_on["controller_params"] == info_off["controller_params"]
+    assert not np.array_equal(info_on["cpg"], info_off["cpg"])  # only the feedback differs
+
+
+def test_unstable_physics_ends_episode_with_finite_observation():
+    env = gym.make("BioLoco/Lilibot-v0")
+    env.reset(seed=0)
+    env.unwrapped.data.qvel[:] = 1e12  # blow the simulation up
+    obs, _, terminated, _, info = env.step(np.zeros(5))
+    assert terminated and info["physics_unstable"]
+    assert np.all(np.isfinite(obs))
