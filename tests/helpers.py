@@ -31,19 +31,3 @@ def is_trot(report: GaitReport, tol: float = 0.12) -> bool:
     lateral = max(abs(circular_distance(lf, lh) - 0.5), abs(circular_distance(rf, rh) - 0.5))
     return bool(diagonal <= tol and lateral <= tol)
 
-
-def trot_onset(run: Rollout, tol: float = 0.12) -> float | None:
-    """First stride time after which every stride meets the trot criterion (None if the run never settles)."""
-    from bioloco_gym.analysis.gait import debounce, stride_phases, touchdowns
-
-    times, phases = stride_phases(touchdowns(debounce(run.contacts, run.sample_dt)), run.sample_dt)
-    ok = [
-        not np.isnan(p).any()
-        and max(circular_distance(p[0], p[3]), circular_distance(p[1], p[2])) <= tol
-        and max(abs(circular_distance(p[0], p[2]) - 0.5), abs(circular_distance(p[1], p[3]) - 0.5)) <= tol
-        for p in phases
-    ]
-    tail = len(ok)
-    while tail > 0 and ok[tail - 1]:
-        tail -= 1
-    return float(times[tail]) if tail < len(ok) else None

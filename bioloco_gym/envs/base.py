@@ -177,14 +177,14 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         for _ in range(self.clock.samples_per_tick):
             self._before_substeps()
             mujoco.mj_step(self.model, self.data, nstep=substeps)
-            if not self._physics_ok():
-                self._unstable = True
-                return
             self._sample_sensors()
             i = self._sample_index % len(self._power_samples)
             self._contact_samples[i] = self.foot_contact()
             self._power_samples[i] = self.power()
             self._sample_index += 1
+        # Once per tick is enough: MuJoCo's warning counters only grow until the next reset.
+        if not self._physics_ok():
+            self._unstable = True
 
     def observation_box(self, size: int) -> spaces.Box:
         """The observation space of ``size`` elements within the clip limit."""
@@ -276,9 +276,9 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             return None
         if self.render_mode == "human":
             if self._viewer is None:
-                import mujoco.viewer
+                from mujoco import viewer  # needs a display; imported only for "human"
 
-                self._viewer = mujoco.viewer.launch_passive(self.model, self.data)
+                self._viewer = viewer.launch_passive(self.model, self.data)
             self._viewer.sync()
             return None
         if self._renderer is None:

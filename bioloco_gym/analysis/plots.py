@@ -1,0 +1,88 @@
+"""Figures as in the seed papers: gait diagram (stance bars per leg), phase convergence, oscillator outputs.
+
+Output files are deterministic (fixed DPI and metadata) so that reports can be diffed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from bioloco_gym.analysis.gait import debounce  # noqa: E402
+
+_METADATA = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
+
+
+def _save(fig: plt.Figure, path: str | Path) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110, metadata=_METADATA.get(path.suffix.lstrip("."), None))
+    plt.close(fig)
+    return path
+
+
+def gait_diagram(
+    contacts: np.ndarray,
+    dt: float,
+    leg_names: Sequence[str],
+    path: str | Path,
+    *,
+    title: str = "",
+    t_range: tuple[float, float] | None = None,
+) -> Path:
+    """Stance phases as black bars per leg over time (the papers' Fig. 9 style)."""
+    c = debounce(contacts, dt)
+    t = np.arange(len(c)) * dt
+    fig, ax = plt.subplots(figsize=(8, 0.45 * len(leg_names) + 1.0))
+    for row, name in enumerate(leg_names):
+        stance = c[:, row].astype(np.int8)
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], stance, [0]])))
+        bars = [(t[s], (e - s) * dt) for s, e in zip(edges[::2], edges[1::2])]
+        ax.broken_barh(bars, (row - 0.4, 0.8), facecolors="black")
+    ax.set_yticks(range(len(leg_names)), list(leg_names))
+    ax.invert_yaxis()
+    ax.set_xlabel("time (s)")
+    if t_range:
+        ax.set_xlim(*t_range)
+    ax.set_title(title or "gait diagram (black: stance)")
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def phase_convergence(
+    times: np.ndarray, phases: np.ndarray, leg_names: Sequence[str], path: str | Path, *, title: str = ""
+) -> Path:
+    """Per-stride relative phase of each leg to the first one, over time."""
+    fig, ax = plt.subplots(figsize=(8, 3))
+    for leg in range(1, phases.shape[1]):
+        ax.plot(times, phases[:, leg], "o-", ms=3, label=f"{leg_names[leg]} - {leg_names[0]}")
+    ax.set_ylim(0, 1)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("relative phase (cycles)")
+    ax.legend(loc="upper right", fontsize=8)
+    ax.set_title(title or "phase convergence")
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def oscillator_outputs(
+    outputs: np.ndarray, dt: float, leg_names: Sequence[str], path: str | Path, *, title: str = ""
+) -> Path:
+    """First output of each oscillator over time."""
+    outputs = np.asarray(outputs)
+    t = np.arange(len(outputs)) * dt
+    fig, ax = plt.subplots(figsize=(8, 3))
+    for leg, name in enumerate(leg_names):
+        ax.plot(t, outputs[:, leg, 0], lw=1, label=name)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("CPG output o1")
+    ax.legend(loc="upper right", fontsize=8)
+    ax.set_title(title or "oscillator outputs")
+    fig.tight_layout()
+    return _save(fig, path)

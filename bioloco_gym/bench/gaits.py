@@ -1,0 +1,188 @@
+"""``bioloco bench gaits``: the gait-emergence benchmark across envs, conditions and seeds.
+
+For every (env, condition, seed) it runs the hand-tuned policy, measures the gait with
+:mod:`bioloco_gym.analysis`, and writes ``results.json``, ``results.csv``, ``report.md`` and one gait diagram
+per env and condition (first seed) into the output folder.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from collections.abc import Iterable
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+
+BACKENDS = ("process", "ray")
+
+
+@dataclass(frozen=True)
+class Task:
+    """One rollout of the benchmark."""
+
+    env_id: str
+    condition: str
+    kwargs: dict[str, Any]
+    seed: int
+    seconds: float
+    plot_dir: str | None
+
+
+def run_task(task: Task) -> dict[str, Any]:
+    """Run one rollout and return its metrics (a plain dict, JSON-ready)."""
+    import gymnasium as gym
+
+    import bioloco_gym
+    from bioloco_gym.analysis.energy import mean_speed, specific_resistance
+    from bioloco_gym.analysis.gait import gait_report
+    from bioloco_gym.bench.rollout import rollout
+
+    env = gym.make(task.env_id, **task.kwargs)
+    try:
+        run = rollout(env, bioloco_gym.hand_tuned(env), task.seconds, seed=task.seed)
+        legs = env.unwrapped.leg_names
+    finally:
+        env.close()
+    report = gait_report(run.contacts, run.sample_dt, window_s=min(5.0, task.seconds / 2))
+    if task.plot_dir is not None:
+        from bioloco_gym.analysis.plots import gait_diagram
+
+        name = f"{task.env_id.split('/')[-1]}_{task.condition.replace('/', '_')}.png"
+        gait_diagram(run.contacts, run.sample_dt, legs, Path(task.plot_dir) / name,
+                     title=f"{task.env_id} {task.condition} (seed {task.seed})")
+
+    def clean(x: Any) -> Any:
+        if isinstance(x, float) and not math.isfinite(x):
+            return None
+        return x
+
+    return {
+        "env_id": task.env_id,
+        "condition": task.condition,
+        "seed": task.seed,
+        "seconds": task.seconds,
+        "label": report.label,
+        "period": clean(report.period),
+        "duty_factor": [clean(x) for x in report.duty_factor],
+        "relative_phase": [clean(round(x, 4)) if isinstance(x, float) else x for x in report.relative_phase],
+        "converged_at": report.converged_at,
+        "speed": clean(mean_speed(run.x_velocity)),
+        "specific_resistance": clean(specific_resistance(run.power, run.step_dt, run.distance, run.weight)),
+        "fallen": run.fallen,
+        "leg_names": list(legs),
+    }
+
+
+def _run_all(tasks: list[Task], workers: int, backend: str, progress: bool) -> list[dict[str, Any]]:
+    from tqdm import tqdm
+
+    if backend == "ray":
+        try:
+            import ray
+        except ImportError as err:  # pragma: no cover - depends on the optional extra
+            raise ValueError("backend 'ray' needs the optional extra: pip install 'bioloco_gym[ray]'") from err
+        started = not ray.is_initialized()
+        if started:
+            ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
+        remote = ray.remote(run_task)
+        refs = [remote.remote(t) for t in tasks]
+        results = [ray.get(r) for r in tqdm(refs, desc="bench gaits (ray)", disable=not progress)]
+        if started:
+            ray.shutdown()
+        return results
+    if workers <= 1:
+        return [run_task(t) for t in tqdm(tasks, desc="bench gaits", disable=not progress)]
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        return list(tqdm(pool.map(run_task, tasks), total=len(tasks), desc="bench gaits", disable=not progress))
+
+
+def bench_gaits(
+    out: str | Path,
+    *,
+    env_ids: Iterable[str] | None = None,
+    seeds: Iterable[int] = (0,),
+    seconds: float = 20.0,
+    workers: int = 2,
+    backend: str = "process",
+    progress: bool = True,
+) -> list[dict[str, Any]]:
+    """Run the benchmark and write its report files into ``out``.
+
+    Raises:
+        ValueError: on an unknown backend or an env without conditions.
+    """
+    from bioloco_gym.bench.conditions import conditions_for
+    from bioloco_gym.registration import CONTROLLER_ENVS
+
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {list(BACKENDS)}, got {backend!r}")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    env_ids = list(env_ids) if env_ids else list(CONTROLLER_ENVS)
+    seeds = list(seeds)
+    tasks = [
+        Task(env_id, c.name, c.kwargs, seed, seconds, str(out) if seed == seeds[0] else None)
+        for env_id in env_ids
+        for c in conditions_for(env_id)
+        for seed in seeds
+    ]
+    results = _run_all(tasks, workers, backend, progress)
+    papers = {(e, c.name): c.paper for e in env_ids for c in conditions_for(e)}
+    for r in results:
+        r["paper"] = papers[(r["env_id"], r["condition"])]
+    (out / "results.json").write_text(json.dumps(results, indent=1, sort_keys=True))
+    _write_csv(out / "results.csv", results)
+    (out / "report.md").write_text(_report(results, seconds, seeds))
+    return results
+
+
+def _write_csv(path: Path, results: list[dict[str, Any]]) -> None:
+    columns = ["env_id", "condition", "seed", "label", "period", "converged_at", "speed",
+               "specific_resistance", "fallen", "duty_factor", "relative_phase"]
+    with path.open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(columns)
+        for r in results:
+            writer.writerow([json.dumps(r[c]) if isinstance(r[c], list) else r[c] for c in columns])
+
+
+def _fmt(x: Any, digits: int = 2) -> str:
+    if x is None:
+        return "-"
+    if isinstance(x, float):
+        return f"{x:.{digits}f}"
+    return str(x)
+
+
+def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> str:
+    lines = [
+        "# Gait-emergence benchmark",
+        "",
+        f"Hand-tuned parameters, {seconds:g} s per run, seeds {seeds}; metrics over the last 5 s "
+        "(convergence over the whole run). Paper values in brackets where the paper gives one.",
+        "",
+        "| env | condition | seed | gait [paper] | period (s) | duty factors | converged at (s) [paper] "
+        "| speed (m/s) | specific resistance [paper] | fell |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in sorted(results, key=lambda r: (r["env_id"], r["condition"], r["seed"])):
+        p = r["paper"]
+        paper = lambda key: f" [{_fmt(p[key])}]" if key in p else ""  # noqa: E731
+        duty = " ".join(_fmt(x) for x in r["duty_factor"])
+        lines.append(
+            f"| {r['env_id']} | {r['condition']} | {r['seed']} | {r['label']}{paper('label')} "
+            f"| {_fmt(r['period'])} | {duty} | {_fmt(r['converged_at'], 1)}{paper('converged_at')} "
+            f"| {_fmt(r['speed'], 3)} | {_fmt(r['specific_resistance'])}{paper('specific_resistance')} "
+            f"| {'yes' if r['fallen'] else 'no'} |"
+        )
+    lines += ["", "## Gait diagrams (first seed)", ""]
+    for r in results:
+        if r["seed"] == seeds[0]:
+            name = f"{r['env_id'].split('/')[-1]}_{r['condition'].replace('/', '_')}.png"
+            lines.append(f"### {r['env_id']} {r['condition']}\n\n![{name}]({name})\n")
+    return "\n".join(lines) + "\n"
+

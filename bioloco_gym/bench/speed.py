@@ -1,0 +1,100 @@
+"""``bioloco bench speed``: env throughput against raw ``mj_step`` on the same model, in one process run.
+
+The ratio that matters (ARCHITECTURE.md section 5) is physics steps per second inside the env divided by
+physics steps per second of a bare ``mj_step`` loop on a copy of the same compiled model. Each figure is a
+median over ``repeats``.
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+import time
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+
+
+def _median_rate(fn: Any, n: int, repeats: int) -> float:
+    rates = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn(n)
+        rates.append(n / (time.perf_counter() - start))
+    return statistics.median(rates)
+
+
+def env_speed(env_id: str, *, steps: int = 200, repeats: int = 3, vec_sizes: tuple[int, ...] = (1, 4, 16),
+              vec_steps: int = 50) -> dict[str, Any]:
+    """Speed figures of one env id (see the module docstring)."""
+    import bioloco_gym
+
+    env = gym.make(env_id)
+    body = env.unwrapped
+    obs, _ = env.reset(seed=0)
+    try:
+        action = bioloco_gym.hand_tuned(env).action
+    except ValueError:
+        action = np.zeros(env.action_space.shape, dtype=np.float32)
+    substeps = body.clock.substeps_per_sample * body.clock.samples_per_tick * body.clock.ticks_per_step
+
+    def run_env(n: int) -> None:
+        for _ in range(n):
+            _, _, terminated, truncated, _ = env.step(action)
+            if terminated or truncated:
+                env.reset()
+
+    model = body.model
+    data = mujoco.MjData(model)
+    data.ctrl[:] = 0.0
+
+    def run_raw(n: int) -> None:
+        for _ in range(n):
+            mujoco.mj_step(model, data, nstep=substeps)
+
+    run_env(10)
+    env_rate = _median_rate(run_env, steps, repeats)
+    raw_rate = _median_rate(run_raw, steps, repeats)
+    result: dict[str, Any] = {
+        "env_id": env_id,
+        "physics_substeps_per_env_step": substeps,
+        "env_steps_per_s": env_rate,
+        "env_physics_steps_per_s": env_rate * substeps,
+        "raw_mj_step_per_s": raw_rate * substeps,
+        "ratio": env_rate / raw_rate,
+        "vector": {},
+    }
+    env.close()
+    for n_envs in vec_sizes:
+        vec = gym.make_vec(env_id, num_envs=n_envs, vectorization_mode="sync")
+        vec.reset(seed=0)
+        batch = np.tile(action, (n_envs, 1))
+
+        def run_vec(n: int, vec: Any = vec, batch: np.ndarray = batch) -> None:
+            for _ in range(n):
+                vec.step(batch)
+
+        result["vector"][str(n_envs)] = _median_rate(run_vec, vec_steps, repeats) * n_envs
+        vec.close()
+    return result
+
+
+def bench_speed(env_ids: list[str] | None = None, *, out: str | Path | None = None, **kwargs: Any) -> list[dict[str, Any]]:
+    """Measure every env id (default: all registered), print a table, and write JSON to ``out``."""
+    from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
+
+    env_ids = env_ids or [*CONTROLLER_ENVS, *BODY_ENVS]
+    results = [env_speed(e, **kwargs) for e in env_ids]
+    header = f"{'env':32s} {'env steps/s':>12s} {'physics/s':>11s} {'raw mj_step/s':>14s} {'ratio':>6s}  vec (env steps/s)"
+    print(header)
+    for r in results:
+        vec = ", ".join(f"N={k}: {v:.0f}" for k, v in r["vector"].items())
+        print(f"{r['env_id']:32s} {r['env_steps_per_s']:12.0f} {r['env_physics_steps_per_s']:11.0f} "
+              f"{r['raw_mj_step_per_s']:14.0f} {r['ratio']:6.2f}  {vec}")
+    if out is not None:
+        Path(out).parent.mkdir(parents=True, exist_ok=True)
+        Path(out).write_text(json.dumps(results, indent=1))
+    return results
