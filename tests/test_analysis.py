@@ -1,0 +1,101 @@
+"""gait_report on synthetic contact patterns with jitter, flicker and a missed step."""
+
+import numpy as np
+import pytest
+
+from bioloco_gym.analysis.energy import specific_resistance
+from bioloco_gym.analysis.gait import circular_distance, gait_report
+from bioloco_gym.analysis.oscillators import oscillator_phases, phase_differences
+
+DT = 0.005
+PERIOD = 1.0
+
+
+def synthetic(offsets, duty=0.6, seconds=20.0, period=PERIOD, jitter=0.0, flicker=False, seed=0,
+              switch=None, before=None, missing=None):
+    """Contacts of legs whose touchdowns are at (k + offset) * period, plus optional imperfections."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(int(seconds / DT)) * DT
+    c = np.zeros((len(t), len(offsets)), bool)
+    for leg, off in enumerate(offsets):
+        for k in range(-1, int(seconds / period) + 2):
+            phase_off = before[leg] if (before is not None and k * period < switch) else off
+            start = (k + phase_off) * period + rng.normal(0, jitter)
+            if missing is not None and missing == (leg, k):
+                continue
+            c[(t >= start) & (t < start + duty * period), leg] = True
+    if flicker:  # 10 ms chatter at every touchdown
+        for leg in range(c.shape[1]):
+            for r in np.flatnonzero(np.diff(c[:, leg].astype(int)) == 1) + 1:
+                c[r + 2 : r + 4, leg] = ~c[r + 2 : r + 4, leg]
+    return c
+
+
+QUAD = {
+    "pronk": (0, 0, 0, 0),
+    "pace": (0, 0.5, 0, 0.5),
+    "trot": (0, 0.5, 0.5, 0),
+    "bound": (0, 0, 0.5, 0.5),
+    "walk": (0, 0.5, 0.75, 0.25),
+}
+
+
+@pytest.mark.parametrize("label", sorted(QUAD))
+@pytest.mark.parametrize("imperfect", [False, True])
+def test_quadruped_gaits(label, imperfect):
+    offsets = QUAD[label]
+    duty = 0.75 if label == "walk" else 0.4
+    c = synthetic(offsets, duty=duty, jitter=0.01 if imperfect else 0.0, flicker=imperfect)
+    r = gait_report(c, DT)
+    assert r.label == label
+    assert r.period == pytest.approx(PERIOD, rel=0.02)
+    expected = np.mod(np.array(offsets), 1.0)
+    assert np.all(circular_distance(np.array(r.relative_phase), expected) < 0.03)
+    assert np.allclose(r.duty_factor, duty, atol=0.03)
+
+
+def test_biped_alternating_and_hopping():
+    assert gait_report(synthetic((0, 0.5), jitter=0.01, flicker=True), DT).label == "alternating"
+    assert gait_report(synthetic((0, 0.0)), DT).label == "hopping"
+
+
+def test_missing_step_does_not_break_the_report():
+    r = gait_report(synthetic(QUAD["trot"], duty=0.4, missing=(2, 10)), DT)
+    assert r.label == "trot" and r.period == pytest.approx(PERIOD, rel=0.02)
+
+
+def test_leg_that_stops_stepping_is_flagged():
+    c = synthetic(QUAD["trot"], duty=0.4)
+    c[:, 3] = True  # RH stands still
+    r = gait_report(c, DT)
+    assert r.stepping == (True, True, True, False) and r.label == "irregular"
+
+
+def test_converged_at_finds_the_switch_within_one_period():
+    switch = 8.0
+    c = synthetic(QUAD["trot"], duty=0.4, switch=switch, before=(0, 0.0, 0.0, 0.0), seconds=25.0)
+    r = gait_report(c, DT, window_s=5.0)
+    assert r.label == "trot"
+    assert abs(r.converged_at - switch) <= PERIOD
+
+
+def test_never_converging_gives_none():
+    rng = np.random.default_rng(1)
+    c = synthetic((0, 0.5, 0.5, 0), duty=0.3, jitter=0.25, seed=3)
+    c[:, 1] = synthetic((rng.uniform(),), period=0.77, duty=0.3)[:, 0]
+    r = gait_report(c, DT)
+    assert r.converged_at is None or r.converged_at > 15.0
+
+
+def test_oscillator_phase_differences():
+    t = np.arange(200) * 0.05
+    phase = 2 * np.pi * 0.8 * t
+    lag = np.array([0.0, 0.25, 0.5, 0.75]) * 2 * np.pi
+    outputs = np.stack([np.sin(phase[:, None] - lag), np.cos(phase[:, None] - lag)], axis=-1)
+    diffs = phase_differences(oscillator_phases(outputs))
+    assert np.allclose(diffs[-1], [0.0, 0.25, 0.5, 0.75], atol=1e-9)
+
+
+def test_specific_resistance_formula():
+    assert specific_resistance(np.full(10, 25.0), 0.1, 1.0, 25.0) == pytest.approx(1.0)
+    assert np.isnan(specific_resistance(np.ones(3), 0.1, 0.0, 25.0))

@@ -1,0 +1,66 @@
+"""The bioloco CLI through subprocess, on tiny budgets; headless rendering."""
+
+import json
+import os
+import subprocess
+import sys
+
+import gymnasium as gym
+import numpy as np
+
+import bioloco_gym  # noqa: F401
+
+ENV = {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "osmesa")}
+
+
+def bioloco(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "bioloco_gym.cli", *args], check=True, capture_output=True,
+                          text=True, env=ENV, cwd=cwd)
+
+
+def test_bench_gaits_quick_writes_report_and_separates_feedback(tmp_path):
+    bioloco("bench", "gaits", "--quick", "--out", str(tmp_path), "--workers", "2")
+    results = json.loads((tmp_path / "results.json").read_text())
+    assert (tmp_path / "report.md").read_text().count("![") == len(results)
+    assert (tmp_path / "results.csv").read_text().count("\n") == len(results) + 1
+    for r in results:
+        assert (r["label"] == "trot") == r["condition"].endswith("feedback_on"), r
+    assert len(list(tmp_path.glob("*.png"))) == len(results)
+
+
+def test_bench_gaits_bad_backend_is_a_clear_error(tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "bioloco_gym.cli", "bench", "gaits", "--env", "BioLoco/Nope-v0",
+                           "--out", str(tmp_path)], capture_output=True, text=True, env=ENV)
+    assert proc.returncode == 2 and "Lilibot-v0" in proc.stderr
+
+
+def test_bench_speed_tiny_writes_valid_json(tmp_path):
+    out = tmp_path / "speed.json"
+    bioloco("bench", "speed", "--out", str(out), "--steps", "5", "--repeats", "1", "--vec", "1", "2",
+            "--vec-steps", "2")
+    results = json.loads(out.read_text())
+    assert {r["env_id"] for r in results} == {"BioLoco/Lilibot-v0", "BioLoco/LilibotBody-v0"}
+    assert all(r["ratio"] > 0 and set(r["vector"]) == {"1", "2"} for r in results)
+
+
+def test_render_cli_writes_one_second_video(tmp_path):
+    out = tmp_path / "run.mp4"
+    bioloco("render", "BioLoco/Lilibot-v0", "--policy", "hand-tuned", "--seconds", "1", "--out", str(out))
+    import imageio.v2 as imageio
+
+    reader = imageio.get_reader(out)
+    assert reader.count_frames() >= 15 and reader.get_data(0).shape == (480, 640, 3)
+    reader.close()
+
+
+def test_rgb_array_frame_shape_and_dtype():
+    env = gym.make("BioLoco/Lilibot-v0", render_mode="rgb_array")
+    env.reset(seed=0)
+    env.step(np.zeros(5))
+    frame = env.render()
+    env.close()
+    assert frame.shape == (480, 640, 3) and frame.dtype == np.uint8 and frame.std() > 1
+
+
+def test_list_prints_registered_ids():
+    assert "BioLoco/Lilibot-v0" in bioloco("list").stdout
