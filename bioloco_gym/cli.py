@@ -13,16 +13,28 @@ def _bench_gaits(args: argparse.Namespace) -> None:
 
     seconds = args.seconds or (20.0 if args.quick else 30.0)
     seeds = args.seeds or ([0] if args.quick else [0, 1, 2])
-    results = bench_gaits(args.out, env_ids=args.env or None, seeds=seeds, seconds=seconds,
-                          workers=args.workers, backend=args.backend)
+    results = bench_gaits(
+        args.out,
+        env_ids=args.env or None,
+        seeds=seeds,
+        seconds=seconds,
+        workers=args.workers,
+        backend=args.backend,
+    )
     print(f"wrote {len(results)} runs to {args.out}/report.md, results.json, results.csv")
 
 
 def _bench_speed(args: argparse.Namespace) -> None:
     from bioloco_gym.bench.speed import bench_speed
 
-    bench_speed(args.env or None, out=args.out, steps=args.steps, repeats=args.repeats,
-                vec_sizes=tuple(args.vec), vec_steps=args.vec_steps)
+    bench_speed(
+        args.env or None,
+        out=args.out,
+        steps=args.steps,
+        repeats=args.repeats,
+        vec_sizes=tuple(args.vec),
+        vec_steps=args.vec_steps,
+    )
 
 
 def _render(args: argparse.Namespace) -> None:

@@ -30,4 +30,3 @@ def is_trot(report: GaitReport, tol: float = 0.12) -> bool:
     diagonal = max(circular_distance(lf, rh), circular_distance(rf, lh))
     lateral = max(abs(circular_distance(lf, lh) - 0.5), abs(circular_distance(rf, rh) - 0.5))
     return bool(diagonal <= tol and lateral <= tol)
-

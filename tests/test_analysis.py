@@ -11,8 +11,18 @@ DT = 0.005
 PERIOD = 1.0
 
 
-def synthetic(offsets, duty=0.6, seconds=20.0, period=PERIOD, jitter=0.0, flicker=False, seed=0,
-              switch=None, before=None, missing=None):
+def synthetic(
+    offsets,
+    duty=0.6,
+    seconds=20.0,
+    period=PERIOD,
+    jitter=0.0,
+    flicker=False,
+    seed=0,
+    switch=None,
+    before=None,
+    missing=None,
+):
     """Contacts of legs whose touchdowns are at (k + offset) * period, plus optional imperfections."""
     rng = np.random.default_rng(seed)
     t = np.arange(int(seconds / DT)) * DT

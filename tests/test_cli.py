@@ -14,8 +14,14 @@ ENV = {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "osmesa")}
 
 
 def bioloco(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "bioloco_gym.cli", *args], check=True, capture_output=True,
-                          text=True, env=ENV, cwd=cwd)
+    return subprocess.run(
+        [sys.executable, "-m", "bioloco_gym.cli", *args],
+        check=True,
+        capture_output=True,
+        text=True,
+        env=ENV,
+        cwd=cwd,
+    )
 
 
 def test_bench_gaits_quick_writes_report_and_separates_feedback(tmp_path):
@@ -29,15 +35,42 @@ def test_bench_gaits_quick_writes_report_and_separates_feedback(tmp_path):
 
 
 def test_bench_gaits_bad_backend_is_a_clear_error(tmp_path):
-    proc = subprocess.run([sys.executable, "-m", "bioloco_gym.cli", "bench", "gaits", "--env", "BioLoco/Nope-v0",
-                           "--out", str(tmp_path)], capture_output=True, text=True, env=ENV)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "bioloco_gym.cli",
+            "bench",
+            "gaits",
+            "--env",
+            "BioLoco/Nope-v0",
+            "--out",
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+        env=ENV,
+    )
     assert proc.returncode == 2 and "Lilibot-v0" in proc.stderr
 
 
 def test_bench_speed_tiny_writes_valid_json(tmp_path):
     out = tmp_path / "speed.json"
-    bioloco("bench", "speed", "--out", str(out), "--steps", "5", "--repeats", "1", "--vec", "1", "2",
-            "--vec-steps", "2")
+    bioloco(
+        "bench",
+        "speed",
+        "--out",
+        str(out),
+        "--steps",
+        "5",
+        "--repeats",
+        "1",
+        "--vec",
+        "1",
+        "2",
+        "--vec-steps",
+        "2",
+    )
     results = json.loads(out.read_text())
     assert {r["env_id"] for r in results} == {"BioLoco/Lilibot-v0", "BioLoco/LilibotBody-v0"}
     assert all(r["ratio"] > 0 and set(r["vector"]) == {"1", "2"} for r in results)

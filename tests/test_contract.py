@@ -53,7 +53,7 @@ def test_sb3_checker(env_id):
 def test_same_seed_same_rollout(env_id):
     a, b = _rollout(gym.make(env_id)), _rollout(gym.make(env_id))
     assert len(a) == len(b)
-    for x, y in zip(a, b):
+    for x, y in zip(a, b, strict=True):
         np.testing.assert_array_equal(x, y)
 
 

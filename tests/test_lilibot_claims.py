@@ -6,8 +6,8 @@ import pytest
 from helpers import is_trot, lilibot_run
 
 import bioloco_gym
-from bioloco_gym.analysis.oscillators import oscillator_phases, phase_differences
 from bioloco_gym.analysis.gait import circular_distance
+from bioloco_gym.analysis.oscillators import oscillator_phases, phase_differences
 from bioloco_gym.bench.rollout import rollout
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
@@ -75,9 +75,7 @@ def test_trot_with_paper_payload_in_every_orientation():
 
 
 def _tilt_run(vestibular: bool):
-    env = gym.make(
-        "BioLoco/Lilibot-v0", terrain="tilt_plane", vestibular=vestibular, max_episode_steps=2000
-    )
+    env = gym.make("BioLoco/Lilibot-v0", terrain="tilt_plane", vestibular=vestibular, max_episode_steps=2000)
 
     def pause_cpgs(_step, action):
         paused = action.copy()
@@ -86,8 +84,7 @@ def _tilt_run(vestibular: bool):
         paused[names.index("knee_amplitude")] = -1.0
         return paused
 
-    run = rollout(env, bioloco_gym.hand_tuned(env), 32.0, seed=0, record=("roll", "pitch"),
-                  action_override=pause_cpgs)
+    run = rollout(env, bioloco_gym.hand_tuned(env), 32.0, seed=0, record=("roll", "pitch"), action_override=pause_cpgs)
     env.close()
     at = lambda t: int(t / run.step_dt)  # noqa: E731
     # Default schedule: plane pitch 10 deg held over 4-14 s, roll 10 deg held over 20-30 s.

@@ -13,8 +13,9 @@ def test_checked_in_lilibot_xml_is_the_generator_output():
     assert asset_path("lilibot", "lilibot.xml").read_text() == robot_xml("all_elbow")
 
 
-@pytest.mark.parametrize("filename", ["README.md", "CHANGELOG.md", "lilibot.xml", "scene_flat.xml",
-                                      "scene_tilt_plane.xml"])
+@pytest.mark.parametrize(
+    "filename", ["README.md", "CHANGELOG.md", "lilibot.xml", "scene_flat.xml", "scene_tilt_plane.xml"]
+)
 def test_lilibot_folder_complete(filename):
     assert asset_path("lilibot", filename).stat().st_size > 0
 

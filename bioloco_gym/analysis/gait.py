@@ -84,7 +84,7 @@ def _fill_runs(x: np.ndarray, *, value: bool, max_len: int, interior_only: bool)
     edges = np.flatnonzero(np.diff(x.astype(np.int8))) + 1
     starts = np.concatenate([[0], edges])
     ends = np.concatenate([edges, [len(x)]])
-    for s, e in zip(starts, ends):
+    for s, e in zip(starts, ends, strict=True):
         if x[s] == value and e - s < max_len:
             if interior_only and (s == 0 or e == len(x)):
                 continue
@@ -130,7 +130,7 @@ def stride_phases(events: list[np.ndarray], dt: float) -> tuple[np.ndarray, np.n
     if len(ref) < 2:
         return np.zeros(0), np.zeros((0, n_legs))
     phases = np.full((len(ref) - 1, n_legs), np.nan)
-    for s, (t0, t1) in enumerate(zip(ref[:-1], ref[1:])):
+    for s, (t0, t1) in enumerate(zip(ref[:-1], ref[1:], strict=True)):
         phases[s, 0] = 0.0
         for leg in range(1, n_legs):
             inside = events[leg][(events[leg] >= t0) & (events[leg] < t1)]
@@ -158,9 +158,7 @@ def classify(relative_phase: np.ndarray, tolerance: float = 0.125) -> str:
     return "walk" if best == "walk_diagonal" else best
 
 
-def converged_time(
-    times: np.ndarray, phases: np.ndarray, tolerance: float = 0.1, min_strides: int = 3
-) -> float | None:
+def converged_time(times: np.ndarray, phases: np.ndarray, tolerance: float = 0.1, min_strides: int = 3) -> float | None:
     """First stride time after which every later stride's phases stay within ``tolerance`` of the final ones.
 
     The final phase relation is the circular mean of the last ``min_strides`` strides; None if the stable tail
@@ -206,7 +204,7 @@ def gait_report(
     start = 0 if window_s is None else max(0, n_rows - int(round(window_s / dt)))
     window_events = [e[e >= start] for e in events]
     stepping = tuple(len(e) >= 2 for e in window_events)
-    periods = [np.median(np.diff(e)) * dt for e, ok in zip(window_events, stepping) if ok]
+    periods = [np.median(np.diff(e)) * dt for e, ok in zip(window_events, stepping, strict=True) if ok]
     period = float(np.median(periods)) if periods else float("nan")
     duty = tuple(float(x) for x in c[start:].mean(axis=0))
 

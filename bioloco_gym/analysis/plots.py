@@ -40,10 +40,10 @@ def gait_diagram(
     c = debounce(contacts, dt)
     t = np.arange(len(c)) * dt
     fig, ax = plt.subplots(figsize=(8, 0.45 * len(leg_names) + 1.0))
-    for row, name in enumerate(leg_names):
+    for row, _name in enumerate(leg_names):
         stance = c[:, row].astype(np.int8)
         edges = np.flatnonzero(np.diff(np.concatenate([[0], stance, [0]])))
-        bars = [(t[s], (e - s) * dt) for s, e in zip(edges[::2], edges[1::2])]
+        bars = [(t[s], (e - s) * dt) for s, e in zip(edges[::2], edges[1::2], strict=True)]
         ax.broken_barh(bars, (row - 0.4, 0.8), facecolors="black")
     ax.set_yticks(range(len(leg_names)), list(leg_names))
     ax.invert_yaxis()

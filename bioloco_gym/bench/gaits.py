@@ -16,7 +16,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-
 BACKENDS = ("process", "ray")
 
 
@@ -40,11 +39,12 @@ def run_task(task: Task) -> dict[str, Any]:
     from bioloco_gym.analysis.energy import mean_speed, specific_resistance
     from bioloco_gym.analysis.gait import gait_report
     from bioloco_gym.bench.rollout import rollout
+    from bioloco_gym.envs.base import body_of
 
     env = gym.make(task.env_id, **task.kwargs)
     try:
         run = rollout(env, bioloco_gym.hand_tuned(env), task.seconds, seed=task.seed)
-        legs = env.unwrapped.leg_names
+        legs = body_of(env).leg_names
     finally:
         env.close()
     report = gait_report(run.contacts, run.sample_dt, window_s=min(5.0, task.seconds / 2))
@@ -52,8 +52,13 @@ def run_task(task: Task) -> dict[str, Any]:
         from bioloco_gym.analysis.plots import gait_diagram
 
         name = f"{task.env_id.split('/')[-1]}_{task.condition.replace('/', '_')}.png"
-        gait_diagram(run.contacts, run.sample_dt, legs, Path(task.plot_dir) / name,
-                     title=f"{task.env_id} {task.condition} (seed {task.seed})")
+        gait_diagram(
+            run.contacts,
+            run.sample_dt,
+            legs,
+            Path(task.plot_dir) / name,
+            title=f"{task.env_id} {task.condition} (seed {task.seed})",
+        )
 
     def clean(x: Any) -> Any:
         if isinstance(x, float) and not math.isfinite(x):
@@ -141,8 +146,19 @@ def bench_gaits(
 
 
 def _write_csv(path: Path, results: list[dict[str, Any]]) -> None:
-    columns = ["env_id", "condition", "seed", "label", "period", "converged_at", "speed",
-               "specific_resistance", "fallen", "duty_factor", "relative_phase"]
+    columns = [
+        "env_id",
+        "condition",
+        "seed",
+        "label",
+        "period",
+        "converged_at",
+        "speed",
+        "specific_resistance",
+        "fallen",
+        "duty_factor",
+        "relative_phase",
+    ]
     with path.open("w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(columns)
@@ -170,8 +186,10 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in sorted(results, key=lambda r: (r["env_id"], r["condition"], r["seed"])):
-        p = r["paper"]
-        paper = lambda key: f" [{_fmt(p[key])}]" if key in p else ""  # noqa: E731
+
+        def paper(key: str, p: dict[str, Any] = r["paper"]) -> str:
+            return f" [{_fmt(p[key])}]" if key in p else ""
+
         duty = " ".join(_fmt(x) for x in r["duty_factor"])
         lines.append(
             f"| {r['env_id']} | {r['condition']} | {r['seed']} | {r['label']}{paper('label')} "
@@ -185,4 +203,3 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
             name = f"{r['env_id'].split('/')[-1]}_{r['condition'].replace('/', '_')}.png"
             lines.append(f"### {r['env_id']} {r['condition']}\n\n![{name}]({name})\n")
     return "\n".join(lines) + "\n"
-

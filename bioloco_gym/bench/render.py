@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
 
-def render_video(env_id: str, out: str | Path, *, seconds: float = 10.0, seed: int = 0, fps: int = 20,
-                 **env_kwargs: object) -> Path:
+def render_video(
+    env_id: str, out: str | Path, *, seconds: float = 10.0, seed: int = 0, fps: int = 20, **env_kwargs: Any
+) -> Path:
     """Write an MP4 of the hand-tuned policy on ``env_id`` (or zero actions for a body env).
 
     ``MUJOCO_GL`` defaults to ``osmesa`` when unset, so it runs without a display.
@@ -20,23 +22,24 @@ def render_video(env_id: str, out: str | Path, *, seconds: float = 10.0, seed: i
     import imageio.v2 as imageio
 
     import bioloco_gym
+    from bioloco_gym.envs.base import body_of
 
     env = gym.make(env_id, render_mode="rgb_array", **env_kwargs)
     try:
         policy = bioloco_gym.hand_tuned(env)
         act = lambda obs: policy.predict(obs)[0]  # noqa: E731
     except ValueError:
-        act = lambda obs: np.zeros(env.action_space.shape, dtype=np.float32)  # noqa: E731
+        act = lambda obs: np.zeros(env.action_space.shape or (), dtype=np.float32)  # noqa: E731
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     obs, _ = env.reset(seed=seed)
-    every = max(1, int(round(1.0 / (fps * env.unwrapped.dt))))
+    every = max(1, int(round(1.0 / (fps * body_of(env).dt))))
     try:
         with imageio.get_writer(out, fps=fps, macro_block_size=1) as writer:
-            for i in range(int(round(seconds / env.unwrapped.dt))):
+            for i in range(int(round(seconds / body_of(env).dt))):
                 obs, _, terminated, truncated, _ = env.step(act(obs))
                 if i % every == 0:
-                    writer.append_data(env.render())
+                    writer.append_data(env.render())  # type: ignore[attr-defined]
                 if terminated or truncated:
                     break
     finally:

@@ -8,12 +8,18 @@ from typing import Any, Protocol
 import gymnasium as gym
 import numpy as np
 
+from bioloco_gym.envs.base import body_of
+
 
 class Policy(Protocol):
     """SB3's ``predict`` interface, which hand-tuned and learned policies share."""
 
     def predict(
-        self, observation: np.ndarray, state: Any = None, episode_start: Any = None, deterministic: bool = True
+        self,
+        observation: np.ndarray,
+        state: Any = None,
+        episode_start: Any = None,
+        deterministic: bool = True,
     ) -> tuple[np.ndarray, Any]: ...
 
 
@@ -75,7 +81,7 @@ def rollout(
         record: Extra ``info`` keys to keep per step.
         action_override: Optional callable ``(step, action) -> action`` (e.g. to pause the CPGs).
     """
-    body = env.unwrapped
+    body = body_of(env)
     obs, info = env.reset(seed=seed)
     n_steps = int(round(seconds / body.dt))
     contacts, xv, power, cpg = [], [], [], []
@@ -99,7 +105,7 @@ def rollout(
             unstable = bool(info.get("physics_unstable", False))
             break
     return Rollout(
-        contacts=np.concatenate(contacts) if contacts else np.zeros((0, len(body.leg_names)), bool),
+        contacts=np.concatenate(contacts) if contacts else np.zeros((0, len(body.leg_names)), dtype=bool),
         sample_dt=body.sample_dt,
         step_dt=body.dt,
         x_velocity=np.asarray(xv),

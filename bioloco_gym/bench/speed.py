@@ -17,6 +17,8 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
+from bioloco_gym.envs.base import body_of
+
 
 def _median_rate(fn: Any, n: int, repeats: int) -> float:
     rates = []
@@ -27,18 +29,24 @@ def _median_rate(fn: Any, n: int, repeats: int) -> float:
     return statistics.median(rates)
 
 
-def env_speed(env_id: str, *, steps: int = 200, repeats: int = 3, vec_sizes: tuple[int, ...] = (1, 4, 16),
-              vec_steps: int = 50) -> dict[str, Any]:
+def env_speed(
+    env_id: str,
+    *,
+    steps: int = 200,
+    repeats: int = 3,
+    vec_sizes: tuple[int, ...] = (1, 4, 16),
+    vec_steps: int = 50,
+) -> dict[str, Any]:
     """Speed figures of one env id (see the module docstring)."""
     import bioloco_gym
 
     env = gym.make(env_id)
-    body = env.unwrapped
+    body = body_of(env)
     obs, _ = env.reset(seed=0)
     try:
         action = bioloco_gym.hand_tuned(env).action
     except ValueError:
-        action = np.zeros(env.action_space.shape, dtype=np.float32)
+        action = np.zeros(env.action_space.shape or (), dtype=np.float32)
     substeps = body.clock.substeps_per_sample * body.clock.samples_per_tick * body.clock.ticks_per_step
 
     def run_env(n: int) -> None:
@@ -82,18 +90,24 @@ def env_speed(env_id: str, *, steps: int = 200, repeats: int = 3, vec_sizes: tup
     return result
 
 
-def bench_speed(env_ids: list[str] | None = None, *, out: str | Path | None = None, **kwargs: Any) -> list[dict[str, Any]]:
+def bench_speed(
+    env_ids: list[str] | None = None, *, out: str | Path | None = None, **kwargs: Any
+) -> list[dict[str, Any]]:
     """Measure every env id (default: all registered), print a table, and write JSON to ``out``."""
     from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
 
     env_ids = env_ids or [*CONTROLLER_ENVS, *BODY_ENVS]
     results = [env_speed(e, **kwargs) for e in env_ids]
-    header = f"{'env':32s} {'env steps/s':>12s} {'physics/s':>11s} {'raw mj_step/s':>14s} {'ratio':>6s}  vec (env steps/s)"
+    header = (
+        f"{'env':32s} {'env steps/s':>12s} {'physics/s':>11s} {'raw mj_step/s':>14s} {'ratio':>6s}  vec (env steps/s)"
+    )
     print(header)
     for r in results:
         vec = ", ".join(f"N={k}: {v:.0f}" for k, v in r["vector"].items())
-        print(f"{r['env_id']:32s} {r['env_steps_per_s']:12.0f} {r['env_physics_steps_per_s']:11.0f} "
-              f"{r['raw_mj_step_per_s']:14.0f} {r['ratio']:6.2f}  {vec}")
+        print(
+            f"{r['env_id']:32s} {r['env_steps_per_s']:12.0f} {r['env_physics_steps_per_s']:11.0f} "
+            f"{r['raw_mj_step_per_s']:14.0f} {r['ratio']:6.2f}  {vec}"
+        )
     if out is not None:
         Path(out).parent.mkdir(parents=True, exist_ok=True)
         Path(out).write_text(json.dumps(results, indent=1))

@@ -103,7 +103,7 @@ class ControllerWrapper(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarr
         self.param_names = self.params.names
         self.action_space = spaces.Box(-1.0, 1.0, (len(self.param_specs),), dtype=np.float32)
         n_extra = self.controller_observation().shape[0]
-        n_body = env.observation_space.shape[0]
+        n_body = int(np.prod(env.observation_space.shape or (0,)))
         self.observation_space = body.observation_box(n_body + n_extra)
 
     @abstractmethod
@@ -137,7 +137,7 @@ class ControllerWrapper(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarr
             self.body.tick(self.control_tick(values))
         obs, reward, terminated, truncated, info = self.body.finish_step()
         info["cpg"] = self.cpg_info()
-        info["controller_params"] = dict(zip(self.param_names, values.tolist()))
+        info["controller_params"] = dict(zip(self.param_names, values.tolist(), strict=True))
         return self._observe(obs), reward, terminated, truncated, info
 
     def _observe(self, body_obs: np.ndarray) -> np.ndarray:

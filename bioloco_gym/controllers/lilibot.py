@@ -137,7 +137,12 @@ class LilibotController(ControllerWrapper):
         if self.vestibular:
             roll, pitch = self.lilibot.inclination
             self._reflex_state, offsets = vestibular_step(
-                self._reflex_state, self.reflex, roll, pitch, self._roll_side, self._pitch_side,
+                self._reflex_state,
+                self.reflex,
+                roll,
+                pitch,
+                self._roll_side,
+                self._pitch_side,
                 gain=vest_gain,
             )
             hip = hip + self._extension_hip_sign * offsets[:, 0]

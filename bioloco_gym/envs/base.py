@@ -52,10 +52,12 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     normalised actuator commands in [-1, 1] mapped linearly onto the actuators' ``ctrlrange``.
     """
 
-    metadata: ClassVar[dict[str, Any]] = {
+    metadata: dict[str, Any] = {  # noqa: RUF012  (gymnasium declares it as an instance attribute)
         "render_modes": ["human", "rgb_array", "depth_array"],
         "render_fps": 20,
     }
+    #: Robot weight m g (N), including any payload; set by the subclass.
+    weight: float
     #: Leg names in the order of ``info["foot_contact"]``.
     leg_names: tuple[str, ...] = ()
     #: Every observation element is clipped to +-OBS_LIMIT (only unstable physics gets near it).
@@ -73,9 +75,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         render_size: tuple[int, int] = (480, 640),
     ) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(
-                f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}"
-            )
+            raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
         self.model = model
         self.data = mujoco.MjData(model)
         self.clock = clock
@@ -212,7 +212,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         """Observation, reward, termination and info at the end of an env step."""
         n = max(self._sample_index, 1)
         if self._unstable:
-            obs = self._last_obs if self._last_obs is not None else np.zeros(self.observation_space.shape)
+            obs = self._last_obs if self._last_obs is not None else self._clipped_observation() * 0
             info = self._base_info(n)
             info["physics_unstable"] = True
             return obs.astype(np.float32), 0.0, True, False, info
@@ -301,6 +301,18 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             self._viewer = None
 
 
+def body_of(env: gym.Env[Any, Any]) -> MujocoBodyEnv:
+    """The bioloco body env underneath any stack of wrappers.
+
+    Raises:
+        TypeError: if ``env`` is not a bioloco env.
+    """
+    body = env.unwrapped
+    if not isinstance(body, MujocoBodyEnv):
+        raise TypeError(f"{env} is not a bioloco_gym env")
+    return body
+
+
 def load_scene(robot: str, scene: str, robot_xml: str) -> mujoco.MjModel:
     """Compile ``envs_assets/<robot>/scene_<scene>.xml`` with ``<robot>.xml`` supplied from memory.
 
@@ -308,6 +320,4 @@ def load_scene(robot: str, scene: str, robot_xml: str) -> mujoco.MjModel:
     asset dictionary, so one scene file serves every generated variant of the robot.
     """
     path = asset_path(robot, f"scene_{scene}.xml")
-    return mujoco.MjModel.from_xml_string(
-        path.read_text(), assets={f"{robot}.xml": robot_xml.encode()}
-    )
+    return mujoco.MjModel.from_xml_string(path.read_text(), assets={f"{robot}.xml": robot_xml.encode()})

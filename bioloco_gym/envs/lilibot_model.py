@@ -69,9 +69,7 @@ class LegGeometry:
         """Femur and tibia inclinations from vertical (rad) that put the foot under the hip."""
         reach = self.standing_height - self.foot_radius
         # Law of cosines with the foot straight below the hip.
-        femur_angle = math.acos(
-            (self.femur**2 + reach**2 - self.tibia**2) / (2 * self.femur * reach)
-        )
+        femur_angle = math.acos((self.femur**2 + reach**2 - self.tibia**2) / (2 * self.femur * reach))
         tibia_angle = math.asin(self.femur * math.sin(femur_angle) / self.tibia)
         return femur_angle, tibia_angle
 
@@ -140,9 +138,7 @@ def knee_directions(leg_config: str) -> dict[str, KneeDirection]:
         ValueError: if ``leg_config`` is not one of :data:`LEG_CONFIGS`.
     """
     if leg_config not in LEG_CONFIGS:
-        raise ValueError(
-            f"leg_config must be one of {sorted(LEG_CONFIGS)}, got {leg_config!r}"
-        )
+        raise ValueError(f"leg_config must be one of {sorted(LEG_CONFIGS)}, got {leg_config!r}")
     front, hind = LEG_CONFIGS[leg_config]
     return {name: (front if name.endswith("F") else hind) for name in LEG_NAMES}
 
@@ -216,6 +212,7 @@ def robot_xml(
     knees = knee_directions(leg_config)
     legs = "".join(_leg_xml(n, knees[n], leg, trunk, servo) for n in LEG_NAMES)
     lx, ly, lz = (0.5 * v for v in trunk.size)
+    inertia = " ".join(f"{trunk.mass * (a**2 + b**2) / 3:.6f}" for a, b in ((ly, lz), (lx, lz), (lx, ly)))
     # The payload is a body of its own: the trunk's explicit <inertial> would ignore a geom's mass.
     payload = (
         f'\n      <body name="payload" pos="0 0 {lz + 0.02:.3f}">'
@@ -248,7 +245,7 @@ def robot_xml(
     <body name="trunk" pos="0 0 {leg.standing_height + 0.002:.3f}">
       <freejoint name="root"/>
       <inertial pos="{trunk.com_offset_x} 0 0" mass="{trunk.mass}"
-                diaginertia="{trunk.mass * (ly**2 + lz**2) / 3:.6f} {trunk.mass * (lx**2 + lz**2) / 3:.6f} {trunk.mass * (lx**2 + ly**2) / 3:.6f}"/>
+                diaginertia="{inertia}"/>
       <geom name="trunk" type="box" size="{lx} {ly} {lz}" contype="2" conaffinity="1" mass="0"
             rgba="0.85 0.3 0.2 1"/>{payload}
       <site name="imu" pos="0 0 0" size="0.01"/>

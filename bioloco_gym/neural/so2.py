@@ -8,8 +8,9 @@ Implements the CPG of Sun et al. (Lilibot, seed 004, Fig. 6) as written in the l
     o_i = tanh(a_i)
 
 with W11 = W22 = 1.4, W12 = -W21 = 0.18 + MI and B = 0.01 (the paper's Fig. 6 gives W12 = 0.21, i.e.
-MI = 0.03; the lab's configs use MI = 0.08), and F~ = F / (m g) the low-passed foot force of that leg only. There is no term linking one leg's oscillator
-to another's: the four CPGs are decoupled, and their phase relations can only arise through the body.
+MI = 0.03; the lab's configs use MI = 0.08), and F~ = F / (m g) the low-passed foot force of that leg only.
+There is no term linking one leg's oscillator to another's: the four CPGs are decoupled, and their phase
+relations can only arise through the body.
 
 Name mapping: ``outputs`` = (o_1, o_2); ``mi`` = MI (frequency modulation); ``feedback_gain`` = gamma.
 The leading axis is the batch (legs, or envs x legs); there are no loops over neurons.
@@ -55,7 +56,11 @@ def so2_initial_outputs(n: int, phases: np.ndarray | None = None, radius: float 
 
 
 def so2_step(
-    outputs: np.ndarray, params: SO2Params, grf: np.ndarray, *, mi: np.ndarray | float | None = None,
+    outputs: np.ndarray,
+    params: SO2Params,
+    grf: np.ndarray,
+    *,
+    mi: np.ndarray | float | None = None,
     feedback_gain: np.ndarray | float | None = None,
 ) -> np.ndarray:
     """One tick of a batch of decoupled SO(2) CPGs.
