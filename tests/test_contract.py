@@ -16,14 +16,15 @@ ALL_IDS = sorted({**CONTROLLER_ENVS, **BODY_ENVS})
 
 
 def _rollout(env, n=30, seed=3):
+    """Moderate random actions; the episode is reset when it ends, so every run has n + 1 entries."""
     obs, _ = env.reset(seed=seed)
     rng = np.random.default_rng(0)
     trace = [obs]
     for _ in range(n):
-        obs, reward, terminated, truncated, info = env.step(rng.uniform(-1, 1, env.action_space.shape))
+        obs, reward, terminated, truncated, info = env.step(0.3 * rng.uniform(-1, 1, env.action_space.shape))
         trace.append(np.append(obs, reward))
         if terminated or truncated:
-            break
+            obs, _ = env.reset()
     return trace
 
 

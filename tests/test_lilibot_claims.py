@@ -29,7 +29,7 @@ def test_trot_emerges_from_in_phase_start(leg_config):
             name,
             marks=pytest.mark.xfail(
                 strict=True,
-                reason="known gap (README): the all-elbow phases settle at 12.3 s, not within 10 s (paper: 8 s)",
+                reason="known gap (README): the all-elbow phases settle at 12.0 s, not within 10 s (paper: 8 s)",
             ),
         )
         if name == "all_elbow"
@@ -63,9 +63,8 @@ def test_without_grf_feedback_cpgs_stay_in_phase_and_no_trot(leg_config):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="known gap (README): with 1.25 kg on the trunk the kp = 10 servos sag, the feet stay loaded, the "
-    "GRF term holds every CPG in stance and only some orientations step (measured: all-elbow, outward, "
-    "inward stand still; all-knee walks with fore-hind phase 0.37)",
+    reason="known gap (README): with 1.25 kg on the trunk all four orientations keep walking without a fall and "
+    "the label is trot in all four, but all-knee misses the 0.12-cycle criterion by 0.004 (RF-LH 0.124)",
 )
 def test_trot_with_paper_payload_in_every_orientation():
     for leg_config in ORIENTATIONS:

@@ -123,7 +123,7 @@ class LilibotController(ControllerWrapper):
     def _measured_grf(self) -> np.ndarray:
         if self.grf_source == "knee_current":
             return self.lilibot.knee_current_grf()
-        return self.lilibot.foot_force / self.lilibot.nominal_weight
+        return self.lilibot.foot_force / self.lilibot.grf_scale
 
     def control_tick(self, values: np.ndarray) -> np.ndarray:
         mi, gamma, hip_amp, knee_amp, vest_gain = values

@@ -94,8 +94,11 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._init_qvel = self.data.qvel.copy()
 
         n_samples = clock.samples_per_tick * clock.ticks_per_step
-        self._contact_samples = np.zeros((n_samples, len(self.leg_names)), dtype=bool)
-        self._power_samples = np.zeros(n_samples)
+        self._sampled_adr = np.zeros(0, dtype=int)
+        self._sensor_noise = 0.0
+        self._sensor_buf = np.zeros((n_samples, 0))
+        self._noise_buf = np.zeros((n_samples, 0))
+        self._force_buf = np.zeros((n_samples, model.nu))
         self._sample_index = 0
         self._unstable = False
         self._last_obs: np.ndarray | None = None
@@ -122,16 +125,20 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         """The observation from simulated sensors."""
 
     @abstractmethod
-    def _sample_sensors(self) -> None:
-        """Read the sensors that run at the sample rate; update per-sample filters."""
+    def _on_tick(self, latest_sample: np.ndarray) -> None:
+        """Update the sensor values a controller reads at a tick from the tick's last (noisy) sample."""
 
     @abstractmethod
     def foot_contact(self) -> np.ndarray:
         """Current foot contact flags from the simulated foot sensors, one per leg."""
 
     @abstractmethod
-    def power(self) -> float:
-        """Electrical power drawn by the actuators now, W (the actuator model's; see the env card)."""
+    def _contacts_from_samples(self, samples: np.ndarray) -> np.ndarray:
+        """(n, legs) contact flags from (n, sampled sensors) noisy samples, vectorised."""
+
+    @abstractmethod
+    def _power_from_forces(self, forces: np.ndarray) -> np.ndarray:
+        """(n,) electrical power (W) from (n, nu) actuator forces, vectorised (the actuator model's)."""
 
     @abstractmethod
     def reward_terms(self, x_velocity: float, energy: float, fallen: bool) -> dict[str, float]:
@@ -174,17 +181,28 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             return
         np.clip(ctrl, *self.model.actuator_ctrlrange.T, out=self.data.ctrl)
         substeps = self.clock.substeps_per_sample
+        sensordata, forces = self.data.sensordata, self.data.actuator_force
+        i = self._sample_index
         for _ in range(self.clock.samples_per_tick):
             self._before_substeps()
             mujoco.mj_step(self.model, self.data, nstep=substeps)
-            self._sample_sensors()
-            i = self._sample_index % len(self._power_samples)
-            self._contact_samples[i] = self.foot_contact()
-            self._power_samples[i] = self.power()
-            self._sample_index += 1
+            # Only copies here; everything derived from the samples is computed once per step, vectorised.
+            np.take(sensordata, self._sampled_adr, out=self._sensor_buf[i])
+            self._force_buf[i] = forces
+            i += 1
+        self._sample_index = i
+        self._on_tick(self._sensor_buf[i - 1] + self._noise_buf[i - 1])
         # Once per tick is enough: MuJoCo's warning counters only grow until the next reset.
         if not self._physics_ok():
             self._unstable = True
+
+    def configure_sampling(self, sensor_adr: np.ndarray, noise_std: float) -> None:
+        """Declare the ``sensordata`` entries sampled at the sensor rate and their Gaussian noise (std)."""
+        n_samples = self._force_buf.shape[0]
+        self._sampled_adr = np.asarray(sensor_adr, dtype=int)
+        self._sensor_noise = float(noise_std)
+        self._sensor_buf = np.zeros((n_samples, len(self._sampled_adr)))
+        self._noise_buf = np.zeros_like(self._sensor_buf)
 
     def observation_box(self, size: int) -> spaces.Box:
         """The observation space of ``size`` elements within the clip limit."""
@@ -207,6 +225,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         """Start the sample buffers of a new env step (called by :meth:`step` and controller wrappers)."""
         self._sample_index = 0
         self._x_start = float(self.data.qpos[0])
+        if self._sensor_noise > 0:  # one draw per step, in the order the samples are taken
+            self._noise_buf[:] = self.np_random.normal(0.0, self._sensor_noise, self._noise_buf.shape)
 
     def finish_step(self) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         """Observation, reward, termination and info at the end of an env step."""
@@ -220,7 +240,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._last_obs = obs
         fallen = self.has_fallen()
         info = self._base_info(n)
-        energy = float(np.sum(self._power_samples[:n])) * self.sample_dt
+        energy = float(np.sum(self._step_power)) * self.sample_dt
         terms = self.reward_terms(info["x_velocity"], energy, fallen)
         reward = float(sum(self.reward_weights[k] * v for k, v in terms.items()))
         info.update({f"reward_{k}": v for k, v in terms.items()})
@@ -232,11 +252,13 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
 
     def _base_info(self, n: int) -> dict[str, Any]:
         distance = float(self.data.qpos[0]) - self._x_start
+        samples = self._sensor_buf[:n] + self._noise_buf[:n]
+        self._step_power = self._power_from_forces(self._force_buf[:n])
         return {
             "foot_contact": self.foot_contact(),
-            "foot_contact_samples": self._contact_samples[:n].copy(),
+            "foot_contact_samples": self._contacts_from_samples(samples),
             "x_velocity": distance / (n * self.sample_dt),
-            "power": float(np.mean(self._power_samples[:n])),
+            "power": float(np.mean(self._step_power)),
             "fallen": False,
             "time": float(self.data.time),
             **self._extra_info(),
@@ -253,11 +275,16 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._unstable = False
         self._reset_robot()
         mujoco.mj_forward(self.model, self.data)
-        self._sample_sensors()
+        self._noise_buf[:] = 0.0
+        self._sample_index = 0
+        np.take(self.data.sensordata, self._sampled_adr, out=self._sensor_buf[0])
+        self._force_buf[0] = self.data.actuator_force
+        self._on_tick(self._sensor_buf[0])
         self.begin_step()
         obs = self._clipped_observation()
         self._last_obs = obs
         info = self._base_info(1)
+        self._sample_index = 0
         info["x_velocity"] = 0.0
         info["power"] = 0.0
         info["physics_unstable"] = False

@@ -96,8 +96,6 @@ class LilibotBodyEnv(MujocoBodyEnv):
         "power": -0.2,
         "fall": -5.0,
     }
-    #: Nominal weight m g of the paper's robot (2.5 kg), used to normalise foot force.
-    nominal_weight = 25.0
 
     def __init__(
         self,
@@ -152,18 +150,23 @@ class LilibotBodyEnv(MujocoBodyEnv):
         # (the paper's eq. 3 compensates with k = -1.1 on the left legs).
         self._current_sign = np.repeat([1.0 if leg[0] == "R" else -1.0 for leg in LEG_NAMES], 3)
         self.weight = float(model.body_subtreemass[self._trunk_id]) * 9.81
+        # m g as the lab's controller writes it (g = 10, so 25 N for the bare 2.5 kg robot), with the payload
+        # included: the operator who straps on a payload tells the controller the new mass.
+        self.grf_scale = 10.0 * float(model.body_subtreemass[self._trunk_id])
         self.foot_force = np.zeros(len(LEG_NAMES))
+        self.configure_sampling(self._touch_adr, self.grf_noise_n)
         self.contact_threshold_n = 1.0
         self.observation_space = self.observation_box(45)
 
     # ---------------------------------------------------------------------------------- sensing
-    def _sample_sensors(self) -> None:
-        raw = self.data.sensordata[self._touch_adr]
-        noise = self.np_random.normal(0.0, self.grf_noise_n, len(raw)) if self.grf_noise_n else 0.0
-        self.foot_force = np.maximum(raw + noise, 0.0)
+    def _on_tick(self, latest_sample: np.ndarray) -> None:
+        np.maximum(latest_sample, 0.0, out=self.foot_force)
 
     def foot_contact(self) -> np.ndarray:
         return self.foot_force > self.contact_threshold_n
+
+    def _contacts_from_samples(self, samples: np.ndarray) -> np.ndarray:
+        return samples > self.contact_threshold_n
 
     @property
     def joint_positions(self) -> np.ndarray:
@@ -206,9 +209,9 @@ class LilibotBodyEnv(MujocoBodyEnv):
         # right-leg frame, so the paper's k > 0 reads load as positive there.
         return np.clip(k * -current + b0 + 1.2 * velocity, 0.0, 1.2)
 
-    def power(self) -> float:
-        current = np.abs(self.data.actuator_force) / TORQUE_CONSTANT + STANDBY_CURRENT
-        return SUPPLY_VOLTAGE * float(current.sum())
+    def _power_from_forces(self, forces: np.ndarray) -> np.ndarray:
+        current = np.abs(forces).sum(axis=1) / TORQUE_CONSTANT + STANDBY_CURRENT * forces.shape[1]
+        return SUPPLY_VOLTAGE * current
 
     def _observation(self) -> np.ndarray:
         roll, pitch = self.inclination
@@ -219,7 +222,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
                 self.motor_currents,
                 (roll, pitch),
                 self.gyro,
-                self.foot_force / self.nominal_weight,
+                self.foot_force / self.grf_scale,
             ]
         )
 
@@ -268,6 +271,5 @@ class LilibotBodyEnv(MujocoBodyEnv):
         self.data.mocap_quat[self._plane_mocap] = quat
 
     def _reset_robot(self) -> None:
-        self.foot_force = np.zeros(len(LEG_NAMES))
         if self._plane_mocap >= 0:
             self.data.mocap_quat[self._plane_mocap] = (1.0, 0.0, 0.0, 0.0)

@@ -93,7 +93,7 @@ class TrunkGeometry:
 
     size: tuple[float, float, float] = (0.30, 0.175, 0.06)
     mass: float = 1.7
-    hip_x: float = 0.11
+    hip_x: float = 0.13
     hip_y: float = 0.0875
     com_offset_x: float = -0.022
 
@@ -115,7 +115,7 @@ class ServoModel:
         damping: Passive joint damping (gearbox), N·m·s/rad.
     """
 
-    kp: float = 10.0
+    kp: float = 14.0
     hip1_kp: float = 200.0
     kv: float = 0.15
     torque_limit: float = 4.2

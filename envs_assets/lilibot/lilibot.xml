@@ -18,7 +18,7 @@
             rgba="0.85 0.3 0.2 1"/>
       <site name="imu" pos="0 0 0" size="0.01"/>
       <camera name="track" mode="trackcom" pos="0.2 -0.9 0.35" xyaxes="1 0.2 0 0 0.3 1"/>
-      <body name="LF_hip" pos="0.1100 0.0875 0">
+      <body name="LF_hip" pos="0.1300 0.0875 0">
         <joint name="LF_hip1" axis="1 0 0" range="-0.6000 0.6000" armature="0.002" damping="0.02"/>
         <geom class="link" type="cylinder" size="0.015 0.02" euler="0 1.5708 0" mass="0.09"/>
         <body name="LF_femur">
@@ -36,7 +36,7 @@
           </body>
         </body>
       </body>
-      <body name="RF_hip" pos="0.1100 -0.0875 0">
+      <body name="RF_hip" pos="0.1300 -0.0875 0">
         <joint name="RF_hip1" axis="1 0 0" range="-0.6000 0.6000" armature="0.002" damping="0.02"/>
         <geom class="link" type="cylinder" size="0.015 0.02" euler="0 1.5708 0" mass="0.09"/>
         <body name="RF_femur">
@@ -54,7 +54,7 @@
           </body>
         </body>
       </body>
-      <body name="LH_hip" pos="-0.1100 0.0875 0">
+      <body name="LH_hip" pos="-0.1300 0.0875 0">
         <joint name="LH_hip1" axis="1 0 0" range="-0.6000 0.6000" armature="0.002" damping="0.02"/>
         <geom class="link" type="cylinder" size="0.015 0.02" euler="0 1.5708 0" mass="0.09"/>
         <body name="LH_femur">
@@ -72,7 +72,7 @@
           </body>
         </body>
       </body>
-      <body name="RH_hip" pos="-0.1100 -0.0875 0">
+      <body name="RH_hip" pos="-0.1300 -0.0875 0">
         <joint name="RH_hip1" axis="1 0 0" range="-0.6000 0.6000" armature="0.002" damping="0.02"/>
         <geom class="link" type="cylinder" size="0.015 0.02" euler="0 1.5708 0" mass="0.09"/>
         <body name="RH_femur">
@@ -94,17 +94,17 @@
   </worldbody>
   <actuator>
     <position name="LF_hip1" joint="LF_hip1" kp="200.0" kv="0.15" ctrlrange="-0.6000 0.6000" forcerange="-4.2 4.2"/>
-    <position name="LF_hip2" joint="LF_hip2" kp="10.0" kv="0.15" ctrlrange="-1.3000 1.3000" forcerange="-4.2 4.2"/>
-    <position name="LF_knee" joint="LF_knee" kp="10.0" kv="0.15" ctrlrange="-1.2000 1.6000" forcerange="-4.2 4.2"/>
+    <position name="LF_hip2" joint="LF_hip2" kp="14.0" kv="0.15" ctrlrange="-1.3000 1.3000" forcerange="-4.2 4.2"/>
+    <position name="LF_knee" joint="LF_knee" kp="14.0" kv="0.15" ctrlrange="-1.2000 1.6000" forcerange="-4.2 4.2"/>
     <position name="RF_hip1" joint="RF_hip1" kp="200.0" kv="0.15" ctrlrange="-0.6000 0.6000" forcerange="-4.2 4.2"/>
-    <position name="RF_hip2" joint="RF_hip2" kp="10.0" kv="0.15" ctrlrange="-1.3000 1.3000" forcerange="-4.2 4.2"/>
-    <position name="RF_knee" joint="RF_knee" kp="10.0" kv="0.15" ctrlrange="-1.2000 1.6000" forcerange="-4.2 4.2"/>
+    <position name="RF_hip2" joint="RF_hip2" kp="14.0" kv="0.15" ctrlrange="-1.3000 1.3000" forcerange="-4.2 4.2"/>
+    <position name="RF_knee" joint="RF_knee" kp="14.0" kv="0.15" ctrlrange="-1.2000 1.6000" forcerange="-4.2 4.2"/>
     <position name="LH_hip1" joint="LH_hip1" kp="200.0" kv="0.15" ctrlrange="-0.6000 0.6000" forcerange="-4.2 4.2"/>
-    <position name="LH_hip2" joint="LH_hip2" kp="10.0" kv="0.15" ctrlrange="-1.3000 1.3000" forcerange="-4.2 4.2"/>
-    <position name="LH_knee" joint="LH_knee" kp="10.0" kv="0.15" ctrlrange="-1.2000 1.6000" forcerange="-4.2 4.2"/>
+    <position name="LH_hip2" joint="LH_hip2" kp="14.0" kv="0.15" ctrlrange="-1.3000 1.3000" forcerange="-4.2 4.2"/>
+    <position name="LH_knee" joint="LH_knee" kp="14.0" kv="0.15" ctrlrange="-1.2000 1.6000" forcerange="-4.2 4.2"/>
     <position name="RH_hip1" joint="RH_hip1" kp="200.0" kv="0.15" ctrlrange="-0.6000 0.6000" forcerange="-4.2 4.2"/>
-    <position name="RH_hip2" joint="RH_hip2" kp="10.0" kv="0.15" ctrlrange="-1.3000 1.3000" forcerange="-4.2 4.2"/>
-    <position name="RH_knee" joint="RH_knee" kp="10.0" kv="0.15" ctrlrange="-1.2000 1.6000" forcerange="-4.2 4.2"/>
+    <position name="RH_hip2" joint="RH_hip2" kp="14.0" kv="0.15" ctrlrange="-1.3000 1.3000" forcerange="-4.2 4.2"/>
+    <position name="RH_knee" joint="RH_knee" kp="14.0" kv="0.15" ctrlrange="-1.2000 1.6000" forcerange="-4.2 4.2"/>
   </actuator>
   <sensor>
     <framequat name="imu_quat" objtype="site" objname="imu"/>
