@@ -46,6 +46,52 @@ def _render(args: argparse.Namespace) -> None:
     print(render_video(args.env_id, args.out, seconds=args.seconds, seed=args.seed, **kwargs))
 
 
+def _train(args: argparse.Namespace) -> None:
+    import torch
+
+    from bioloco_gym.rl.train import train
+
+    torch.set_num_threads(args.threads)
+    summary = train(args.algo, args.env, args.out, timesteps=args.timesteps, seed=args.seed, n_envs=args.n_envs,
+                    eval_freq=args.eval_freq, eval_episodes=args.eval_episodes, progress_bar=not args.no_progress)
+    print(f"saved {args.out}/model.zip; final evaluation: {summary}")
+
+
+def _evaluate(args: argparse.Namespace) -> None:
+    import gymnasium as gym
+
+    from bioloco_gym.rl.evaluation import evaluate_policy, format_table, summarise
+    from bioloco_gym.rl.policies import policy_for
+
+    kwargs = json.loads(args.env_kwargs) if args.env_kwargs else {}
+    rows = {}
+    for spec in args.policy:
+        policy = policy_for(gym.make(args.env, **kwargs), spec)
+        metrics = evaluate_policy(args.env, policy, seeds=args.seeds, seconds=args.seconds, **kwargs)
+        rows[spec] = summarise(metrics)
+        if args.gait_diagram:
+            from bioloco_gym.analysis.plots import gait_diagram
+            from bioloco_gym.bench.rollout import rollout
+            from bioloco_gym.envs.base import body_of
+
+            env = gym.make(args.env, max_episode_steps=10**7, **kwargs)
+            run = rollout(env, policy, args.seconds, seed=args.seeds[0])
+            name = spec.replace("/", "_").strip("_.") or "policy"
+            print(gait_diagram(run.contacts, run.sample_dt, body_of(env).leg_names,
+                               f"{args.gait_diagram}/{name}.png", title=f"{args.env} {spec}"))
+    print(format_table(rows))
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(rows, f, indent=1)
+
+
+def _plot_curves(args: argparse.Namespace) -> None:
+    from bioloco_gym.rl.curves import plot_curves
+
+    runs = dict(item.split("=", 1) for item in args.run)
+    print(plot_curves(runs, args.out, tag=args.tag, reference=args.reference))
+
+
 def _list(_: argparse.Namespace) -> None:
     from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
 
@@ -87,6 +133,37 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("--env-kwargs", help='JSON, e.g. \'{"leg_config": "inward"}\'')
     render.set_defaults(func=_render)
 
+    train = sub.add_parser("train", help="train an SB3 agent with the hyperparameters of agents/")
+    train.add_argument("--algo", choices=["ppo", "sac"], default="ppo")
+    train.add_argument("--env", default="BioLoco/Lilibot-v0")
+    train.add_argument("--timesteps", type=int)
+    train.add_argument("--seed", type=int, default=0)
+    train.add_argument("--n-envs", type=int)
+    train.add_argument("--out", default="runs/ppo_lilibot")
+    train.add_argument("--eval-freq", type=int, default=10_000)
+    train.add_argument("--eval-episodes", type=int, default=2)
+    train.add_argument("--threads", type=int, default=1, help="torch threads")
+    train.add_argument("--no-progress", action="store_true")
+    train.set_defaults(func=_train)
+
+    evaluate = sub.add_parser("evaluate", help="speed, cost of transport, gait, convergence, falls")
+    evaluate.add_argument("--env", default="BioLoco/Lilibot-v0")
+    evaluate.add_argument("--policy", action="append", default=None,
+                          help="'hand-tuned', a run folder, or a shipped agent name (repeatable)")
+    evaluate.add_argument("--seeds", type=int, nargs="*", default=[0, 1, 2, 3, 4])
+    evaluate.add_argument("--seconds", type=float, default=20.0)
+    evaluate.add_argument("--env-kwargs")
+    evaluate.add_argument("--gait-diagram", help="folder for one gait diagram per policy")
+    evaluate.add_argument("--json", help="write the table as JSON")
+    evaluate.set_defaults(func=_evaluate)
+
+    curves = sub.add_parser("plot-curves", help="learning curves from TensorBoard logs")
+    curves.add_argument("--run", action="append", required=True, help="NAME=RUN_DIR (repeatable)")
+    curves.add_argument("--tag", default="gait/speed")
+    curves.add_argument("--reference", type=float)
+    curves.add_argument("--out", default="curves.png")
+    curves.set_defaults(func=_plot_curves)
+
     sub.add_parser("list", help="registered env ids").set_defaults(func=_list)
     return parser
 
@@ -94,6 +171,8 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``bioloco`` console script."""
     args = build_parser().parse_args(argv)
+    if getattr(args, "command", None) == "evaluate" and not args.policy:
+        args.policy = ["hand-tuned"]
     try:
         args.func(args)
     except ValueError as err:

@@ -27,11 +27,12 @@ def bioloco(*args, cwd=None):
 def test_bench_gaits_quick_writes_report_and_separates_feedback(tmp_path):
     bioloco("bench", "gaits", "--quick", "--out", str(tmp_path), "--workers", "2")
     results = json.loads((tmp_path / "results.json").read_text())
-    assert (tmp_path / "report.md").read_text().count("![") == len(results)
+    assert (tmp_path / "report.md").read_text().count("![gait diagram]") == len(results)
     assert (tmp_path / "results.csv").read_text().count("\n") == len(results) + 1
     for r in results:
         assert (r["label"] == "trot") == r["condition"].endswith("feedback_on"), r
-    assert len(list(tmp_path.glob("*.png"))) == len(results)
+    assert len(list(tmp_path.glob("*_phases.png"))) == len(results)
+    assert len(list(tmp_path.glob("*_cpg.png"))) == len(results)
 
 
 def test_bench_gaits_bad_backend_is_a_clear_error(tmp_path):

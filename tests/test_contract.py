@@ -93,14 +93,17 @@ def test_info_contract(env_id):
         assert len(names) == env.action_space.shape[0]
 
 
+@pytest.mark.parametrize("target_speed", [None, 0.1])
 @pytest.mark.parametrize("env_id", ALL_IDS)
-def test_reward_is_weighted_sum_of_terms(env_id):
-    env = gym.make(env_id)
+def test_reward_is_weighted_sum_of_terms(env_id, target_speed):
+    env = gym.make(env_id, target_speed=target_speed)
     env.reset(seed=0)
     weights = env.unwrapped.reward_weights
     for _ in range(5):
         _, reward, _, _, info = env.step(env.action_space.sample())
-        assert reward == pytest.approx(sum(w * info[f"reward_{k}"] for k, w in weights.items()))
+        terms = {k[len("reward_") :]: v for k, v in info.items() if k.startswith("reward_")}
+        assert ("speed_tracking" in terms) == (target_speed is not None)
+        assert terms and reward == pytest.approx(sum(weights[k] * v for k, v in terms.items()))
 
 
 @pytest.mark.parametrize("env_id", ALL_IDS)

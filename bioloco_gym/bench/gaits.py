@@ -31,6 +31,11 @@ class Task:
     plot_dir: str | None
 
 
+def figure_stem(env_id: str, condition: str) -> str:
+    """File-name stem of an env and condition's figures (``<stem>.png``, ``_phases.png``, ``_cpg.png``)."""
+    return f"{env_id.split('/')[-1]}_{condition.replace('/', '_')}"
+
+
 def run_task(task: Task) -> dict[str, Any]:
     """Run one rollout and return its metrics (a plain dict, JSON-ready)."""
     import gymnasium as gym
@@ -49,16 +54,16 @@ def run_task(task: Task) -> dict[str, Any]:
         env.close()
     report = gait_report(run.contacts, run.sample_dt, window_s=min(5.0, task.seconds / 2))
     if task.plot_dir is not None:
-        from bioloco_gym.analysis.plots import gait_diagram
+        from bioloco_gym.analysis.gait import debounce, stride_phases, touchdowns
+        from bioloco_gym.analysis.plots import gait_diagram, oscillator_outputs, phase_convergence
 
-        name = f"{task.env_id.split('/')[-1]}_{task.condition.replace('/', '_')}.png"
-        gait_diagram(
-            run.contacts,
-            run.sample_dt,
-            legs,
-            Path(task.plot_dir) / name,
-            title=f"{task.env_id} {task.condition} (seed {task.seed})",
-        )
+        stem = Path(task.plot_dir) / figure_stem(task.env_id, task.condition)
+        title = f"{task.env_id} {task.condition} (seed {task.seed})"
+        gait_diagram(run.contacts, run.sample_dt, legs, f"{stem}.png", title=title)
+        times, phases = stride_phases(touchdowns(debounce(run.contacts, run.sample_dt)), run.sample_dt)
+        phase_convergence(times, phases, legs, f"{stem}_phases.png", title=title)
+        if run.cpg.size:
+            oscillator_outputs(run.cpg, run.step_dt, legs, f"{stem}_cpg.png", title=title)
 
     def clean(x: Any) -> Any:
         if isinstance(x, float) and not math.isfinite(x):
@@ -197,9 +202,19 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
             f"| {_fmt(r['speed'], 3)} | {_fmt(r['specific_resistance'])}{paper('specific_resistance')} "
             f"| {'yes' if r['fallen'] else 'no'} |"
         )
-    lines += ["", "## Gait diagrams (first seed)", ""]
+    lines += [
+        "",
+        "## Gait diagrams (first seed)",
+        "",
+        "Stance bars per leg; beside each, the per-stride phase of every leg after the first "
+        "(`_phases.png`) and the CPG outputs (`_cpg.png`).",
+        "",
+    ]
     for r in results:
         if r["seed"] == seeds[0]:
-            name = f"{r['env_id'].split('/')[-1]}_{r['condition'].replace('/', '_')}.png"
-            lines.append(f"### {r['env_id']} {r['condition']}\n\n![{name}]({name})\n")
+            stem = figure_stem(r["env_id"], r["condition"])
+            lines.append(
+                f"### {r['env_id']} {r['condition']}\n\n![gait diagram]({stem}.png)\n\n"
+                f"[phase convergence]({stem}_phases.png) · [CPG outputs]({stem}_cpg.png)\n"
+            )
     return "\n".join(lines) + "\n"

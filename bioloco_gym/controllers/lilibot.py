@@ -166,6 +166,7 @@ def make_lilibot(
     tilt_schedule: Any = None,
     payload_kg: float = 0.0,
     grf_noise_n: float = 0.3,
+    target_speed: float | None = None,
     render_mode: str | None = None,
     feedback: bool = True,
     cpg_init: str = "in_phase",
@@ -180,6 +181,7 @@ def make_lilibot(
         tilt_schedule=tilt_schedule,
         payload_kg=payload_kg,
         grf_noise_n=grf_noise_n,
+        target_speed=target_speed,
         render_mode=render_mode,
     )
     return LilibotController(

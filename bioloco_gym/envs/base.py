@@ -62,8 +62,15 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     leg_names: tuple[str, ...] = ()
     #: Every observation element is clipped to +-OBS_LIMIT (only unstable physics gets near it).
     OBS_LIMIT = 1000.0
-    #: Reward weights, the one place where terms are weighted (see :meth:`reward_terms`).
-    reward_weights: ClassVar[dict[str, float]] = {}
+    #: Reward weights: the one place where the terms of :meth:`reward_terms` are weighted. With a
+    #: ``target_speed`` the tracking term (weight 2) outweighs the forward term above the target, so the
+    #: optimum is the commanded speed.
+    reward_weights: ClassVar[dict[str, float]] = {
+        "forward_velocity": 1.0,
+        "power": -0.01,
+        "fall": -1.0,
+        "speed_tracking": 2.0,
+    }
 
     def __init__(
         self,
@@ -71,11 +78,15 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         model: mujoco.MjModel,
         clock: Clock,
         render_mode: str | None = None,
+        target_speed: float | None = None,
         camera: str = "track",
         render_size: tuple[int, int] = (480, 640),
     ) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
+        if target_speed is not None and not np.isfinite(target_speed):
+            raise ValueError(f"target_speed must be a finite speed in m/s or None, got {target_speed}")
+        self.target_speed = target_speed
         self.model = model
         self.data = mujoco.MjData(model)
         self.clock = clock
@@ -140,9 +151,21 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     def _power_from_forces(self, forces: np.ndarray) -> np.ndarray:
         """(n,) electrical power (W) from (n, nu) actuator forces, vectorised (the actuator model's)."""
 
-    @abstractmethod
     def reward_terms(self, x_velocity: float, energy: float, fallen: bool) -> dict[str, float]:
-        """Unweighted reward terms of one env step; weighted once by :attr:`reward_weights`."""
+        """Unweighted reward terms of one env step, shared by every robot.
+
+        ``forward_velocity`` (m/s over ground or belt), ``power`` (mean electrical power per weight, P / (m g),
+        in m/s, so that its ratio to speed is the cost of transport), ``fall`` (1 on the step of a fall), and,
+        only with a ``target_speed``, ``speed_tracking`` = -|v - v_target|.
+        """
+        terms = {
+            "forward_velocity": x_velocity,
+            "power": energy / self.dt / self.weight,
+            "fall": float(fallen),
+        }
+        if self.target_speed is not None:
+            terms["speed_tracking"] = -abs(x_velocity - self.target_speed)
+        return terms
 
     @abstractmethod
     def has_fallen(self) -> bool:

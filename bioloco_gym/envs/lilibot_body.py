@@ -22,9 +22,9 @@ index      quantity                                               unit
 41-44      foot force sensor / (m g), with sensor noise           1
 =========  =====================================================  ======
 
-Reward: ``forward_velocity`` (m/s, trunk over ground) weighted +1; ``power`` (W per N of weight, i.e.
-P / (m g)) weighted -0.2; ``fall`` (1 on the step the robot falls) weighted -5. Each term is in
-``info["reward_<term>"]``.
+Reward (weights in ``MujocoBodyEnv.reward_weights``, shared by every robot): ``forward_velocity`` (m/s, trunk
+over ground) x 1; ``power`` (P / (m g), m/s) x -0.01; ``fall`` (1 on the step the robot falls) x -1; with
+``target_speed`` set, ``speed_tracking`` = -|v - v_target| x 2. Each term is in ``info["reward_<term>"]``.
 
 Starting state: standing posture (all joints 0) with the feet 2 mm above the ground; nothing random.
 Randomness enters only through the foot force sensor noise (``grf_noise_n``, seeded by ``reset(seed)``),
@@ -41,7 +41,7 @@ the paper's E = I V t (eq. 5) with V = 12 V, K_t = 1.78 N·m/A, I_0 = 0.04 A (XM
 
 Arguments: ``leg_config`` (``all_elbow``, ``all_knee``, ``outward``, ``inward``), ``terrain`` (``flat``,
 ``tilt_plane``), ``tilt_schedule`` (keyframes ``(t, pitch_deg, roll_deg)``), ``payload_kg`` (0-1.25),
-``grf_noise_n`` (N, standard deviation), ``render_mode``.
+``grf_noise_n`` (N, standard deviation), ``target_speed`` (m/s or None), ``render_mode``.
 
 Version history: v0, first release.
 """
@@ -49,7 +49,7 @@ Version history: v0, first release.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any, ClassVar
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -91,12 +91,6 @@ class LilibotBodyEnv(MujocoBodyEnv):
     """Lilibot body env; see the module docstring (env card)."""
 
     leg_names: tuple[str, ...] = LEG_NAMES
-    reward_weights: ClassVar[dict[str, float]] = {
-        "forward_velocity": 1.0,
-        "power": -0.2,
-        "fall": -5.0,
-    }
-
     def __init__(
         self,
         *,
@@ -105,6 +99,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         tilt_schedule: Sequence[Sequence[float]] | None = None,
         payload_kg: float = 0.0,
         grf_noise_n: float = 0.3,
+        target_speed: float | None = None,
         render_mode: str | None = None,
     ) -> None:
         if terrain not in TERRAINS:
@@ -125,6 +120,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
             model=model,
             clock=Clock(substeps_per_sample=2, samples_per_tick=5, ticks_per_step=2),
             render_mode=render_mode,
+            target_speed=target_speed,
         )
 
         def ids(kind: mujoco.mjtObj, names: Sequence[str]) -> np.ndarray:
@@ -233,13 +229,6 @@ class LilibotBodyEnv(MujocoBodyEnv):
             height += 0.3 if height < -0.05 else 0.0
         up_z = self.data.xmat[self._trunk_id, 8]
         return bool(height < 0.07 or up_z < 0.5)
-
-    def reward_terms(self, x_velocity: float, energy: float, fallen: bool) -> dict[str, float]:
-        return {
-            "forward_velocity": x_velocity,
-            "power": energy / self.dt / self.weight,
-            "fall": float(fallen),
-        }
 
     def _extra_info(self) -> dict[str, Any]:
         roll, pitch = self.inclination

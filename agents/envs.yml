@@ -1,0 +1,12 @@
+# Env configuration for training, apart from the RL hyperparameters (ppo.yml, sac.yml):
+# gym.make keyword arguments and episode length, keyed by env id.
+
+BioLoco/Lilibot-v0:
+  max_episode_steps: 400        # 20 s: the trot settles within about 10 s
+  env_kwargs:
+    leg_config: all_elbow
+
+BioLoco/LilibotBody-v0:
+  max_episode_steps: 400
+  env_kwargs:
+    leg_config: all_elbow

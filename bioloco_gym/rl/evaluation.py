@@ -1,0 +1,88 @@
+"""One evaluation for every kind of policy: speed, cost of transport, gait label, convergence, falls."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from bioloco_gym.analysis.energy import specific_resistance
+from bioloco_gym.analysis.gait import gait_report
+from bioloco_gym.bench.rollout import Policy, Rollout, rollout
+
+
+@dataclass(frozen=True)
+class EpisodeMetrics:
+    """What one evaluation episode measured."""
+
+    seed: int
+    speed: float
+    cost_of_transport: float
+    label: str
+    relative_phase: tuple[float, ...]
+    period: float
+    converged_at: float | None
+    fallen: bool
+
+
+def episode_metrics(run: Rollout, seed: int) -> EpisodeMetrics:
+    """Gait and energetics of a recorded episode (phases over its last 5 s)."""
+    report = gait_report(run.contacts, run.sample_dt, window_s=min(5.0, run.duration / 2))
+    speed = run.distance / run.duration if run.duration else float("nan")
+    return EpisodeMetrics(
+        seed=seed,
+        speed=speed,
+        cost_of_transport=specific_resistance(run.power, run.step_dt, run.distance, run.weight),
+        label=report.label,
+        relative_phase=report.relative_phase,
+        period=report.period,
+        converged_at=report.converged_at,
+        fallen=run.fallen,
+    )
+
+
+def evaluate_policy(
+    env_id: str, policy: Policy, *, seeds: Iterable[int] = range(5), seconds: float = 20.0, **env_kwargs: Any
+) -> list[EpisodeMetrics]:
+    """Run ``policy`` for one episode per seed and measure each."""
+    results = []
+    for seed in seeds:
+        env = gym.make(env_id, max_episode_steps=10**7, **env_kwargs)
+        try:
+            results.append(episode_metrics(rollout(env, policy, seconds, seed=seed), seed))
+        finally:
+            env.close()
+    return results
+
+
+def summarise(metrics: list[EpisodeMetrics]) -> dict[str, Any]:
+    """Means over episodes, the most common gait label, and the fall rate."""
+    labels = [m.label for m in metrics]
+    conv = [m.converged_at for m in metrics if m.converged_at is not None]
+    return {
+        "episodes": len(metrics),
+        "speed": float(np.mean([m.speed for m in metrics])),
+        "cost_of_transport": float(np.nanmean([m.cost_of_transport for m in metrics]))
+        if any(np.isfinite(m.cost_of_transport) for m in metrics)
+        else float("nan"),
+        "label": max(set(labels), key=labels.count),
+        "period": float(np.nanmean([m.period for m in metrics])) if metrics else float("nan"),
+        "converged_at": float(np.mean(conv)) if conv else None,
+        "fall_rate": float(np.mean([m.fallen for m in metrics])),
+    }
+
+
+def format_table(rows: dict[str, dict[str, Any]]) -> str:
+    """Markdown table of named summaries (one row per policy)."""
+    cols = ["speed", "cost_of_transport", "label", "period", "converged_at", "fall_rate"]
+    out = ["| policy | " + " | ".join(cols) + " |", "|---" * (len(cols) + 1) + "|"]
+    for name, s in rows.items():
+        cells = [f"{s[c]:.3f}" if isinstance(s[c], float) else str(s[c]) for c in cols]
+        out.append(f"| {name} | " + " | ".join(cells) + " |")
+    return "\n".join(out)
+
+
+__all__ = ["EpisodeMetrics", "asdict", "episode_metrics", "evaluate_policy", "format_table", "summarise"]

@@ -1,0 +1,94 @@
+"""Trained SB3 models as policies for the shared evaluation code (same ``predict`` as the hand-tuned ones)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from bioloco_gym.assets import agents_dir
+
+
+class TrainedPolicy:
+    """An SB3 model with its (frozen) ``VecNormalize`` observation statistics.
+
+    Args:
+        model: The loaded SB3 model.
+        obs_mean: Observation mean of VecNormalize (None: no normalisation).
+        obs_var: Observation variance.
+        clip_obs: VecNormalize's clip.
+        epsilon: VecNormalize's epsilon.
+    """
+
+    def __init__(
+        self,
+        model: Any,
+        obs_mean: np.ndarray | None = None,
+        obs_var: np.ndarray | None = None,
+        clip_obs: float = 10.0,
+        epsilon: float = 1e-8,
+    ) -> None:
+        self.model = model
+        self.obs_mean = obs_mean
+        self.obs_var = obs_var
+        self.clip_obs = clip_obs
+        self.epsilon = epsilon
+
+    def normalize(self, obs: np.ndarray) -> np.ndarray:
+        """Observation as the policy saw it in training."""
+        if self.obs_mean is None or self.obs_var is None:
+            return obs
+        return np.clip((obs - self.obs_mean) / np.sqrt(self.obs_var + self.epsilon), -self.clip_obs, self.clip_obs)
+
+    def predict(
+        self, observation: np.ndarray, state: Any = None, episode_start: Any = None, deterministic: bool = True
+    ) -> tuple[np.ndarray, Any]:
+        """SB3-compatible predict on raw env observations."""
+        return self.model.predict(self.normalize(observation), state, episode_start, deterministic)
+
+
+def resolve_model_dir(spec: str) -> Path:
+    """A run folder from a path, or the name of a reference agent shipped in ``agents/``.
+
+    Raises:
+        ValueError: if neither exists; the message lists the shipped agents.
+    """
+    path = Path(spec)
+    if path.is_file() and path.suffix == ".zip":
+        return path.parent
+    if (path / "model.zip").is_file():
+        return path
+    shipped = agents_dir() / spec
+    if (shipped / "model.zip").is_file():
+        return shipped
+    names = sorted(p.name for p in agents_dir().iterdir() if (p / "model.zip").is_file())
+    raise ValueError(f"no model at {spec!r}; give a run folder or one of the shipped agents {names}")
+
+
+def load_trained(spec: str) -> TrainedPolicy:
+    """Load a model saved by ``bioloco train`` (``model.zip``, ``config.yaml``, ``vecnormalize.pkl``)."""
+    import pickle
+
+    import yaml
+    from stable_baselines3 import PPO, SAC
+
+    folder = resolve_model_dir(spec)
+    config = yaml.safe_load((folder / "config.yaml").read_text())
+    model = {"ppo": PPO, "sac": SAC}[config["algo"]].load(folder / "model.zip", device="cpu")
+    stats = folder / "vecnormalize.pkl"
+    if stats.is_file():
+        with stats.open("rb") as f:
+            vecnorm = pickle.load(f)
+        return TrainedPolicy(model, vecnorm.obs_rms.mean, vecnorm.obs_rms.var, vecnorm.clip_obs, vecnorm.epsilon)
+    return TrainedPolicy(model)
+
+
+def policy_for(env: gym.Env[Any, Any], spec: str) -> Any:
+    """``"hand-tuned"`` (the paper's preset) or a trained model's folder or shipped name."""
+    if spec == "hand-tuned":
+        from bioloco_gym.policies import hand_tuned
+
+        return hand_tuned(env)
+    return load_trained(spec)
