@@ -52,8 +52,17 @@ def _train(args: argparse.Namespace) -> None:
     from bioloco_gym.rl.train import train
 
     torch.set_num_threads(args.threads)
-    summary = train(args.algo, args.env, args.out, timesteps=args.timesteps, seed=args.seed, n_envs=args.n_envs,
-                    eval_freq=args.eval_freq, eval_episodes=args.eval_episodes, progress_bar=not args.no_progress)
+    summary = train(
+        args.algo,
+        args.env,
+        args.out,
+        timesteps=args.timesteps,
+        seed=args.seed,
+        n_envs=args.n_envs,
+        eval_freq=args.eval_freq,
+        eval_episodes=args.eval_episodes,
+        progress_bar=not args.no_progress,
+    )
     print(f"saved {args.out}/model.zip; final evaluation: {summary}")
 
 
@@ -77,8 +86,15 @@ def _evaluate(args: argparse.Namespace) -> None:
             env = gym.make(args.env, max_episode_steps=10**7, **kwargs)
             run = rollout(env, policy, args.seconds, seed=args.seeds[0])
             name = spec.replace("/", "_").strip("_.") or "policy"
-            print(gait_diagram(run.contacts, run.sample_dt, body_of(env).leg_names,
-                               f"{args.gait_diagram}/{name}.png", title=f"{args.env} {spec}"))
+            print(
+                gait_diagram(
+                    run.contacts,
+                    run.sample_dt,
+                    body_of(env).leg_names,
+                    f"{args.gait_diagram}/{name}.png",
+                    title=f"{args.env} {spec}",
+                )
+            )
     print(format_table(rows))
     if args.json:
         with open(args.json, "w") as f:
@@ -148,8 +164,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     evaluate = sub.add_parser("evaluate", help="speed, cost of transport, gait, convergence, falls")
     evaluate.add_argument("--env", default="BioLoco/Lilibot-v0")
-    evaluate.add_argument("--policy", action="append", default=None,
-                          help="'hand-tuned', a run folder, or a shipped agent name (repeatable)")
+    evaluate.add_argument(
+        "--policy",
+        action="append",
+        default=None,
+        help="'hand-tuned', a run folder, or a shipped agent name (repeatable)",
+    )
     evaluate.add_argument("--seeds", type=int, nargs="*", default=[0, 1, 2, 3, 4])
     evaluate.add_argument("--seconds", type=float, default=20.0)
     evaluate.add_argument("--env-kwargs")

@@ -91,6 +91,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
     """Lilibot body env; see the module docstring (env card)."""
 
     leg_names: tuple[str, ...] = LEG_NAMES
+
     def __init__(
         self,
         *,

@@ -42,13 +42,18 @@ class GaitEvalCallback(BaseCallback):
         norm = self.model.get_vec_normalize_env()
         if norm is None:
             return TrainedPolicy(self.model)
-        return TrainedPolicy(self.model, norm.obs_rms.mean.copy(), norm.obs_rms.var.copy(), norm.clip_obs,
-                             norm.epsilon)
+        rms: Any = norm.obs_rms  # a RunningMeanStd for Box observations
+        return TrainedPolicy(self.model, rms.mean.copy(), rms.var.copy(), norm.clip_obs, norm.epsilon)
 
     def evaluate_now(self) -> dict[str, Any]:
         """Evaluate and log at the current step."""
-        metrics = evaluate_policy(self.env_id, self._policy(), seeds=range(1000, 1000 + self.episodes),
-                                  seconds=self.seconds, **self.env_kwargs)
+        metrics = evaluate_policy(
+            self.env_id,
+            self._policy(),
+            seeds=range(1000, 1000 + self.episodes),
+            seconds=self.seconds,
+            **self.env_kwargs,
+        )
         summary = summarise(metrics)
         for key in ("speed", "cost_of_transport", "period", "fall_rate"):
             value = summary[key]

@@ -36,8 +36,14 @@ def first_step_reaching(steps: np.ndarray, values: np.ndarray, threshold: float)
     return int(steps[hit[0]]) if hit.size else None
 
 
-def plot_curves(runs: dict[str, str | Path], out: str | Path, *, tag: str = "gait/speed",
-                reference: float | None = None, reference_label: str = "hand-tuned") -> Path:
+def plot_curves(
+    runs: dict[str, str | Path],
+    out: str | Path,
+    *,
+    tag: str = "gait/speed",
+    reference: float | None = None,
+    reference_label: str = "hand-tuned",
+) -> Path:
     """Plot ``tag`` against env steps for named runs, with an optional horizontal reference line."""
     import matplotlib
 

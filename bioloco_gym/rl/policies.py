@@ -76,7 +76,7 @@ def load_trained(spec: str) -> TrainedPolicy:
 
     folder = resolve_model_dir(spec)
     config = yaml.safe_load((folder / "config.yaml").read_text())
-    model = {"ppo": PPO, "sac": SAC}[config["algo"]].load(folder / "model.zip", device="cpu")
+    model = (PPO if config["algo"] == "ppo" else SAC).load(folder / "model.zip", device="cpu")
     stats = folder / "vecnormalize.pkl"
     if stats.is_file():
         with stats.open("rb") as f:

@@ -65,10 +65,12 @@ def train(
     if config.normalize:
         venv = VecNormalize(venv, gamma=config.algo_kwargs.get("gamma", 0.99))
     cls = {"ppo": PPO, "sac": SAC}[algo]
-    model = cls(config.policy, venv, seed=seed, device="cpu", tensorboard_log=str(out / "tb"), verbose=0,
-                **config.algo_kwargs)
-    callback = GaitEvalCallback(env_id, config.env_kwargs, eval_freq=eval_freq, seconds=eval_seconds,
-                                episodes=eval_episodes)
+    model = cls(
+        config.policy, venv, seed=seed, device="cpu", tensorboard_log=str(out / "tb"), verbose=0, **config.algo_kwargs
+    )
+    callback = GaitEvalCallback(
+        env_id, config.env_kwargs, eval_freq=eval_freq, seconds=eval_seconds, episodes=eval_episodes
+    )
     model.learn(config.n_timesteps, callback=callback, progress_bar=progress_bar, tb_log_name=algo)
     callback.evaluate_now()
     model.save(out / "model.zip")

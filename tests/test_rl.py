@@ -1,0 +1,150 @@
+"""RL baselines: smoke tests through subprocess on tiny budgets (as RL Zoo's test_train.py does)."""
+
+import os
+import subprocess
+import sys
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import yaml
+
+import bioloco_gym  # noqa: F401
+from bioloco_gym.assets import agents_dir
+from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
+from bioloco_gym.rl.config import load_config
+from bioloco_gym.rl.curves import read_scalar
+from bioloco_gym.rl.policies import load_trained
+
+ENV = {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "osmesa")}
+
+
+def bioloco(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "bioloco_gym.cli", *args], check=True, capture_output=True, text=True, env=ENV
+    )
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory):
+    out = tmp_path_factory.mktemp("runs")
+    runs = {}
+    for algo in ("ppo", "sac"):
+        runs[algo] = out / algo
+        bioloco(
+            "train",
+            "--algo",
+            algo,
+            "--env",
+            "BioLoco/Lilibot-v0",
+            "--timesteps",
+            "300",
+            "--n-envs",
+            "1",
+            "--eval-freq",
+            "200",
+            "--eval-episodes",
+            "1",
+            "--out",
+            str(runs[algo]),
+            "--no-progress",
+        )
+    return runs
+
+
+@pytest.mark.parametrize("algo", ["ppo", "sac"])
+def test_train_writes_model_config_stats_and_gait_scalars(trained, algo):
+    run = trained[algo]
+    for name in ("model.zip", "config.yaml", "vecnormalize.pkl", "gait_history.json"):
+        assert (run / name).is_file()
+    for tag in (
+        "gait/speed",
+        "gait/cost_of_transport",
+        "gait/period",
+        "gait/fall_rate",
+        "gait/label_code",
+        "gait/phase_RF",
+        "gait/phase_LH",
+        "gait/phase_RH",
+    ):
+        steps, values = read_scalar(run / "tb", tag)
+        assert len(steps) >= 2
+    assert yaml.safe_load((run / "config.yaml").read_text())["algo"] == algo
+
+
+def test_evaluate_runs_for_hand_tuned_and_trained(trained, tmp_path):
+    out = bioloco(
+        "evaluate",
+        "--env",
+        "BioLoco/Lilibot-v0",
+        "--policy",
+        "hand-tuned",
+        "--policy",
+        str(trained["ppo"]),
+        "--seeds",
+        "0",
+        "--seconds",
+        "6",
+        "--gait-diagram",
+        str(tmp_path),
+    ).stdout
+    assert "| hand-tuned |" in out and f"| {trained['ppo']} |" in out
+    assert len(list(tmp_path.glob("*.png"))) == 2
+
+
+def test_saved_model_replays_same_actions_for_same_seed(trained):
+    def actions():
+        policy = load_trained(str(trained["ppo"]))
+        env = gym.make("BioLoco/Lilibot-v0")
+        obs, _ = env.reset(seed=7)
+        acts = []
+        for _ in range(20):
+            action, _ = policy.predict(obs, deterministic=True)
+            obs, *_ = env.step(action)
+            acts.append(action)
+        return np.array(acts)
+
+    np.testing.assert_array_equal(actions(), actions())
+
+
+def test_rl_zoo_trains_with_the_shipped_hyperparameters(tmp_path):
+    pytest.importorskip("rl_zoo3")
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "rl_zoo3.train",
+            "--algo",
+            "ppo",
+            "--env",
+            "BioLoco/Lilibot-v0",
+            "--gym-packages",
+            "bioloco_gym",
+            "--conf-file",
+            str(agents_dir() / "ppo.yml"),
+            "-n",
+            "1000",
+            "--log-folder",
+            str(tmp_path),
+            "--eval-freq",
+            "-1",
+        ],
+        check=True,
+        capture_output=True,
+        env=ENV,
+    )
+    assert list(tmp_path.rglob("*.zip"))
+
+
+@pytest.mark.parametrize("algo", ["ppo", "sac"])
+def test_every_registered_env_has_hyperparameters(algo):
+    for env_id in [*CONTROLLER_ENVS, *BODY_ENVS]:
+        config = load_config(algo, env_id)
+        assert config.env_id == env_id and config.n_timesteps > 0
+
+
+def test_bad_algo_and_env_raise_value_errors():
+    with pytest.raises(ValueError, match="ppo"):
+        load_config("dqn", "BioLoco/Lilibot-v0")
+    with pytest.raises(ValueError, match="Lilibot-v0"):
+        load_config("ppo", "BioLoco/Nope-v0")
