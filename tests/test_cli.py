@@ -7,6 +7,7 @@ import sys
 
 import gymnasium as gym
 import numpy as np
+import pytest
 
 import bioloco_gym  # noqa: F401
 
@@ -98,3 +99,15 @@ def test_rgb_array_frame_shape_and_dtype():
 
 def test_list_prints_registered_ids():
     assert "BioLoco/Lilibot-v0" in bioloco("list").stdout
+
+
+def test_ray_backend_gives_the_same_results_as_the_process_pool(tmp_path):
+    pytest.importorskip("ray")
+    from bioloco_gym.bench.gaits import bench_gaits
+
+    kwargs = dict(env_ids=["BioLoco/Lilibot-v0"], seeds=[0], seconds=3.0, workers=2, progress=False)
+    bench_gaits(tmp_path / "pool", backend="process", **kwargs)
+    bench_gaits(tmp_path / "ray", backend="ray", **kwargs)
+    pool = json.loads((tmp_path / "pool" / "results.json").read_text())
+    ray_results = json.loads((tmp_path / "ray" / "results.json").read_text())
+    assert pool == ray_results and len(pool) == 8

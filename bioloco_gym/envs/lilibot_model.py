@@ -111,6 +111,8 @@ class ServoModel:
             removed joint keeps the 12-joint action space of the body env.
         kv: Effective velocity damping, N·m·s/rad.
         torque_limit: Stall torque, N·m (XM430: 4.2).
+        no_load_speed: Speed at which the torque the motor can deliver falls to zero, rad/s (XM430-W350 at
+            12 V: 46 rpm); the env applies the speed-torque line between the two.
         armature: Reflected rotor inertia, kg·m².
         damping: Passive joint damping (gearbox), N·m·s/rad.
     """
@@ -119,6 +121,7 @@ class ServoModel:
     hip1_kp: float = 200.0
     kv: float = 0.15
     torque_limit: float = 4.2
+    no_load_speed: float = 4.8
     armature: float = 0.002
     damping: float = 0.02
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from typing import Any
 
 import gymnasium as gym
@@ -58,18 +58,21 @@ def evaluate_policy(
     return results
 
 
+def _finite_mean(values: list[float]) -> float:
+    finite = [v for v in values if v is not None and np.isfinite(v)]
+    return float(np.mean(finite)) if finite else float("nan")
+
+
 def summarise(metrics: list[EpisodeMetrics]) -> dict[str, Any]:
-    """Means over episodes, the most common gait label, and the fall rate."""
+    """Means over episodes (of the finite values), the most common gait label, and the fall rate."""
     labels = [m.label for m in metrics]
     conv = [m.converged_at for m in metrics if m.converged_at is not None]
     return {
         "episodes": len(metrics),
-        "speed": float(np.mean([m.speed for m in metrics])),
-        "cost_of_transport": float(np.nanmean([m.cost_of_transport for m in metrics]))
-        if any(np.isfinite(m.cost_of_transport) for m in metrics)
-        else float("nan"),
+        "speed": _finite_mean([m.speed for m in metrics]),
+        "cost_of_transport": _finite_mean([m.cost_of_transport for m in metrics]),
         "label": max(set(labels), key=labels.count),
-        "period": float(np.nanmean([m.period for m in metrics])) if metrics else float("nan"),
+        "period": _finite_mean([m.period for m in metrics]),
         "converged_at": float(np.mean(conv)) if conv else None,
         "fall_rate": float(np.mean([m.fallen for m in metrics])),
     }
@@ -83,6 +86,3 @@ def format_table(rows: dict[str, dict[str, Any]]) -> str:
         cells = [f"{s[c]:.3f}" if isinstance(s[c], float) else str(s[c]) for c in cols]
         out.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(out)
-
-
-__all__ = ["EpisodeMetrics", "asdict", "episode_metrics", "evaluate_policy", "format_table", "summarise"]
