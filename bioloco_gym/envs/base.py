@@ -111,7 +111,6 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._noise_buf = np.zeros((n_samples, 0))
         self._force_buf = np.zeros((n_samples, model.nu))
         self._sample_index = 0
-        self._limit_dof = np.zeros(0, dtype=int)
         self._unstable = False
         self._last_obs: np.ndarray | None = None
 
@@ -209,8 +208,6 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         i = self._sample_index
         for _ in range(self.clock.samples_per_tick):
             self._before_substeps()
-            if self._limit_dof.size:
-                self._apply_speed_torque_limit()
             mujoco.mj_step(self.model, self.data, nstep=substeps)
             # Only copies here; everything derived from the samples is computed once per step, vectorised.
             np.take(sensordata, self._sampled_adr, out=self._sensor_buf[i])
@@ -221,25 +218,6 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         # Once per tick is enough: MuJoCo's warning counters only grow until the next reset.
         if not self._physics_ok():
             self._unstable = True
-
-    def configure_speed_torque_limit(
-        self, dof: np.ndarray, stall_torque: np.ndarray, no_load_speed: np.ndarray
-    ) -> None:
-        """Give every actuator a DC motor's speed-torque line, refreshed at each sensor sample.
-
-        A voltage-limited motor can deliver at most tau_s (1 - omega / omega_0) in the direction of motion
-        and up to tau_s against it (braking is clipped at the stall torque). The force range of actuator i is
-        set from the velocity of ``dof[i]`` before every sample's substeps.
-        """
-        self._limit_dof = np.asarray(dof, dtype=int)
-        self._stall = np.asarray(stall_torque, dtype=float)
-        self._no_load = np.asarray(no_load_speed, dtype=float)
-
-    def _apply_speed_torque_limit(self) -> None:
-        ratio = self.data.qvel[self._limit_dof] / self._no_load
-        forcerange = self.model.actuator_forcerange
-        forcerange[:, 0] = -self._stall * np.clip(1.0 + ratio, 0.0, 1.0)
-        forcerange[:, 1] = self._stall * np.clip(1.0 - ratio, 0.0, 1.0)
 
     def configure_sampling(self, sensor_adr: np.ndarray, noise_std: float) -> None:
         """Declare the ``sensordata`` entries sampled at the sensor rate and their Gaussian noise (std)."""

@@ -58,7 +58,7 @@ from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene
 from bioloco_gym.envs.lilibot_model import LEG_NAMES, ServoModel, knee_directions, robot_xml
 
 #: Supply voltage (V), motor torque constant (N·m/A) and standby current (A) of an XM430-W350.
-SUPPLY_VOLTAGE = 12.0
+SUPPLY_VOLTAGE = ServoModel.supply_voltage
 TORQUE_CONSTANT = 1.78
 STANDBY_CURRENT = 0.04
 
@@ -152,10 +152,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         self.grf_scale = 10.0 * float(model.body_subtreemass[self._trunk_id])
         self.foot_force = np.zeros(len(LEG_NAMES))
         self.configure_sampling(self._touch_adr, self.grf_noise_n)
-        servo = ServoModel()
-        self.configure_speed_torque_limit(
-            self._qvel_idx, np.full(model.nu, servo.torque_limit), np.full(model.nu, servo.no_load_speed)
-        )
+
         self.contact_threshold_n = 1.0
         self.observation_space = self.observation_box(45)
 

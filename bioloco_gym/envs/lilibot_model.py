@@ -103,7 +103,8 @@ class ServoModel:
     """XM430-type servo under the paper's compliant control (model card, choice 7).
 
     The compliant controller of Fig. 8 (feedforward + high-gain position PD + current PD) is modelled as a
-    position PD whose output torque is tracked ideally by the current loop and saturates at the stall torque.
+    position PD in torque space whose torque the current loop delivers until the supply voltage limits it
+    (MuJoCo ``dcmotor``): at most the stall torque at rest, falling linearly to zero at the no-load speed.
 
     Attributes:
         kp: Effective position stiffness of hip 2 and knee, N·m/rad.
@@ -112,7 +113,8 @@ class ServoModel:
         kv: Effective velocity damping, N·m·s/rad.
         torque_limit: Stall torque, N·m (XM430: 4.2).
         no_load_speed: Speed at which the torque the motor can deliver falls to zero, rad/s (XM430-W350 at
-            12 V: 46 rpm); the env applies the speed-torque line between the two.
+            12 V: 46 rpm); MuJoCo's dcmotor applies the speed-torque line between the two.
+        supply_voltage: Servo supply voltage, V (the drive voltage limit of the dcmotor controller).
         armature: Reflected rotor inertia, kg·m².
         damping: Passive joint damping (gearbox), N·m·s/rad.
     """
@@ -122,6 +124,7 @@ class ServoModel:
     kv: float = 0.15
     torque_limit: float = 4.2
     no_load_speed: float = 4.8
+    supply_voltage: float = 12.0
     armature: float = 0.002
     damping: float = 0.02
 
@@ -226,9 +229,14 @@ def robot_xml(
     )
     t = servo.torque_limit
     stiffness = {"hip1": servo.hip1_kp, "hip2": servo.kp, "knee": servo.kp}
+    # MuJoCo's dcmotor with a position input is the servo of choice 7: a torque-space PD whose torque a
+    # current-controlled driver delivers exactly (back-EMF compensated) until the supply voltage runs out,
+    # which gives the stall torque at rest and no torque at the no-load speed.
+    nominal = f"{servo.supply_voltage} {t} {servo.no_load_speed}"
     actuators = "\n".join(
-        f'    <position name="{n}_{j}" joint="{n}_{j}" kp="{stiffness[j]}" kv="{servo.kv}"'
-        f' ctrlrange="{JOINT_RANGES[j][0]:.4f} {JOINT_RANGES[j][1]:.4f}" forcerange="{-t} {t}"/>'
+        f'    <dcmotor name="{n}_{j}" joint="{n}_{j}" input="pos" nominal="{nominal}"'
+        f' controller="{stiffness[j]} 0 {servo.kv} 0 0 {servo.supply_voltage}" saturation="{t} 0 0"'
+        f' ctrlrange="{JOINT_RANGES[j][0]:.4f} {JOINT_RANGES[j][1]:.4f}"/>'
         for n in LEG_NAMES
         for j in ("hip1", "hip2", "knee")
     )

@@ -93,18 +93,18 @@
     </body>
   </worldbody>
   <actuator>
-    <position name="LF_hip1" joint="LF_hip1" kp="200.0" kv="0.15" ctrlrange="-0.6000 0.6000" forcerange="-4.2 4.2"/>
-    <position name="LF_hip2" joint="LF_hip2" kp="14.0" kv="0.15" ctrlrange="-1.3000 1.3000" forcerange="-4.2 4.2"/>
-    <position name="LF_knee" joint="LF_knee" kp="14.0" kv="0.15" ctrlrange="-1.2000 1.6000" forcerange="-4.2 4.2"/>
-    <position name="RF_hip1" joint="RF_hip1" kp="200.0" kv="0.15" ctrlrange="-0.6000 0.6000" forcerange="-4.2 4.2"/>
-    <position name="RF_hip2" joint="RF_hip2" kp="14.0" kv="0.15" ctrlrange="-1.3000 1.3000" forcerange="-4.2 4.2"/>
-    <position name="RF_knee" joint="RF_knee" kp="14.0" kv="0.15" ctrlrange="-1.2000 1.6000" forcerange="-4.2 4.2"/>
-    <position name="LH_hip1" joint="LH_hip1" kp="200.0" kv="0.15" ctrlrange="-0.6000 0.6000" forcerange="-4.2 4.2"/>
-    <position name="LH_hip2" joint="LH_hip2" kp="14.0" kv="0.15" ctrlrange="-1.3000 1.3000" forcerange="-4.2 4.2"/>
-    <position name="LH_knee" joint="LH_knee" kp="14.0" kv="0.15" ctrlrange="-1.2000 1.6000" forcerange="-4.2 4.2"/>
-    <position name="RH_hip1" joint="RH_hip1" kp="200.0" kv="0.15" ctrlrange="-0.6000 0.6000" forcerange="-4.2 4.2"/>
-    <position name="RH_hip2" joint="RH_hip2" kp="14.0" kv="0.15" ctrlrange="-1.3000 1.3000" forcerange="-4.2 4.2"/>
-    <position name="RH_knee" joint="RH_knee" kp="14.0" kv="0.15" ctrlrange="-1.2000 1.6000" forcerange="-4.2 4.2"/>
+    <dcmotor name="LF_hip1" joint="LF_hip1" input="pos" nominal="12.0 4.2 4.8" controller="200.0 0 0.15 0 0 12.0" saturation="4.2 0 0" ctrlrange="-0.6000 0.6000"/>
+    <dcmotor name="LF_hip2" joint="LF_hip2" input="pos" nominal="12.0 4.2 4.8" controller="14.0 0 0.15 0 0 12.0" saturation="4.2 0 0" ctrlrange="-1.3000 1.3000"/>
+    <dcmotor name="LF_knee" joint="LF_knee" input="pos" nominal="12.0 4.2 4.8" controller="14.0 0 0.15 0 0 12.0" saturation="4.2 0 0" ctrlrange="-1.2000 1.6000"/>
+    <dcmotor name="RF_hip1" joint="RF_hip1" input="pos" nominal="12.0 4.2 4.8" controller="200.0 0 0.15 0 0 12.0" saturation="4.2 0 0" ctrlrange="-0.6000 0.6000"/>
+    <dcmotor name="RF_hip2" joint="RF_hip2" input="pos" nominal="12.0 4.2 4.8" controller="14.0 0 0.15 0 0 12.0" saturation="4.2 0 0" ctrlrange="-1.3000 1.3000"/>
+    <dcmotor name="RF_knee" joint="RF_knee" input="pos" nominal="12.0 4.2 4.8" controller="14.0 0 0.15 0 0 12.0" saturation="4.2 0 0" ctrlrange="-1.2000 1.6000"/>
+    <dcmotor name="LH_hip1" joint="LH_hip1" input="pos" nominal="12.0 4.2 4.8" controller="200.0 0 0.15 0 0 12.0" saturation="4.2 0 0" ctrlrange="-0.6000 0.6000"/>
+    <dcmotor name="LH_hip2" joint="LH_hip2" input="pos" nominal="12.0 4.2 4.8" controller="14.0 0 0.15 0 0 12.0" saturation="4.2 0 0" ctrlrange="-1.3000 1.3000"/>
+    <dcmotor name="LH_knee" joint="LH_knee" input="pos" nominal="12.0 4.2 4.8" controller="14.0 0 0.15 0 0 12.0" saturation="4.2 0 0" ctrlrange="-1.2000 1.6000"/>
+    <dcmotor name="RH_hip1" joint="RH_hip1" input="pos" nominal="12.0 4.2 4.8" controller="200.0 0 0.15 0 0 12.0" saturation="4.2 0 0" ctrlrange="-0.6000 0.6000"/>
+    <dcmotor name="RH_hip2" joint="RH_hip2" input="pos" nominal="12.0 4.2 4.8" controller="14.0 0 0.15 0 0 12.0" saturation="4.2 0 0" ctrlrange="-1.3000 1.3000"/>
+    <dcmotor name="RH_knee" joint="RH_knee" input="pos" nominal="12.0 4.2 4.8" controller="14.0 0 0.15 0 0 12.0" saturation="4.2 0 0" ctrlrange="-1.2000 1.6000"/>
   </actuator>
   <sensor>
     <framequat name="imu_quat" objtype="site" objname="imu"/>
