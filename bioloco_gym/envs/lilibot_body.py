@@ -48,6 +48,7 @@ Version history: v0, first release.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -81,10 +82,10 @@ TERRAINS = ("flat", "tilt_plane")
 
 def _roll_pitch(quat: np.ndarray) -> tuple[float, float]:
     """Roll (right side down positive) and pitch (nose down positive) of a body quaternion (w, x, y, z)."""
-    w, x, y, z = quat
-    roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-    pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))
-    return float(roll), float(pitch)
+    w, x, y, z = (float(v) for v in quat)  # scalar maths: numpy is slower on four numbers
+    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+    return roll, pitch
 
 
 class LilibotBodyEnv(MujocoBodyEnv):

@@ -22,6 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+_FEEDBACK_SHIFT = np.array([0.0, 0.5 * np.pi])
+
 
 @dataclass(frozen=True, kw_only=True)
 class SO2Params:
@@ -77,13 +79,11 @@ def so2_step(
     """
     mi = params.mi if mi is None else mi
     gamma = params.feedback_gain if feedback_gain is None else feedback_gain
-    o1, o2 = outputs[..., 0], outputs[..., 1]
-    w = params.self_weight
-    c = params.base_cross_weight + mi
-    load = gamma * grf
-    a1 = w * o1 + c * o2 + params.bias - load * np.cos(o1)
-    a2 = -c * o1 + w * o2 + params.bias - load * np.sin(o2)
-    return np.tanh(np.stack([a1, a2], axis=-1))
+    w, c = params.self_weight, params.base_cross_weight + mi
+    # Row-vector form a = o M + B with M = [[W11, W21], [W12, W22]]; cos(o - (0, pi/2)) = (cos o_1, sin o_2).
+    weights = np.array([[w, -c], [c, w]])
+    load = (gamma * np.asarray(grf))[..., None]
+    return np.tanh(outputs @ weights + params.bias - load * np.cos(outputs - _FEEDBACK_SHIFT))
 
 
 def so2_phase(outputs: np.ndarray) -> np.ndarray:

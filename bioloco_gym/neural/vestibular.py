@@ -50,10 +50,6 @@ class VestibularParams:
             raise ValueError(f"gain must be >= 0, got {self.gain}")
 
 
-def _sigmoid(x: np.ndarray) -> np.ndarray:
-    return 1.0 / (1.0 + np.exp(-x))
-
-
 def vestibular_step(
     state: np.ndarray,
     params: VestibularParams,
@@ -80,8 +76,7 @@ def vestibular_step(
     """
     g = params.gain if gain is None else gain
     s = params.roll_weight * roll_side * roll + params.pitch_weight * pitch_side * pitch
-    n3 = _sigmoid(s + 4.0) + _sigmoid(s - 4.0) - 1.0
-    rates = np.array([params.hip_rate, params.knee_rate])
-    new_state = params.leak * state + g * rates * n3[:, None]
-    offsets = new_state * np.array([params.hip_out, params.knee_out])
-    return new_state, offsets
+    # sigma(s + 4) + sigma(s - 4) - 1, written with tanh (sigma(x) = (1 + tanh(x / 2)) / 2).
+    n3 = 0.5 * (np.tanh(0.5 * s + 2.0) + np.tanh(0.5 * s - 2.0))
+    new_state = params.leak * state + (g * n3)[:, None] * np.array([params.hip_rate, params.knee_rate])
+    return new_state, new_state * np.array([params.hip_out, params.knee_out])
