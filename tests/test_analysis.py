@@ -109,3 +109,13 @@ def test_oscillator_phase_differences():
 def test_specific_resistance_formula():
     assert specific_resistance(np.full(10, 25.0), 0.1, 1.0, 25.0) == pytest.approx(1.0)
     assert np.isnan(specific_resistance(np.ones(3), 0.1, 0.0, 25.0))
+
+
+@pytest.mark.parametrize("suffix", ["png", "svg"])
+def test_plots_are_deterministic(tmp_path, suffix):
+    from bioloco_gym.analysis.plots import gait_diagram
+
+    c = synthetic(QUAD["trot"], duty=0.4, seconds=5.0)
+    a = gait_diagram(c, DT, ("LF", "RF", "LH", "RH"), tmp_path / f"a.{suffix}")
+    b = gait_diagram(c, DT, ("LF", "RF", "LH", "RH"), tmp_path / f"b.{suffix}")
+    assert a.read_bytes() == b.read_bytes() and a.stat().st_size > 1000

@@ -108,3 +108,13 @@ def test_specific_resistance_is_finite_for_every_orientation():
         run, _ = lilibot_run(leg_config=leg_config)
         eps = specific_resistance(run.power, run.step_dt, run.distance, run.weight)
         assert 0.5 < eps < 500.0
+
+
+def test_knee_current_grf_estimate_tracks_foot_load():
+    # Eqs. 1-4: the estimate from the knee current is high in stance and near zero in swing.
+    env = gym.make("BioLoco/Lilibot-v0")
+    run = rollout(env, bioloco_gym.hand_tuned(env), 20.0, seed=0, record=("foot_force", "grf_knee_current"))
+    force, estimate = run.infos["foot_force"][100:], run.infos["grf_knee_current"][100:]
+    loaded, unloaded = estimate[force > 5.0], estimate[force < 0.5]
+    assert loaded.mean() > 0.2 and unloaded.mean() < 0.5 * loaded.mean()
+    assert np.all((estimate >= 0) & (estimate <= 1.2))  # f_limit = 1.2

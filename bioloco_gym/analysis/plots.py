@@ -11,6 +11,7 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
+matplotlib.rcParams["svg.hashsalt"] = "bioloco_gym"  # fixed SVG element ids: identical data, identical file
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 

@@ -237,6 +237,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         roll, pitch = self.inclination
         return {
             "foot_force": self.foot_force.copy(),
+            "grf_knee_current": self.knee_current_grf(),
             "roll": roll,
             "pitch": pitch,
             "plane_pitch_roll": self.plane_angles(float(self.data.time)),
