@@ -10,3 +10,8 @@ BioLoco/LilibotBody-v0:
   max_episode_steps: 400
   env_kwargs:
     leg_config: all_elbow
+
+BioLoco/DACBOTBody-v0:
+  max_episode_steps: 600        # 30 s on the belt
+  env_kwargs:
+    belt_speed: 0.21

@@ -11,11 +11,13 @@ CONTROLLER_ENVS: dict[str, str] = {
 #: Body envs (action = normalised actuator commands), by id.
 BODY_ENVS: dict[str, str] = {
     "BioLoco/LilibotBody-v0": "bioloco_gym.envs.lilibot_body:LilibotBodyEnv",
+    "BioLoco/DACBOTBody-v0": "bioloco_gym.envs.dacbot_body:DACBOTBodyEnv",
 }
 #: Steps per episode of each id (Lilibot: 1000 x 50 ms = 50 s).
 MAX_EPISODE_STEPS: dict[str, int] = {
     "BioLoco/Lilibot-v0": 1000,
     "BioLoco/LilibotBody-v0": 1000,
+    "BioLoco/DACBOTBody-v0": 1200,  # 60 s at 20 Hz
 }
 
 

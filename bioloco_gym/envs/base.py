@@ -81,6 +81,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         target_speed: float | None = None,
         camera: str = "track",
         render_size: tuple[int, int] = (480, 640),
+        robot_actuators: int | None = None,
     ) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
@@ -97,10 +98,13 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._viewer: Any = None
         self.metadata = {**self.metadata, "render_fps": int(round(1.0 / self.dt))}
 
-        lo, hi = model.actuator_ctrlrange.T.copy()
+        # The robot's actuators come first; a scene may add its own after them (e.g. a treadmill belt).
+        self.nu = model.nu if robot_actuators is None else int(robot_actuators)
+        lo, hi = model.actuator_ctrlrange[: self.nu].T.copy()
+        self._ctrl_lo, self._ctrl_hi = lo, hi
         self._ctrl_mid = 0.5 * (lo + hi)
         self._ctrl_half = 0.5 * (hi - lo)
-        self.action_space = spaces.Box(-1.0, 1.0, (model.nu,), dtype=np.float32)
+        self.action_space = spaces.Box(-1.0, 1.0, (self.nu,), dtype=np.float32)
         self._init_qpos = self.data.qpos.copy()
         self._init_qvel = self.data.qvel.copy()
 
@@ -109,7 +113,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._sensor_noise = 0.0
         self._sensor_buf = np.zeros((n_samples, 0))
         self._noise_buf = np.zeros((n_samples, 0))
-        self._force_buf = np.zeros((n_samples, model.nu))
+        self._force_buf = np.zeros((n_samples, self.nu))
+        self._velocity_buf = np.zeros((n_samples, self.nu))
         self._sample_index = 0
         self._unstable = False
         self._last_obs: np.ndarray | None = None
@@ -148,8 +153,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         """(n, legs) contact flags from (n, sampled sensors) noisy samples, vectorised."""
 
     @abstractmethod
-    def _power_from_forces(self, forces: np.ndarray) -> np.ndarray:
-        """(n,) electrical power (W) from (n, nu) actuator forces, vectorised (the actuator model's)."""
+    def _power_from_samples(self, forces: np.ndarray, velocities: np.ndarray) -> np.ndarray:
+        """(n,) electrical power (W) from (n, nu) actuator forces and velocities (the actuator model's)."""
 
     def reward_terms(self, x_velocity: float, energy: float, fallen: bool) -> dict[str, float]:
         """Unweighted reward terms of one env step, shared by every robot.
@@ -202,9 +207,10 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         """
         if self._unstable:
             return
-        np.clip(ctrl, *self.model.actuator_ctrlrange.T, out=self.data.ctrl)
+        np.clip(ctrl, self._ctrl_lo, self._ctrl_hi, out=self.data.ctrl[: self.nu])
         substeps = self.clock.substeps_per_sample
-        sensordata, forces = self.data.sensordata, self.data.actuator_force
+        sensordata = self.data.sensordata
+        forces, velocities = self.data.actuator_force[: self.nu], self.data.actuator_velocity[: self.nu]
         i = self._sample_index
         for _ in range(self.clock.samples_per_tick):
             self._before_substeps()
@@ -212,6 +218,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             # Only copies here; everything derived from the samples is computed once per step, vectorised.
             np.take(sensordata, self._sampled_adr, out=self._sensor_buf[i])
             self._force_buf[i] = forces
+            self._velocity_buf[i] = velocities
             i += 1
         self._sample_index = i
         self._on_tick(self._sensor_buf[i - 1] + self._noise_buf[i - 1])
@@ -276,7 +283,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     def _base_info(self, n: int) -> dict[str, Any]:
         distance = float(self.data.qpos[0]) - self._x_start
         samples = self._sensor_buf[:n] + self._noise_buf[:n]
-        self._step_power = self._power_from_forces(self._force_buf[:n])
+        self._step_power = self._power_from_samples(self._force_buf[:n], self._velocity_buf[:n])
         return {
             "foot_contact": self.foot_contact(),
             "foot_contact_samples": self._contacts_from_samples(samples),
@@ -301,7 +308,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._noise_buf[:] = 0.0
         self._sample_index = 0
         np.take(self.data.sensordata, self._sampled_adr, out=self._sensor_buf[0])
-        self._force_buf[0] = self.data.actuator_force
+        self._force_buf[0] = self.data.actuator_force[: self.nu]
+        self._velocity_buf[0] = self.data.actuator_velocity[: self.nu]
         self._on_tick(self._sensor_buf[0])
         self.begin_step()
         obs = self._clipped_observation()

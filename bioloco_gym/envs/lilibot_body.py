@@ -208,7 +208,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         # right-leg frame, so the paper's k > 0 reads load as positive there.
         return np.clip(k * -current + b0 + 1.2 * velocity, 0.0, 1.2)
 
-    def _power_from_forces(self, forces: np.ndarray) -> np.ndarray:
+    def _power_from_samples(self, forces: np.ndarray, velocities: np.ndarray) -> np.ndarray:
         current = np.abs(forces).sum(axis=1) / TORQUE_CONSTANT + STANDBY_CURRENT * forces.shape[1]
         return SUPPLY_VOLTAGE * current
 

@@ -3,7 +3,7 @@
 The four leg orientations of the paper (Fig. 4: all-elbow, all-knee, outward-pointing, inward-pointing) are
 one leg description, :class:`LegGeometry`, instantiated four times with a knee direction per leg. Nothing
 is hand-copied: ``envs_assets/lilibot/lilibot.xml`` is this module's output for ``all_elbow`` (regenerated
-by ``scripts/generate_lilibot_xml.py``, checked by a test) and the scenes include it by name, so the same
+by ``scripts/generate_robot_xml.py``, checked by a test) and the scenes include it by name, so the same
 scene files serve every orientation through MuJoCo's asset dictionary.
 
 Conventions (used by the body env, the controller and the vestibular reflex):

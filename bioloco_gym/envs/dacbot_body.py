@@ -1,0 +1,165 @@
+"""``BioLoco/DACBOTBody-v0``: DACBOT's planar body on a treadmill, its four voltage-driven motors, no controller.
+
+Env card
+--------
+DACBOT (seed 002, Manoonpong lab, "Adaptive parallel reflex- and decoupled CPG-based control for complex bipedal
+locomotion", section 2.1): 0.27 m tall planar biped, 520 g, hips and knees driven by four motors, springy ankles,
+flat feet with contact switches, held in the sagittal plane by a support frame, on a treadmill.
+
+Action (4, Box(-1, 1)): motor voltages of ``L_hip, L_knee, R_hip, R_knee``, times 2.2 V (the paper's G).
+Positive = forward (hip) / extension (knee).
+
+Observation (12, float32): hip and knee angles in the paper's degrees (hip 90 = vertical, larger = forward;
+knee 180 = straight), their velocities (deg/s), foot contact switches (0/1), torso pitch (rad) and pitch rate
+(rad/s) from the IMU. The paper's controller reads only angles and contacts; the IMU was for logging.
+
+Reward: the shared terms of :class:`~bioloco_gym.envs.base.MujocoBodyEnv` with the speed over the belt.
+
+Starting state: standing with both legs straight, the belt at rest; the belt ramps to its speed over 2 s.
+
+Episode end: torso below 12 cm (hip) or pitched over 60 degrees (fallen); unstable physics.
+
+Clocks: physics 1 ms (implicitfast); sensors sampled every 5 ms; control tick 50 ms (20 Hz, the paper's
+update rate) = one env step.
+
+Power (``info["power"]``): electrical power of the four DC motors, sum of max(0, i^2 R + tau omega).
+
+Arguments: ``belt_speed`` (m/s, or a list of (time_s, speed) keyframes), ``added_mass`` ((left, right) kg on
+the lower legs), ``elastic_band`` ((left, right) N/m on the upper legs), ``contact_threshold_n`` (foot switch),
+``target_speed``, ``render_mode``.
+
+Version history: v0, first release.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene
+from bioloco_gym.envs.dacbot_model import LEG_NAMES, VoltageMotor, robot_xml
+from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
+
+#: Paper convention offsets: hip 90 deg = vertical; knee 180 deg = straight.
+HIP_ZERO_DEG = 90.0
+KNEE_ZERO_DEG = 180.0
+
+
+class DACBOTBodyEnv(MujocoBodyEnv):
+    """DACBOT body env; see the module docstring (env card)."""
+
+    leg_names: tuple[str, ...] = LEG_NAMES
+
+    def __init__(
+        self,
+        *,
+        belt_speed: BeltSpeed = 0.21,
+        added_mass: Sequence[float] = (0.0, 0.0),
+        elastic_band: Sequence[float] = (0.0, 0.0),
+        contact_threshold_n: float = 0.3,
+        target_speed: float | None = None,
+        render_mode: str | None = None,
+    ) -> None:
+        if contact_threshold_n <= 0:
+            raise ValueError(f"contact_threshold_n must be > 0, got {contact_threshold_n}")
+        self.belt = BeltSchedule(belt_speed)
+        self.added_mass = tuple(float(m) for m in added_mass)
+        self.elastic_band = tuple(float(k) for k in elastic_band)
+        xml = robot_xml(added_mass=self.added_mass, elastic_band=self.elastic_band)  # type: ignore[arg-type]
+        model = load_scene("dacbot", "treadmill", xml)
+        super().__init__(
+            model=model,
+            clock=Clock(substeps_per_sample=5, samples_per_tick=10, ticks_per_step=1),
+            render_mode=render_mode,
+            target_speed=target_speed,
+            robot_actuators=4,
+        )
+        self.treadmill = Treadmill(model, self.belt)
+
+        def joint(name: str) -> tuple[int, int]:
+            j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+            return int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j])
+
+        names = [f"{side}_{j}" for side in LEG_NAMES for j in ("hip", "knee")]
+        self._qpos_idx = np.array([joint(n)[0] for n in names])
+        self._qvel_idx = np.array([joint(n)[1] for n in names])
+        self._root_x = joint("root_x")
+        self._root_z = joint("root_z")
+        self._pitch = joint("root_pitch")
+        touch = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, f"{s}_contact") for s in LEG_NAMES]
+        self.contact_threshold_n = float(contact_threshold_n)
+        self.configure_sampling(model.sensor_adr[touch], 0.0)
+        self._contact_force = np.zeros(len(LEG_NAMES))
+        self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+        self.weight = 9.81 * float(model.body_subtreemass[self._torso])
+        motor = VoltageMotor()
+        self._motor_k = motor.voltage / motor.no_load_speed
+        self._motor_r = self._motor_k * motor.voltage / motor.stall_torque
+        self.observation_space = self.observation_box(12)
+
+    # ------------------------------------------------------------------------------------ sensing
+    @property
+    def joint_angles_deg(self) -> np.ndarray:
+        """Hip and knee angles in the paper's convention (deg): ``L_hip, L_knee, R_hip, R_knee``."""
+        q = np.rad2deg(self.data.qpos[self._qpos_idx])
+        q[0::2] += HIP_ZERO_DEG
+        q[1::2] += KNEE_ZERO_DEG
+        return q
+
+    @property
+    def joint_velocities_deg(self) -> np.ndarray:
+        """Hip and knee velocities (deg/s)."""
+        return np.rad2deg(self.data.qvel[self._qvel_idx])
+
+    @property
+    def pitch(self) -> float:
+        """Torso pitch (rad, nose down positive)."""
+        return float(self.data.qpos[self._pitch[0]])
+
+    def _on_tick(self, latest_sample: np.ndarray) -> None:
+        self._contact_force[:] = latest_sample
+
+    def foot_contact(self) -> np.ndarray:
+        return self._contact_force > self.contact_threshold_n
+
+    def _contacts_from_samples(self, samples: np.ndarray) -> np.ndarray:
+        return samples > self.contact_threshold_n
+
+    def _power_from_samples(self, forces: np.ndarray, velocities: np.ndarray) -> np.ndarray:
+        current = forces / self._motor_k
+        return np.maximum(current**2 * self._motor_r + forces * velocities, 0.0).sum(axis=1)
+
+    def _observation(self) -> np.ndarray:
+        return np.concatenate(
+            [
+                self.joint_angles_deg,
+                self.joint_velocities_deg,
+                self.foot_contact().astype(float),
+                (self.pitch, float(self.data.qvel[self._pitch[1]])),
+            ]
+        )
+
+    # ------------------------------------------------------------------------------ treadmill, task
+    def _before_substeps(self) -> None:
+        self.treadmill.drive(self.data)
+
+    def _base_info(self, n: int) -> dict[str, Any]:
+        info = super()._base_info(n)
+        # Speed over the belt: ground speed plus the belt speed (the belt runs backwards).
+        info["x_velocity"] += self.treadmill.speed(self.data)
+        return info
+
+    def has_fallen(self) -> bool:
+        hip_height = self.data.xpos[self._torso, 2] - 0.03
+        return bool(hip_height < 0.12 or abs(self.pitch) > math.radians(60))
+
+    def _extra_info(self) -> dict[str, Any]:
+        return {
+            "belt_speed": self.treadmill.speed(self.data),
+            "joint_angles_deg": self.joint_angles_deg,
+            "pitch": self.pitch,
+        }

@@ -1,0 +1,196 @@
+"""MJCF generation for DACBOT (seed 002, Manoonpong lab, "Adaptive parallel reflex- and decoupled CPG-based control").
+
+A planar biped held in the sagittal plane by its support frame: the torso may move fore-aft, up and down and
+pitch (slide x, slide z, hinge y), nothing else. Both legs are one :class:`BipedLeg` description. Optional
+asymmetries of the paper's section 3.2: a mass on one lower leg, a rubber band on one upper leg.
+
+Joint conventions (the env converts to the paper's degrees): hip 0 = vertical, positive = thigh forward;
+knee 0 = straight, negative = lower leg bent backwards; ankle 0 = foot flat.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+LEG_NAMES: tuple[str, ...] = ("L", "R")
+
+
+@dataclass(frozen=True, kw_only=True)
+class BipedLeg:
+    """One DACBOT leg (m, kg, rad).
+
+    Attributes:
+        thigh: Upper leg length (paper: 11 cm).
+        shank: Lower leg length (paper: 10 cm).
+        thigh_mass: Upper leg with its knee motor.
+        shank_mass: Lower leg with the foot.
+        foot_length: Flat foot, heel to toe.
+        hip_range: Hip stops (paper: 60-120 deg, i.e. +-30 deg about vertical).
+        knee_range: Knee stops (paper: straight to 90 deg back).
+        ankle_stiffness: Ankle spring, N·m/rad (the paper's springy ankles).
+        ankle_damping: Ankle damping, N·m·s/rad.
+    """
+
+    thigh: float = 0.11
+    shank: float = 0.10
+    thigh_mass: float = 0.050
+    shank_mass: float = 0.025
+    foot_length: float = 0.05
+    hip_range: tuple[float, float] = (-0.5236, 0.5236)
+    knee_range: tuple[float, float] = (-1.5708, 0.0)
+    ankle_stiffness: float = 0.5
+    ankle_damping: float = 0.01
+
+
+@dataclass(frozen=True, kw_only=True)
+class BipedTorso:
+    """The torso with the hip motors and electronics.
+
+    Attributes:
+        size: Width (y), depth (x), height (z) (paper: 10 x 7 x 6 cm).
+        mass: Torso mass (520 g robot minus two legs).
+        support_pitch_stiffness: Rubber dampers of the support shaft, N·m/rad about pitch.
+        support_pitch_damping: Their damping, N·m·s/rad.
+    """
+
+    size: tuple[float, float, float] = (0.10, 0.07, 0.06)
+    mass: float = 0.37
+    support_pitch_stiffness: float = 0.5
+    support_pitch_damping: float = 0.02
+
+
+@dataclass(frozen=True, kw_only=True)
+class VoltageMotor:
+    """The hip and knee motors driven by the reflex network's voltage U (eq. 3 of the paper).
+
+    A DC motor tau = K/R (U - K omega) (MuJoCo ``dcmotor`` with voltage input), sized so that U = 2.2 (the
+    paper's gain G with a fully active motor neuron) stalls at ``stall_torque`` and runs free at ``no_load_speed``.
+
+    Attributes:
+        voltage: Nominal drive voltage (= G).
+        stall_torque: Torque at rest and full voltage, N·m.
+        no_load_speed: Speed at full voltage and no load, rad/s.
+        armature: Reflected rotor inertia, kg·m².
+    """
+
+    voltage: float = 2.2
+    stall_torque: float = 0.35
+    no_load_speed: float = 6.3
+    armature: float = 0.0005
+
+
+def robot_xml(
+    *,
+    added_mass: tuple[float, float] = (0.0, 0.0),
+    elastic_band: tuple[float, float] = (0.0, 0.0),
+    leg: BipedLeg | None = None,
+    torso: BipedTorso | None = None,
+    motor: VoltageMotor | None = None,
+) -> str:
+    """The robot-only MJCF (torso, legs, motors, sensors; no treadmill).
+
+    Args:
+        added_mass: Extra mass (kg) on the (left, right) lower leg (paper: 197 g on one leg).
+        elastic_band: Stiffness (N/m) of a rubber band from the torso's back to the (left, right) upper leg,
+            slack at the hip's rear stop and stretched by a forward swing (paper: 39.4 N/m on one leg).
+        leg: Leg description shared by both legs.
+        torso: Torso description.
+        motor: Motor description shared by all four motors.
+
+    Raises:
+        ValueError: on negative masses or stiffnesses.
+    """
+    leg = leg or BipedLeg()
+    torso = torso or BipedTorso()
+    motor = motor or VoltageMotor()
+    if min(added_mass) < 0 or min(elastic_band) < 0 or len(added_mass) != 2 or len(elastic_band) != 2:
+        raise ValueError("added_mass and elastic_band are (left, right) pairs of non-negative numbers")
+    w, d, h = torso.size
+    hip_z = leg.thigh + leg.shank + 0.012
+    legs, tendons = [], []
+    for side, y, mass, band in zip(LEG_NAMES, (0.025, -0.025), added_mass, elastic_band, strict=True):
+        extra = (
+            f'\n            <geom name="{side}_added_mass" type="box" size="0.012 0.008 0.012" pos="0 0 {-0.5 * leg.shank}"'
+            f' mass="{mass}" rgba="0.9 0.7 0.1 1"/>'
+            if mass > 0
+            else ""
+        )
+        legs.append(f"""
+      <body name="{side}_thigh" pos="0 {y} {-0.5 * h}">
+        <joint name="{side}_hip" axis="0 -1 0" range="{leg.hip_range[0]} {leg.hip_range[1]}" armature="{motor.armature}"/>
+        <geom class="link" type="capsule" size="0.008" fromto="0 0 0 0 0 {-leg.thigh}" mass="{leg.thigh_mass}"/>
+        <site name="{side}_band_thigh" pos="0 0 {-0.6 * leg.thigh}" size="0.004"/>
+        <body name="{side}_shank" pos="0 0 {-leg.thigh}">
+          <joint name="{side}_knee" axis="0 -1 0" range="{leg.knee_range[0]} {leg.knee_range[1]}" armature="{motor.armature}"/>
+          <geom class="link" type="capsule" size="0.007" fromto="0 0 0 0 0 {-leg.shank}" mass="{0.7 * leg.shank_mass}"/>{extra}
+          <body name="{side}_foot" pos="0 0 {-leg.shank}">
+            <joint name="{side}_ankle" axis="0 -1 0" range="-0.5 0.5" stiffness="{leg.ankle_stiffness}" damping="{leg.ankle_damping}"/>
+            <geom name="{side}_foot" class="foot" type="box" size="{0.5 * leg.foot_length} 0.012 0.006"
+                  pos="0.008 0 -0.006" mass="{0.3 * leg.shank_mass}"/>
+            <site name="{side}_foot_site" type="box" pos="0.008 0 -0.006" size="{0.5 * leg.foot_length + 0.004} 0.016 0.010"
+                  rgba="0 0 0 0"/>
+          </body>
+        </body>
+      </body>""")
+        if band > 0:
+            # Slack length = the thigh-site distance at the rear hip stop: the band only pulls when stretched.
+            tendons.append(
+                f'    <spatial name="{side}_band" stiffness="{band}" springlength="0 {_band_rest_length(leg, h)}"'
+                f' rgba="0.9 0.2 0.2 1" width="0.002">\n      <site site="band_anchor"/>\n'
+                f'      <site site="{side}_band_thigh"/>\n    </spatial>'
+            )
+    motors = "\n".join(
+        f'    <dcmotor name="{side}_{joint}" joint="{side}_{joint}" input="voltage"'
+        f' nominal="{motor.voltage} {motor.stall_torque} {motor.no_load_speed}" ctrlrange="{-motor.voltage} {motor.voltage}"/>'
+        for side in LEG_NAMES
+        for joint in ("hip", "knee")
+    )
+    sensors = "\n".join(f'    <touch name="{side}_contact" site="{side}_foot_site"/>' for side in LEG_NAMES)
+    tendon_block = f"\n  <tendon>\n{chr(10).join(tendons)}\n  </tendon>" if tendons else ""
+    return f"""<mujoco model="dacbot">
+  <!-- Generated by bioloco_gym.envs.dacbot_model.robot_xml(); do not edit by hand. -->
+  <compiler angle="radian" autolimits="true"/>
+  <default>
+    <default class="link">
+      <geom contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1"/>
+    </default>
+    <default class="foot">
+      <geom contype="2" conaffinity="1" friction="0.9 0.02 0.001" condim="3" rgba="0.2 0.2 0.2 1"/>
+    </default>
+  </default>
+  <worldbody>
+    <body name="torso" pos="0 0 {hip_z + 0.5 * h + 0.003:.4f}">
+      <joint name="root_x" type="slide" axis="1 0 0" damping="0.05"/>
+      <joint name="root_z" type="slide" axis="0 0 1"/>
+      <joint name="root_pitch" type="hinge" axis="0 -1 0" stiffness="{torso.support_pitch_stiffness}"
+             damping="{torso.support_pitch_damping}"/>
+      <geom name="torso" type="box" size="{0.5 * d} {0.5 * w} {0.5 * h}" mass="{torso.mass}" contype="2" conaffinity="1"
+            rgba="0.2 0.4 0.8 1"/>
+      <site name="imu" size="0.005"/>
+      <site name="band_anchor" pos="{-0.5 * d} 0 {-0.5 * h}" size="0.004"/>
+      <camera name="track" mode="trackcom" pos="0 -0.8 0.1" xyaxes="1 0 0 0 0 1"/>{"".join(legs)}
+    </body>
+  </worldbody>{tendon_block}
+  <actuator>
+{motors}
+  </actuator>
+  <sensor>
+{sensors}
+    <framequat name="imu_quat" objtype="site" objname="imu"/>
+    <gyro name="imu_gyro" site="imu"/>
+  </sensor>
+</mujoco>
+"""
+
+
+def _band_rest_length(leg: BipedLeg, torso_height: float) -> float:
+    """Distance anchor-to-thigh site with the hip at its rear stop (the band's slack length)."""
+    import math
+
+    d = BipedTorso().size[1]
+    r = 0.6 * leg.thigh
+    q = leg.hip_range[0]
+    # Thigh site relative to the hip: (r sin q, -r cos q); anchor relative to the hip: (-d/2, 0).
+    dx = r * math.sin(q) + 0.5 * d
+    dz = -r * math.cos(q)
+    return round(math.hypot(dx, dz), 5)

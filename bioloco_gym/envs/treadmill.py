@@ -1,0 +1,62 @@
+"""A treadmill belt whose speed follows a schedule, for any robot that walks on one (DACBOT, the pneumatic quadruped).
+
+The belt is a long box on a slide joint driven by a stiff velocity servo (``belt`` actuator in the scene); the
+robot walks on its top surface. Speed over the belt is the robot's ground speed plus the belt speed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import mujoco
+import numpy as np
+
+BeltSpeed = float | Sequence[Sequence[float]]
+
+
+class BeltSchedule:
+    """Belt speed over time: a constant (m/s) or keyframes ``[(t, speed), ...]`` linearly interpolated.
+
+    The belt starts from rest and ramps to the first speed over ``ramp_s`` seconds (a standing robot on an
+    instantly moving belt is swept off its feet; the prototype needed the ramp).
+
+    Raises:
+        ValueError: on negative speeds, non-increasing times or a malformed schedule.
+    """
+
+    def __init__(self, speed: BeltSpeed, ramp_s: float = 2.0) -> None:
+        if isinstance(speed, int | float):
+            keys = np.array([[0.0, float(speed)]])
+        else:
+            keys = np.asarray(speed, dtype=float)
+            if keys.ndim != 2 or keys.shape[1] != 2 or len(keys) == 0:
+                raise ValueError("belt_speed must be a speed in m/s or a list of (time_s, speed_m_s) pairs")
+        if np.any(keys[:, 1] < 0) or np.any(np.diff(keys[:, 0]) <= 0):
+            raise ValueError("belt speeds must be >= 0 and their times strictly increasing")
+        self.keys = keys
+        self.ramp_s = float(ramp_s)
+
+    def __call__(self, t: float) -> float:
+        """Belt speed (m/s) at time ``t``."""
+        speed = float(np.interp(t, self.keys[:, 0], self.keys[:, 1]))
+        return speed * min(1.0, t / self.ramp_s) if self.ramp_s > 0 else speed
+
+
+class Treadmill:
+    """Drives the belt of a compiled scene: the slide joint ``belt`` and the velocity actuator ``belt``."""
+
+    def __init__(self, model: mujoco.MjModel, schedule: BeltSchedule) -> None:
+        self.schedule = schedule
+        self._actuator = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, "belt")
+        joint = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "belt")
+        if self._actuator < 0 or joint < 0:
+            raise ValueError("the scene has no 'belt' joint and actuator")
+        self._dof = int(model.jnt_dofadr[joint])
+
+    def drive(self, data: mujoco.MjData) -> None:
+        """Set the belt's velocity command for the current time (the belt runs towards -x)."""
+        data.ctrl[self._actuator] = -self.schedule(float(data.time))
+
+    def speed(self, data: mujoco.MjData) -> float:
+        """Measured belt speed (m/s, positive = running backwards under the robot)."""
+        return -float(data.qvel[self._dof])

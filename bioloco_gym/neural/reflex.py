@@ -1,0 +1,161 @@
+"""RunBot-type reflexive neural network for a planar biped (DACBOT, seed 002, section 2.2.2 and Fig. 4).
+
+Geng, Porr, Wörgötter and Manoonpong's network as written in the lab's RunBot II / DACBOT code
+(controllers.md 3.3). Per joint (L_hip, L_knee, R_hip, R_knee) an extensor and a flexor sensor neuron (ES, FS:
+joint stretch receptors), an extensor and a flexor interneuron (EI, FI) and an extensor and a flexor motor
+neuron (EM, FM); per leg a ground-contact neuron (G, latched stance/swing) and an anterior-extreme-angle
+stretch receptor (A) at the hip.
+
+    y(t+1) = T y(t) + (1 - T) sum_i w_i r_i,   r = 1 / (1 + exp(-alpha_N (y - theta_N)))     (paper eq. 2)
+    U = G (zeta_E r_EM + zeta_F r_FM) = G (r_EM - r_FM)                                    (paper eq. 3)
+
+with T = exp(-1) per tick (tau = 1 tick), alpha_N = 1, theta_N = 5. Angles are in the paper's degrees: hip 90 =
+vertical and larger = forward; knee 180 = straight. U > 0 drives a hip forward and a knee into extension.
+
+Name mapping: ``extensor_gain`` = G of eq. 3 for the hips (the knees use ``knee_gain``); ``aea_threshold`` =
+Theta_A. Batch axis: none (one robot); the joint axis is vectorised.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: Joint order of every per-joint array.
+JOINTS: tuple[str, ...] = ("L_hip", "L_knee", "R_hip", "R_knee")
+_HIP = np.array([True, False, True, False])
+
+
+@dataclass(frozen=True, kw_only=True)
+class ReflexParams:
+    """Parameters of the reflex network (degrees, per tick).
+
+    Attributes:
+        hip_range: (theta_min, theta_max) of the hip stretch receptors (DACBOT gait profile 75, 95).
+        knee_range: (theta_min, theta_max) of the knee stretch receptors (115, 175).
+        aea_threshold: Theta_A, the hip's anterior extreme angle (DACBOT: theta_max of the hip).
+        aea_slope: alpha_A of the AEA receptor (DACBOT: 100, a near step).
+        aea_latch: A swing leg's AEA latches once its receptor exceeds this (DACBOT: 0.25).
+        sensor_slope: alpha_S of the joint stretch receptors (4 per degree).
+        stance_knee: Knee angle above which a touching foot may take over stance (170 deg).
+        hip_gain: G for the hip motors (2.2).
+        knee_gain: G for the knee motors (1.8).
+        threshold: theta_N of interneurons and motor neurons (5).
+        retention: T, the per-tick retention of the neuron state (exp(-1)).
+    """
+
+    hip_range: tuple[float, float] = (75.0, 95.0)
+    knee_range: tuple[float, float] = (115.0, 175.0)
+    aea_threshold: float = 95.0
+    aea_slope: float = 100.0
+    aea_latch: float = 0.25
+    sensor_slope: float = 4.0
+    stance_knee: float = 170.0
+    hip_gain: float = 2.2
+    knee_gain: float = 1.8
+    threshold: float = 5.0
+    retention: float = float(np.exp(-1.0))
+
+    def __post_init__(self) -> None:
+        for name in ("hip_range", "knee_range"):
+            lo, hi = getattr(self, name)
+            if not lo < hi:
+                raise ValueError(f"{name} must be (min, max) with min < max")
+        if not 0.0 <= self.retention < 1.0:
+            raise ValueError("retention must lie in [0, 1)")
+
+
+@dataclass(frozen=True)
+class ReflexState:
+    """State of the network between ticks.
+
+    Attributes:
+        neurons: (4 joints, 4) potentials y of EI, FI, EM, FM.
+        stance: (2,) ground-contact neurons G_L, G_R (1 = that leg is the stance leg).
+        aea: (2,) AEA receptor outputs (latched while the leg swings).
+        last_hip: (2,) hip angles of the previous tick (for "moving forward").
+    """
+
+    neurons: np.ndarray
+    stance: np.ndarray
+    aea: np.ndarray
+    last_hip: np.ndarray
+
+
+def reflex_initial_state(hip_angles: np.ndarray) -> ReflexState:
+    """Left leg in stance, right leg swinging (the code's initial G_L = 1, G_R = 0)."""
+    return ReflexState(np.zeros((4, 4)), np.array([1.0, 0.0]), np.zeros(2), np.asarray(hip_angles, float).copy())
+
+
+def _sigmoid(x: np.ndarray) -> np.ndarray:
+    return 1.0 / (1.0 + np.exp(-np.clip(x, -50.0, 50.0)))
+
+
+def reflex_step(
+    state: ReflexState,
+    params: ReflexParams,
+    angles: np.ndarray,
+    contact: np.ndarray,
+    *,
+    hip_gain: float | None = None,
+    aea_threshold: float | None = None,
+) -> tuple[ReflexState, np.ndarray]:
+    """One tick of the reflex network.
+
+    Args:
+        state: State at tick t.
+        params: Parameters.
+        angles: (4,) preprocessed joint angles (deg) in :data:`JOINTS` order.
+        contact: (2,) preprocessed foot contact signals in [0, 1] (L, R).
+        hip_gain: Optional override of G for the hips (the knee gain scales with it).
+        aea_threshold: Optional override of Theta_A.
+
+    Returns:
+        The new state and the (4,) motor voltages U.
+    """
+    g_hip = params.hip_gain if hip_gain is None else hip_gain
+    theta_a = params.aea_threshold if aea_threshold is None else aea_threshold
+    hip = angles[[0, 2]]
+    knee = angles[[1, 3]]
+
+    # Stretch receptors of every joint: ES is silent beyond the joint's maximum, FS below its minimum.
+    lo = np.where(_HIP, params.hip_range[0], params.knee_range[0])
+    hi = np.where(_HIP, params.hip_range[1], params.knee_range[1])
+    es = _sigmoid(params.sensor_slope * (hi - angles))
+    fs = _sigmoid(params.sensor_slope * (angles - lo))
+
+    # AEA receptors: a sigmoid of the hip angle; a swing leg's receptor latches once it fires.
+    raw_aea = _sigmoid(params.aea_slope * (hip - theta_a))
+    swinging = state.stance < 0.5
+    forward = hip > state.last_hip
+    latched = swinging & ((state.aea > params.aea_latch) | (raw_aea > params.aea_latch) | ((hip > theta_a) & forward))
+    aea = np.where(latched, 1.0, raw_aea)
+
+    # Ground contact: the swing leg takes over stance when it has reached its AEA, its knee is extended and its
+    # foot touches the ground.
+    stance = state.stance.copy()
+    for leg, other in ((0, 1), (1, 0)):
+        if swinging[leg] and aea[leg] > 0.5 and knee[leg] > params.stance_knee and contact[leg] > 0.5:
+            stance[leg], stance[other] = 1.0, 0.0
+    aea = np.where(stance > 0.5, raw_aea, aea)
+
+    gl, gr = stance
+    # Interneuron inputs (EI, FI) per joint: the stance leg's hip flexes (backwards) and its knee extends; the
+    # swing leg's hip extends (forwards) and its knee flexes until the AEA receptor extends it (controllers.md 3.3).
+    ei_in = 10.0 * np.array([gr, gl, gl, gr]) + np.array([0.0, 10.0 * aea[0], 0.0, 10.0 * aea[1]])
+    fi_in = 10.0 * np.array([gl, gr, gr, gl]) - np.array([0.0, 20.0 * aea[0], 0.0, 20.0 * aea[1]])
+
+    T = params.retention
+    y = state.neurons
+    inter = T * y[:, :2] + (1.0 - T) * np.stack([ei_in, fi_in], axis=1)
+    r_ei, r_fi = _sigmoid(inter[:, 0] - params.threshold), _sigmoid(inter[:, 1] - params.threshold)
+    em_in = 10.0 * es + 0.1 * r_ei - 10.0 * r_fi
+    fm_in = 10.0 * fs + 0.1 * r_fi - 10.0 * r_ei
+    motor = T * y[:, 2:] + (1.0 - T) * np.stack([em_in, fm_in], axis=1)
+    r_em, r_fm = _sigmoid(motor[:, 0] - params.threshold), _sigmoid(motor[:, 1] - params.threshold)
+
+    gains = np.where(_HIP, g_hip, params.knee_gain * g_hip / params.hip_gain)
+    voltage = gains * (r_em - r_fm)
+    new_state = ReflexState(np.concatenate([inter, motor], axis=1), stance, aea, hip.copy())
+    return new_state, voltage

@@ -1,0 +1,16 @@
+"""Regenerate the checked-in robot files (envs_assets/<robot>/<robot>.xml) from their one-leg descriptions."""
+
+from pathlib import Path
+
+from bioloco_gym.envs import dacbot_model, lilibot_model
+
+ASSETS = Path(__file__).resolve().parents[1] / "envs_assets"
+GENERATED = {
+    "lilibot/lilibot.xml": lambda: lilibot_model.robot_xml("all_elbow"),
+    "dacbot/dacbot.xml": lambda: dacbot_model.robot_xml(),
+}
+
+if __name__ == "__main__":
+    for name, generate in GENERATED.items():
+        (ASSETS / name).write_text(generate())
+        print(f"wrote {ASSETS / name}")

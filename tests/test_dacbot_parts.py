@@ -1,0 +1,74 @@
+"""DACBOT's reusable pieces: treadmill schedule, sensor preprocessing and failure, the reflex network's logic."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import bioloco_gym  # noqa: F401
+from bioloco_gym.controllers.sensors import LowPass, SensorFailure
+from bioloco_gym.envs.treadmill import BeltSchedule
+from bioloco_gym.neural.reflex import ReflexParams, reflex_initial_state, reflex_step
+
+
+def test_belt_schedule_ramps_and_interpolates():
+    belt = BeltSchedule([(0.0, 0.21), (30.0, 0.21), (31.0, 0.37)], ramp_s=2.0)
+    assert belt(0.0) == 0.0 and belt(1.0) == pytest.approx(0.105) and belt(10.0) == pytest.approx(0.21)
+    assert belt(30.5) == pytest.approx(0.29) and belt(60.0) == pytest.approx(0.37)
+    for bad in (-0.1, [(0.0, 0.2), (0.0, 0.3)], [[1.0]]):
+        with pytest.raises(ValueError):
+            BeltSchedule(bad)
+
+
+def test_treadmill_belt_follows_schedule():
+    env = gym.make("BioLoco/DACBOTBody-v0", belt_speed=0.3)
+    env.reset(seed=0)
+    for _ in range(60):  # 3 s
+        _, _, _, _, info = env.step(np.zeros(4))
+    assert info["belt_speed"] == pytest.approx(0.3, abs=0.01)
+
+
+def test_low_pass_is_the_papers_eq_1():
+    f = LowPass()
+    assert f(np.array([1.0]))[0] == pytest.approx(1.0)  # starts in steady state
+    assert f(np.array([0.0]))[0] == pytest.approx(0.8)
+    assert f(np.array([0.0]))[0] == pytest.approx(0.64)
+
+
+def test_sensor_failure_switches_contacts_off_and_freezes_angles():
+    fail = SensorFailure(1.0)
+    a, c = fail(0.5, np.array([90.0, 170.0]), np.array([1.0, 0.0]))
+    assert list(a) == [90.0, 170.0] and list(c) == [1.0, 0.0]
+    a, c = fail(1.0, np.array([95.0, 160.0]), np.array([1.0, 1.0]))
+    a2, c2 = fail(2.0, np.array([60.0, 120.0]), np.array([1.0, 1.0]))
+    assert list(a2) == [95.0, 160.0] and not c2.any()
+    with pytest.raises(ValueError):
+        SensorFailure(-1.0)
+
+
+def _settle(state, angles, contact, ticks=10):
+    for _ in range(ticks):
+        state, u = reflex_step(state, ReflexParams(), np.array(angles, float), np.array(contact, float))
+    return state, u
+
+
+def test_reflex_drives_stance_hip_back_and_swing_hip_forward():
+    # Left stance (initial), mid-range angles: L hip flexes (backwards), R hip extends (forwards), R knee flexes.
+    state, u = _settle(reflex_initial_state(np.array([85.0, 85.0])), [85, 178, 85, 178], [1, 0])
+    l_hip, l_knee, r_hip, r_knee = u
+    assert l_hip < -1.0 and r_hip > 1.0 and r_knee < -1.0 and abs(l_knee) < 0.5
+
+
+def test_reflex_aea_extends_the_swing_knee_and_contact_passes_stance():
+    state, _ = _settle(reflex_initial_state(np.array([85.0, 85.0])), [85, 178, 85, 150], [1, 0])
+    state, u = _settle(state, [80, 178, 100, 150], [1, 0])  # R hip beyond its AEA (95 deg)
+    assert state.aea[1] == 1.0 and u[3] > 1.0  # swing knee now extends
+    state, u = _settle(state, [80, 178, 100, 175], [1, 1])  # R knee straight, R foot down
+    assert list(state.stance) == [0.0, 1.0]
+    assert u[2] < -1.0 and u[0] > 1.0  # roles swapped: R hip backwards, L hip forwards
+
+
+def test_reflex_is_paralysed_without_sensor_changes():
+    # Frozen angles and no contact: the network settles and the drive stops changing (paper: "paralysed").
+    state, u1 = _settle(reflex_initial_state(np.array([85.0, 85.0])), [85, 178, 85, 178], [0, 0], ticks=40)
+    state, u2 = _settle(state, [85, 178, 85, 178], [0, 0], ticks=5)
+    np.testing.assert_allclose(u1, u2, atol=1e-9)
