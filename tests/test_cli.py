@@ -74,7 +74,9 @@ def test_bench_speed_tiny_writes_valid_json(tmp_path):
         "2",
     )
     results = json.loads(out.read_text())
-    assert {r["env_id"] for r in results} == {"BioLoco/Lilibot-v0", "BioLoco/LilibotBody-v0"}
+    from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
+
+    assert {r["env_id"] for r in results} == {*CONTROLLER_ENVS, *BODY_ENVS}
     assert all(r["ratio"] > 0 and set(r["vector"]) == {"1", "2"} for r in results)
 
 
