@@ -51,12 +51,16 @@ class BipedTorso:
         mass: Torso mass (520 g robot minus two legs).
         support_pitch_stiffness: Rubber dampers of the support shaft, N·m/rad about pitch.
         support_pitch_damping: Their damping, N·m·s/rad.
+        support_x_stiffness: Rubber dampers fore-aft, N/m (0: x is free, the robot must keep up with the belt).
+        support_x_damping: Their damping, N·s/m.
     """
 
     size: tuple[float, float, float] = (0.10, 0.07, 0.06)
     mass: float = 0.37
-    support_pitch_stiffness: float = 0.5
+    support_pitch_stiffness: float = 2.0
     support_pitch_damping: float = 0.02
+    support_x_stiffness: float = 0.0
+    support_x_damping: float = 0.05
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -74,8 +78,8 @@ class VoltageMotor:
     """
 
     voltage: float = 2.2
-    stall_torque: float = 0.35
-    no_load_speed: float = 6.3
+    stall_torque: float = 0.7
+    no_load_speed: float = 1.5
     armature: float = 0.0005
 
 
@@ -160,7 +164,8 @@ def robot_xml(
   </default>
   <worldbody>
     <body name="torso" pos="0 0 {hip_z + 0.5 * h + 0.003:.4f}">
-      <joint name="root_x" type="slide" axis="1 0 0" damping="0.05"/>
+      <joint name="root_x" type="slide" axis="1 0 0" stiffness="{torso.support_x_stiffness}"
+             damping="{torso.support_x_damping}"/>
       <joint name="root_z" type="slide" axis="0 0 1"/>
       <joint name="root_pitch" type="hinge" axis="0 -1 0" stiffness="{torso.support_pitch_stiffness}"
              damping="{torso.support_pitch_damping}"/>

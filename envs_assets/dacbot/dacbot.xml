@@ -11,9 +11,10 @@
   </default>
   <worldbody>
     <body name="torso" pos="0 0 0.2550">
-      <joint name="root_x" type="slide" axis="1 0 0" damping="0.05"/>
+      <joint name="root_x" type="slide" axis="1 0 0" stiffness="0.0"
+             damping="0.05"/>
       <joint name="root_z" type="slide" axis="0 0 1"/>
-      <joint name="root_pitch" type="hinge" axis="0 -1 0" stiffness="0.5"
+      <joint name="root_pitch" type="hinge" axis="0 -1 0" stiffness="2.0"
              damping="0.02"/>
       <geom name="torso" type="box" size="0.035 0.05 0.03" mass="0.37" contype="2" conaffinity="1"
             rgba="0.2 0.4 0.8 1"/>
@@ -55,10 +56,10 @@
     </body>
   </worldbody>
   <actuator>
-    <dcmotor name="L_hip" joint="L_hip" input="voltage" nominal="2.2 0.35 6.3" ctrlrange="-2.2 2.2"/>
-    <dcmotor name="L_knee" joint="L_knee" input="voltage" nominal="2.2 0.35 6.3" ctrlrange="-2.2 2.2"/>
-    <dcmotor name="R_hip" joint="R_hip" input="voltage" nominal="2.2 0.35 6.3" ctrlrange="-2.2 2.2"/>
-    <dcmotor name="R_knee" joint="R_knee" input="voltage" nominal="2.2 0.35 6.3" ctrlrange="-2.2 2.2"/>
+    <dcmotor name="L_hip" joint="L_hip" input="voltage" nominal="2.2 0.7 1.5" ctrlrange="-2.2 2.2"/>
+    <dcmotor name="L_knee" joint="L_knee" input="voltage" nominal="2.2 0.7 1.5" ctrlrange="-2.2 2.2"/>
+    <dcmotor name="R_hip" joint="R_hip" input="voltage" nominal="2.2 0.7 1.5" ctrlrange="-2.2 2.2"/>
+    <dcmotor name="R_knee" joint="R_knee" input="voltage" nominal="2.2 0.7 1.5" ctrlrange="-2.2 2.2"/>
   </actuator>
   <sensor>
     <touch name="L_contact" site="L_foot_site"/>
