@@ -91,4 +91,19 @@ def policy_for(env: gym.Env[Any, Any], spec: str) -> Any:
         from bioloco_gym.policies import hand_tuned
 
         return hand_tuned(env)
-    return load_trained(spec)
+    policy = load_trained(spec)
+    expected = policy.model.observation_space.shape
+    if expected != env.observation_space.shape:
+        trained_on = load_config_env(spec)
+        raise ValueError(
+            f"model {spec!r} was trained on {trained_on} (observations {expected}); this env gives "
+            f"{env.observation_space.shape}"
+        )
+    return policy
+
+
+def load_config_env(spec: str) -> str:
+    """The env id a saved model was trained on (from its ``config.yaml``)."""
+    import yaml
+
+    return str(yaml.safe_load((resolve_model_dir(spec) / "config.yaml").read_text())["env_id"])
