@@ -10,8 +10,8 @@ CONTROLLER_ENVS: dict[str, str] = {
 }
 #: Body envs (action = normalised actuator commands), by id.
 BODY_ENVS: dict[str, str] = {
-    "BioLoco/LilibotBody-v0": "bioloco_gym.envs.lilibot_body:LilibotBodyEnv",
-    "BioLoco/DACBOTBody-v0": "bioloco_gym.envs.dacbot_body:DACBOTBodyEnv",
+    "BioLoco/LilibotBody-v0": "bioloco_gym.envs.lilibot_body:make_lilibot_body",
+    "BioLoco/DACBOTBody-v0": "bioloco_gym.envs.dacbot_body:make_dacbot_body",
 }
 #: Steps per episode of each id (Lilibot: 1000 x 50 ms = 50 s).
 MAX_EPISODE_STEPS: dict[str, int] = {

@@ -129,11 +129,18 @@ def test_bad_leg_config_lists_valid_names():
         ({"payload_kg": 2.0}, "1.25"),
         ({"render_mode": "video"}, "rgb_array"),
         ({"grf_source": "magic"}, "knee_current"),
+        ({"leg_cfg": "inward"}, "leg_config"),
     ],
 )
 def test_bad_kwargs_raise_value_error(kwargs, needle):
     with pytest.raises(ValueError, match=needle):
         gym.make("BioLoco/Lilibot-v0", **kwargs)
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
+def test_unknown_keyword_is_a_value_error_listing_valid_ones(env_id):
+    with pytest.raises(ValueError, match="render_mode"):
+        gym.make(env_id, no_such_option=1)
 
 
 def test_make_without_import_prefix():

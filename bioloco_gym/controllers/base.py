@@ -10,14 +10,14 @@ from __future__ import annotations
 
 from abc import abstractmethod
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypeVar
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import RecordConstructorArgs
 
-from bioloco_gym.envs.base import MujocoBodyEnv
+from bioloco_gym.envs.base import MujocoBodyEnv, check_keywords, keyword_names
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -142,3 +142,19 @@ class ControllerWrapper(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarr
 
     def _observe(self, body_obs: np.ndarray) -> np.ndarray:
         return np.concatenate([body_obs, self.controller_observation()]).astype(np.float32)
+
+
+ControllerT = TypeVar("ControllerT", bound=ControllerWrapper)
+
+
+def make_stack(body_cls: type[MujocoBodyEnv], controller_cls: type[ControllerT], **kwargs: Any) -> ControllerT:
+    """Build a controller env: each keyword goes to the body or the controller, whichever takes it.
+
+    Raises:
+        ValueError: for a keyword neither takes; the message lists the valid ones.
+    """
+    body_names = keyword_names(body_cls)
+    ctrl_names = keyword_names(controller_cls, "env")
+    check_keywords(kwargs, body_names | ctrl_names)
+    body = body_cls(**{k: v for k, v in kwargs.items() if k in body_names})
+    return controller_cls(body, **{k: v for k, v in kwargs.items() if k in ctrl_names})

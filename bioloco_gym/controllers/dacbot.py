@@ -26,7 +26,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from bioloco_gym.controllers.base import ControllerWrapper, ParamSpec
+from bioloco_gym.controllers.base import ControllerWrapper, ParamSpec, make_stack
 from bioloco_gym.controllers.sensors import LowPass, SensorFailure
 from bioloco_gym.envs.dacbot_body import DACBOTBodyEnv
 from bioloco_gym.neural.reflex import ReflexParams, ReflexState, reflex_initial_state, reflex_step
@@ -92,25 +92,6 @@ class DACBOTController(ControllerWrapper):
         return np.zeros((2, 2))
 
 
-def make_dacbot(
-    *,
-    belt_speed: Any = 0.21,
-    added_mass: Any = (0.0, 0.0),
-    elastic_band: Any = (0.0, 0.0),
-    contact_threshold_n: float = 0.3,
-    target_speed: float | None = None,
-    render_mode: str | None = None,
-    controller: str = "reflex",
-    sensor_failure_time: float | None = None,
-    feedback: bool = True,
-) -> DACBOTController:
-    """Entry point of ``BioLoco/DACBOT-v0``."""
-    body = DACBOTBodyEnv(
-        belt_speed=belt_speed,
-        added_mass=added_mass,
-        elastic_band=elastic_band,
-        contact_threshold_n=contact_threshold_n,
-        target_speed=target_speed,
-        render_mode=render_mode,
-    )
-    return DACBOTController(body, controller=controller, sensor_failure_time=sensor_failure_time, feedback=feedback)
+def make_dacbot(**kwargs: Any) -> DACBOTController:
+    """Entry point of the (not yet registered) ``BioLoco/DACBOT-v0`` (kwargs: the env card's)."""
+    return make_stack(DACBOTBodyEnv, DACBOTController, **kwargs)

@@ -47,7 +47,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from bioloco_gym.controllers.base import ControllerWrapper, ParamSpec
+from bioloco_gym.controllers.base import ControllerWrapper, ParamSpec, make_stack
 from bioloco_gym.envs.lilibot_body import LilibotBodyEnv
 from bioloco_gym.neural.so2 import SO2Params, so2_initial_outputs, so2_step
 from bioloco_gym.neural.vestibular import VestibularParams, vestibular_step
@@ -159,36 +159,6 @@ class LilibotController(ControllerWrapper):
         return self._outputs.copy()
 
 
-def make_lilibot(
-    *,
-    leg_config: str = "all_elbow",
-    terrain: str = "flat",
-    tilt_schedule: Any = None,
-    payload_kg: float = 0.0,
-    grf_noise_n: float = 0.3,
-    target_speed: float | None = None,
-    render_mode: str | None = None,
-    feedback: bool = True,
-    cpg_init: str = "in_phase",
-    vestibular: bool = True,
-    grf_source: str = "foot_sensor",
-    grf_filter: float = 0.6,
-) -> LilibotController:
-    """Entry point of ``BioLoco/Lilibot-v0``: the body env wrapped by its controller."""
-    body = LilibotBodyEnv(
-        leg_config=leg_config,
-        terrain=terrain,
-        tilt_schedule=tilt_schedule,
-        payload_kg=payload_kg,
-        grf_noise_n=grf_noise_n,
-        target_speed=target_speed,
-        render_mode=render_mode,
-    )
-    return LilibotController(
-        body,
-        feedback=feedback,
-        cpg_init=cpg_init,
-        vestibular=vestibular,
-        grf_source=grf_source,
-        grf_filter=grf_filter,
-    )
+def make_lilibot(**kwargs: Any) -> LilibotController:
+    """Entry point of ``BioLoco/Lilibot-v0``: the body env wrapped by its controller (kwargs: the env card's)."""
+    return make_stack(LilibotBodyEnv, LilibotController, **kwargs)

@@ -13,9 +13,10 @@ each env card:
 
 from __future__ import annotations
 
+import inspect
 from abc import abstractmethod
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import Any, ClassVar, TypeVar
 
 import gymnasium as gym
 import mujoco
@@ -357,6 +358,27 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         if self._viewer is not None:
             self._viewer.close()
             self._viewer = None
+
+
+BodyT = TypeVar("BodyT", bound=MujocoBodyEnv)
+
+
+def keyword_names(cls: type, *skip: str) -> set[str]:
+    """Keyword argument names of a class's constructor (minus ``self`` and ``skip``)."""
+    return set(inspect.signature(cls).parameters) - {"self", *skip}
+
+
+def check_keywords(given: dict[str, Any], valid: set[str]) -> None:
+    """Raise a ``ValueError`` naming the valid keywords if ``given`` has others."""
+    unknown = set(given) - valid
+    if unknown:
+        raise ValueError(f"unknown keyword arguments {sorted(unknown)}; valid: {sorted(valid)}")
+
+
+def make_body(body_cls: type[BodyT], **kwargs: Any) -> BodyT:
+    """Build a body env, turning unknown keywords into a ``ValueError`` that lists the valid ones."""
+    check_keywords(kwargs, keyword_names(body_cls))
+    return body_cls(**kwargs)
 
 
 def body_of(env: gym.Env[Any, Any]) -> MujocoBodyEnv:

@@ -40,7 +40,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene
+from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
 from bioloco_gym.envs.dacbot_model import LEG_NAMES, VoltageMotor, robot_xml
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
 
@@ -163,3 +163,8 @@ class DACBOTBodyEnv(MujocoBodyEnv):
             "joint_angles_deg": self.joint_angles_deg,
             "pitch": self.pitch,
         }
+
+
+def make_dacbot_body(**kwargs: Any) -> DACBOTBodyEnv:
+    """Entry point of the registered body env (unknown keywords raise ``ValueError``)."""
+    return make_body(DACBOTBodyEnv, **kwargs)

@@ -55,7 +55,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene
+from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
 from bioloco_gym.envs.lilibot_model import LEG_NAMES, ServoModel, knee_directions, robot_xml
 
 #: Supply voltage (V), motor torque constant (N·m/A) and standby current (A) of an XM430-W350.
@@ -266,3 +266,8 @@ class LilibotBodyEnv(MujocoBodyEnv):
     def _reset_robot(self) -> None:
         if self._plane_mocap >= 0:
             self.data.mocap_quat[self._plane_mocap] = (1.0, 0.0, 0.0, 0.0)
+
+
+def make_lilibot_body(**kwargs: Any) -> LilibotBodyEnv:
+    """Entry point of the registered body env (unknown keywords raise ``ValueError``)."""
+    return make_body(LilibotBodyEnv, **kwargs)
