@@ -10,6 +10,7 @@ from gymnasium.utils.env_checker import check_env as gym_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import bioloco_gym
+from bioloco_gym.controllers.base import ControllerWrapper
 from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
 
 ALL_IDS = sorted({**CONTROLLER_ENVS, **BODY_ENVS})
@@ -35,7 +36,11 @@ WRAPPED_WARNING = "is different from the unwrapped version"
 @pytest.mark.parametrize("env_id", ALL_IDS)
 def test_gymnasium_checker(env_id):
     env = gym.make(env_id)
-    target = env.unwrapped if env_id in BODY_ENVS else env.env.env.env  # controller below gym.make's wrappers
+    target = env.unwrapped
+    if env_id in CONTROLLER_ENVS:  # the controller wrapper, below gym.make's own wrappers
+        target = env
+        while not isinstance(target, ControllerWrapper):
+            target = target.env
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         gym_check_env(target, skip_render_check=True)

@@ -72,3 +72,49 @@ def test_reflex_is_paralysed_without_sensor_changes():
     state, u1 = _settle(reflex_initial_state(np.array([85.0, 85.0])), [85, 178, 85, 178], [0, 0], ticks=40)
     state, u2 = _settle(state, [85, 178, 85, 178], [0, 0], ticks=5)
     np.testing.assert_allclose(u1, u2, atol=1e-9)
+
+
+def _reflex_run(seconds=60.0, **kwargs):
+    from bioloco_gym.controllers.dacbot import make_dacbot
+
+    env = make_dacbot(**kwargs)
+    obs, _ = env.reset(seed=0)
+    action = env.get_wrapper_attr("params").to_action({"motor_gain": 2.2, "aea_threshold": 90.0})
+    contacts, speed, fell = [], [], False
+    for _ in range(int(seconds / env.unwrapped.dt)):
+        obs, _, terminated, _, info = env.step(action)
+        contacts.append(info["foot_contact_samples"])
+        speed.append(info["x_velocity"])
+        if terminated:
+            fell = True
+            break
+    c = np.concatenate(contacts)
+    return c, env.unwrapped.sample_dt, np.array(speed), fell
+
+
+def test_dacbot_reflex_alternates_for_60_s_without_falling():
+    from bioloco_gym.analysis.gait import gait_report
+
+    c, dt, _, fell = _reflex_run()
+    report = gait_report(c, dt, window_s=20.0)
+    assert not fell and report.label == "alternating"
+    assert abs(report.relative_phase[1] - 0.5) <= 0.1
+
+
+def test_dacbot_reflex_is_paralysed_after_sensor_failure():
+    from bioloco_gym.analysis.gait import gait_report
+
+    c, dt, _, _ = _reflex_run(sensor_failure_time=30.0)
+    before = gait_report(c[: len(c) // 2], dt, window_s=10.0)
+    after = gait_report(c[-int(20.0 / dt) :], dt)
+    assert before.label == "alternating" and not any(after.stepping)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (envs_assets/dacbot/README.md): the reflex steps in place and the 0.21 m/s belt carries the "
+    "robot backwards; measured speed over the belt -0.01 m/s",
+)
+def test_dacbot_reflex_walks_at_the_belt_speed():
+    _, _, speed, _ = _reflex_run()
+    assert abs(np.mean(speed[-400:]) - 0.21) <= 0.2 * 0.21
