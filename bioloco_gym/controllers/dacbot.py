@@ -8,7 +8,7 @@ Sensory preprocessing (eq. 1, :class:`~bioloco_gym.controllers.sensors.LowPass`)
 (one env step = one tick). The decoupled AFDC CPGs and the control selection are not built yet
 (``controller="adaptive"`` raises); see the README's DACBOT section.
 
-Action (Box(-1, 1, (2,))): ``motor_gain`` G (1.0 - 3.0, paper 2.2) and ``aea_threshold`` Theta_A (75 - 105 deg,
+Action (Box(-1, 1, (2,))): ``motor_gain`` G (1.0 - 3.0, paper 2.2) and ``aea_threshold`` Theta_A (75 - 120 deg,
 DACBOT gait profile 95).
 
 Observation: the body's 12 values. ``info["cpg"]``: a (2, 2) array of zeros until the CPGs exist.
@@ -39,7 +39,7 @@ class DACBOTController(ControllerWrapper):
 
     param_specs = (
         ParamSpec(name="motor_gain", low=1.0, high=3.0, unit="V", doc="G of eq. 3 (hips; knees scale with it)"),
-        ParamSpec(name="aea_threshold", low=75.0, high=105.0, unit="deg", doc="anterior extreme angle Theta_A"),
+        ParamSpec(name="aea_threshold", low=75.0, high=120.0, unit="deg", doc="anterior extreme angle Theta_A"),
     )
 
     def __init__(

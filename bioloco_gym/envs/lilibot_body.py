@@ -227,9 +227,8 @@ class LilibotBodyEnv(MujocoBodyEnv):
 
     # ---------------------------------------------------------------------------- task pieces
     def has_fallen(self) -> bool:
+        # Both scenes put the walking surface at z = 0 (the tilting plane pivots there).
         height = self.data.xpos[self._trunk_id, 2]
-        if self.terrain == "tilt_plane":
-            height += 0.3 if height < -0.05 else 0.0
         up_z = self.data.xmat[self._trunk_id, 8]
         return bool(height < 0.07 or up_z < 0.5)
 
