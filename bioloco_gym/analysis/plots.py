@@ -28,6 +28,15 @@ def _save(fig: plt.Figure, path: str | Path) -> Path:
     return path
 
 
+def _finish_time_plot(fig: plt.Figure, ax: plt.Axes, ylabel: str, title: str, path: str | Path) -> Path:
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(ylabel)
+    ax.legend(loc="upper right", fontsize=8)
+    ax.set_title(title)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
 def gait_diagram(
     contacts: np.ndarray,
     dt: float,
@@ -64,12 +73,7 @@ def phase_convergence(
     for leg in range(1, phases.shape[1]):
         ax.plot(times, phases[:, leg], "o-", ms=3, label=f"{leg_names[leg]} - {leg_names[0]}")
     ax.set_ylim(0, 1)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("relative phase (cycles)")
-    ax.legend(loc="upper right", fontsize=8)
-    ax.set_title(title or "phase convergence")
-    fig.tight_layout()
-    return _save(fig, path)
+    return _finish_time_plot(fig, ax, "relative phase (cycles)", title or "phase convergence", path)
 
 
 def oscillator_outputs(
@@ -81,9 +85,4 @@ def oscillator_outputs(
     fig, ax = plt.subplots(figsize=(8, 3))
     for leg, name in enumerate(leg_names):
         ax.plot(t, outputs[:, leg, 0], lw=1, label=name)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("CPG output o1")
-    ax.legend(loc="upper right", fontsize=8)
-    ax.set_title(title or "oscillator outputs")
-    fig.tight_layout()
-    return _save(fig, path)
+    return _finish_time_plot(fig, ax, "CPG output o1", title or "oscillator outputs", path)
