@@ -1,0 +1,230 @@
+"""Two-level CPG (rhythm generation + pattern formation + motoneurons) of the Fukuoka lab's pneumatic quadruped.
+
+Seed 000 (Appl. Sci. 2022, 12, 4146), Appendix A, eqs. A1-A5, after Markin et al. 2010; kinetics and values from
+controllers.md 1.1-1.4. Activity-based populations:
+
+    C dV/dt = -I_NaP - I_K - I_L - I_SynE - I_SynI               (A1, type-1: RG, PF, Mn)
+    C dV/dt =               -I_L - I_SynE - I_SynI               (A2, type-2: interneurons)
+    I_SynE = g_SynE (V - E_SynE) (sum_j a_ji f(V_j) + c_i d)
+    I_SynI = g_SynI (V - E_SynI) (sum_j b_ji f(V_j) + w_i feedback + inter-leg terms)   (A3)
+    f(V) = 1 / (1 + exp(-(V - V_1/2) / k)) if V >= V_th else 0                          (A4)
+
+Integrated by exponential Euler at 1 ms: with the gating frozen over a step V relaxes exponentially towards its
+conductance-weighted reversal potential, which is stable at any step although the fastest membrane time
+constant is below 1 ms (the reference code's RK2 at 2 ms needs V clipped to stay bounded). h_NaP likewise.
+The period shifts by about 2 % against a 0.25 ms step (modelling notes).
+
+Network per leg (names in :data:`NEURONS`): the Markin half-centre RG-F / RG-E with In-F / In-E; four PF
+neurons; six motoneurons. Weights not in the public record are **fill-ins** (:data:`FILL_IN`, chosen as
+controllers.md 1.4 suggests and tuned on the burst order, see the tests). Batch axis: legs (and envs), leading.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+#: Neurons of one leg, in array order. Type-1 (NaP + K + leak) first, type-2 (leak only) after.
+NEURONS: tuple[str, ...] = (
+    "RG_F", "RG_E", "PF_Sw", "PF_St", "PF_Lo", "PF_Td", "Mn1", "Mn2", "Mn3", "Mn4", "Mn5", "Mn6",
+    "In_F", "In_E", "In_Td", "In_Lo",
+)  # fmt: skip
+N_TYPE1 = 12
+IDX = {name: i for i, name in enumerate(NEURONS)}
+
+#: Excitatory (pre, post, a) of one leg. Markin 2010 values where they exist (controllers.md 1.3).
+EXCITATORY: tuple[tuple[str, str, float], ...] = (
+    ("RG_F", "In_F", 0.41),  # Markin: RG -> its interneuron
+    ("RG_E", "In_E", 0.41),
+    ("RG_F", "PF_Sw", 0.7),  # Markin RG -> PF
+    ("RG_E", "PF_St", 0.7),
+    ("RG_E", "PF_Td", 0.7),  # fill-in: touch-down = a phasic burst at the start of the extensor phase
+    ("RG_F", "PF_Lo", 0.7),  # fill-in: lift-off = a phasic burst at the start of the flexor phase
+    ("PF_Td", "In_Td", 0.41),  # fill-in: relays that hold stance/swing back while a transition bursts
+    ("PF_Lo", "In_Lo", 0.41),
+    ("PF_Sw", "Mn1", 1.95),  # fill-in motor map (controllers.md 1.4 suggestion, cat-like)
+    ("PF_St", "Mn2", 1.3),
+    ("PF_Lo", "Mn3", 1.0),
+    ("PF_Sw", "Mn3", 1.0),
+    ("PF_Td", "Mn4", 1.0),
+    ("PF_St", "Mn4", 1.0),
+    ("PF_Sw", "Mn5", 1.5),
+    ("PF_St", "Mn6", 1.3),
+    ("PF_Lo", "Mn6", 1.3),
+)
+#: Inhibitory (pre, post, b) of one leg.
+INHIBITORY: tuple[tuple[str, str, float], ...] = (
+    ("In_E", "RG_F", 2.2),  # Markin half-centre
+    ("In_F", "RG_E", 2.2),
+    ("In_E", "PF_Sw", 6.6),  # Markin
+    ("In_F", "PF_St", 6.6),
+    ("In_Td", "PF_St", 3.0),  # fill-in: the PF neurons inhibit each other (seed, section 2.3.1)
+    ("In_Lo", "PF_Sw", 3.0),
+    ("In_E", "PF_Lo", 6.6),  # fill-in: no lift-off during the extensor phase, no touch-down during flexion
+    ("In_F", "PF_Td", 6.6),
+)
+#: Tonic drive gains c_i (Markin: 0.08 to RG, 0.4 to PF); motoneurons get none.
+DRIVE: dict[str, float] = {"RG_F": 0.08, "RG_E": 0.08, "PF_Sw": 0.4, "PF_St": 0.4, "PF_Lo": 0.2, "PF_Td": 0.2}
+#: tau_h,max (ms) of the transition neurons: fast NaP inactivation makes them burst phasically (fill-in).
+TRANSITION_TAU_H = 60.0
+#: Which values above are not in the public record.
+FILL_IN = ("PF_Lo/PF_Td wiring, drive and tau_h", "In_Td/In_Lo", "motoneuron map")
+
+
+@dataclass(frozen=True, kw_only=True)
+class NeuronParams:
+    """Membrane parameters (controllers.md 1.2; pF, nS, mV, ms).
+
+    Attributes:
+        c: Capacitance.
+        g_nap: g_NaP of RG, PF, Mn.
+        g_k: g_K of type-1 neurons.
+        g_leak: g_L.
+        g_syn_e: g_SynE.
+        g_syn_i: g_SynI.
+        e_na: E_Na.
+        e_k: E_K.
+        e_leak: E_L of type-1 neurons.
+        e_leak_inter: E_L of interneurons.
+        e_syn_e: E_SynE.
+        e_syn_i: E_SynI.
+        tau_h_rg: tau_h,max of RG (Fukuoka code: 300 ms).
+        tau_h_other: tau_h,max of PF and Mn (600 ms).
+        v_half: V_1/2 of f(V) (RG, PF, interneurons).
+        k: k of f(V).
+        v_half_mn: V_1/2 of the motoneurons (Fukuoka code).
+        k_mn: k of the motoneurons.
+        v_th: V_th.
+    """
+
+    c: float = 20.0
+    g_nap: tuple[float, float, float] = (3.5, 0.5, 0.3)
+    g_k: float = 4.5
+    g_leak: float = 1.6
+    g_syn_e: float = 10.0
+    g_syn_i: float = 10.0
+    e_na: float = 55.0
+    e_k: float = -80.0
+    e_leak: float = -64.0
+    e_leak_inter: float = -60.0
+    e_syn_e: float = -10.0
+    e_syn_i: float = -70.0
+    tau_h_rg: float = 300.0
+    tau_h_other: float = 600.0
+    v_half: float = -30.0
+    k: float = 8.0
+    v_half_mn: float = -40.0
+    k_mn: float = 2.0
+    v_th: float = -50.0
+
+
+@dataclass(frozen=True, kw_only=True)
+class TwoLevelParams:
+    """Parameters of a batch of two-level CPGs.
+
+    Attributes:
+        drive: Tonic descending drive d.
+        feedback_gain: w, leg-load feedback onto RG-F (A3, A5).
+        dt_ms: Integration step.
+        neuron: Membrane parameters.
+    """
+
+    drive: float = 1.4
+    feedback_gain: float = 0.0
+    dt_ms: float = 1.0
+    neuron: NeuronParams = field(default_factory=NeuronParams)
+
+    def __post_init__(self) -> None:
+        if self.drive < 0 or self.feedback_gain < 0 or self.dt_ms <= 0:
+            raise ValueError("drive and feedback_gain must be >= 0 and dt_ms > 0")
+
+
+def _matrix(edges: tuple[tuple[str, str, float], ...]) -> np.ndarray:
+    m = np.zeros((len(NEURONS), len(NEURONS)))
+    for pre, post, w in edges:
+        m[IDX[pre], IDX[post]] = w
+    return m
+
+
+_A = _matrix(EXCITATORY)
+_B = _matrix(INHIBITORY)
+_C = np.array([DRIVE.get(n, 0.0) for n in NEURONS])
+_TYPE1 = np.arange(len(NEURONS)) < N_TYPE1
+_IS_RG = np.isin(np.arange(len(NEURONS)), [IDX["RG_F"], IDX["RG_E"]])
+_IS_MN = np.array([n.startswith("Mn") for n in NEURONS])
+_IS_TRANSITION = np.isin(np.arange(len(NEURONS)), [IDX["PF_Td"], IDX["PF_Lo"]])
+
+
+def population_output(v: np.ndarray, p: NeuronParams) -> np.ndarray:
+    """f(V) of eq. A4 for every neuron (motoneurons with their own V_1/2 and k)."""
+    v_half = np.where(_IS_MN, p.v_half_mn, p.v_half)
+    k = np.where(_IS_MN, p.k_mn, p.k)
+    return np.where(v >= p.v_th, 1.0 / (1.0 + np.exp(-(v - v_half) / k)), 0.0)
+
+
+@dataclass(frozen=True)
+class TwoLevelState:
+    """Membrane potentials v (..., 16) and NaP inactivation h (..., 16) of a batch of legs."""
+
+    v: np.ndarray
+    h: np.ndarray
+
+    @property
+    def outputs(self) -> np.ndarray:
+        """Population outputs f(V), (..., 16), with the default membrane parameters."""
+        return population_output(self.v, NeuronParams())
+
+
+def two_level_initial_state(n_legs: int, extensor_first: np.ndarray | None = None) -> TwoLevelState:
+    """Initial state: RG-F/RG-E at -20/-40 mV or, for legs marked ``extensor_first``, -40/-20 (as S2)."""
+    v = np.full((n_legs, len(NEURONS)), -40.0)
+    ext = np.zeros(n_legs, dtype=bool) if extensor_first is None else np.asarray(extensor_first, bool)
+    v[:, IDX["RG_F"]] = np.where(ext, -40.0, -20.0)
+    v[:, IDX["RG_E"]] = np.where(ext, -20.0, -40.0)
+    return TwoLevelState(v=v, h=np.zeros_like(v))
+
+
+def two_level_step(
+    state: TwoLevelState,
+    params: TwoLevelParams,
+    *,
+    feedback: np.ndarray | float = 0.0,
+    coupling: np.ndarray | None = None,
+) -> TwoLevelState:
+    """One exponential-Euler step of a batch of legs.
+
+    Args:
+        state: State at t.
+        params: Parameters.
+        feedback: (legs,) leg-load feedback of eq. A5, inhibiting RG-F with gain w.
+        coupling: Optional (legs, legs) inter-leg weights between RG neurons of the same kind (w_kj: from
+            leg k to leg j); negative = inhibitory (the paper's alpha), positive = excitatory (beta).
+    """
+    p = params.neuron
+    v, h = state.v, state.h
+    f = population_output(v, p)
+    exc = f @ _A + _C * params.drive
+    inh = f @ _B
+    inh[..., IDX["RG_F"]] += params.feedback_gain * np.asarray(feedback)
+    if coupling is not None:
+        rg = [IDX["RG_F"], IDX["RG_E"]]  # RG-F couples to RG-F, RG-E to RG-E
+        exc[..., rg] += np.clip(coupling, 0.0, None).T @ f[..., rg]
+        inh[..., rg] += np.clip(-coupling, 0.0, None).T @ f[..., rg]
+
+    g_nap = np.select([_IS_RG, _IS_MN], [p.g_nap[0], p.g_nap[2]], p.g_nap[1]) * _TYPE1
+    m_nap = 1.0 / (1.0 + np.exp(-(v + 47.1) / 3.1))
+    m_k = 1.0 / (1.0 + np.exp(-(v + 44.5) / 5.0))
+    g_na = g_nap * m_nap * h
+    g_k = p.g_k * _TYPE1 * m_k**4
+    e_leak = np.where(_TYPE1, p.e_leak, p.e_leak_inter)
+    g_e, g_i = p.g_syn_e * exc, p.g_syn_i * inh
+    g_total = g_na + g_k + p.g_leak + g_e + g_i
+    v_inf = (g_na * p.e_na + g_k * p.e_k + p.g_leak * e_leak + g_e * p.e_syn_e + g_i * p.e_syn_i) / g_total
+    v_new = v_inf + (v - v_inf) * np.exp(-params.dt_ms * g_total / p.c)
+
+    h_inf = 1.0 / (1.0 + np.exp((v + 51.0) / 4.0))
+    tau_max = np.select([_IS_RG, _IS_TRANSITION], [p.tau_h_rg, TRANSITION_TAU_H], p.tau_h_other)
+    tau_h = tau_max / np.cosh((v + 51.0) / 8.0)
+    h_new = h_inf + (h - h_inf) * np.exp(-params.dt_ms / tau_h)
+    return TwoLevelState(v=v_new, h=np.where(_TYPE1, h_new, 0.0))

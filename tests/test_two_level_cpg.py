@@ -1,0 +1,93 @@
+"""The two-level CPG of the pneumatic quadruped (seed 000, Appendix A) without a body: rhythm and pattern."""
+
+import numpy as np
+import pytest
+
+from bioloco_gym.neural.two_level_cpg import (
+    IDX,
+    TwoLevelParams,
+    population_output,
+    two_level_initial_state,
+    two_level_step,
+)
+
+
+def run(drive, ms=8000, legs=1):
+    params = TwoLevelParams(drive=drive)
+    state = two_level_initial_state(legs)
+    out = []
+    for _ in range(ms):
+        state = two_level_step(state, params)
+        out.append(population_output(state.v, params.neuron))
+    return np.array(out)[3000:]  # drop the start-up
+
+
+def period_ms(trace):
+    up = np.flatnonzero((trace[:-1] < 0.25) & (trace[1:] >= 0.25))
+    return float(np.mean(np.diff(up))) if len(up) > 2 else None
+
+
+@pytest.mark.parametrize("drive, expected_ms", [(1.4, 640.0), (2.0, 440.0)])
+def test_rg_period_depends_on_tonic_drive_as_the_reference_states(drive, expected_ms):
+    # controllers.md 1.3, sim-checked: d = 1.4 -> 0.64 s, d = 2.0 -> 0.44 s with tau_h,max(RG) = 300 ms.
+    out = run(drive)
+    assert period_ms(out[:, 0, IDX["RG_F"]]) == pytest.approx(expected_ms, rel=0.05)
+
+
+def test_low_drive_is_quiescent():
+    out = run(1.0)  # reference: no oscillation, RG at about -42.5 mV
+    assert np.ptp(out[-2000:, 0, IDX["RG_F"]]) < 1e-3
+
+
+def test_rg_flexor_and_extensor_alternate():
+    out = run(1.4)
+    f, e = out[:, 0, IDX["RG_F"]], out[:, 0, IDX["RG_E"]]
+    assert np.corrcoef(f, e)[0, 1] < -0.5
+
+
+def test_step_is_pure_and_batched():
+    params = TwoLevelParams()
+    state = two_level_initial_state(3, extensor_first=np.array([False, True, False]))
+    v_before = state.v.copy()
+    new = two_level_step(state, params, feedback=np.zeros(3))
+    np.testing.assert_array_equal(state.v, v_before)
+    np.testing.assert_allclose(new.v[0], new.v[2])
+    assert not np.allclose(new.v[0], new.v[1])
+
+
+def _gated_feedback_run(gain, ms=10000):
+    """Leg load fed back while the extensor leads (stance), as the robot's stance-gated load signal."""
+    params = TwoLevelParams(drive=1.4, feedback_gain=gain)
+    state = two_level_initial_state(1)
+    ext, flex = [], []
+    for _ in range(ms):
+        out = population_output(state.v, params.neuron)[0]
+        stance = np.array([float(out[IDX["RG_E"]] > out[IDX["RG_F"]])])
+        state = two_level_step(state, params, feedback=stance)
+        ext.append(out[IDX["RG_E"]])
+        flex.append(out[IDX["RG_F"]])
+    return np.array(ext[3000:]), np.array(flex[3000:])
+
+
+def test_leg_load_feedback_lengthens_stance_and_cycle_and_too_much_stops_it():
+    e0, f0 = _gated_feedback_run(0.0)
+    e1, f1 = _gated_feedback_run(0.02)
+    assert np.mean(e1 > f1) > np.mean(e0 > f0) + 0.01  # feedback inhibits RG-F: longer extensor phase
+    assert period_ms(e1) > 1.05 * period_ms(e0)  # the cycle lengthens (paper: 0.47 -> 0.58 s on the robot)
+    e2, f2 = _gated_feedback_run(0.1)
+    assert np.mean(e2 > f2) > 0.99  # too large a gain holds the leg in stance (paper: the robot fails)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap: with the fill-in PF wiring PF_td and PF_st (and PF_lf and PF_sw) start together at the RG "
+    "phase switch; the transition neurons do not yet burst phasically (README, pneumatic quadruped)",
+)
+def test_pf_neurons_burst_in_order_td_st_lf_sw():
+    out = run(1.4)[:, 0]
+    rg_e = out[:, IDX["RG_E"]]
+    cycle = np.flatnonzero((rg_e[:-1] < 0.2) & (rg_e[1:] >= 0.2))
+    a, b = cycle[1], cycle[2]
+    peaks = {n: np.argmax(out[a:b, IDX[n]]) for n in ("PF_Td", "PF_St", "PF_Lo", "PF_Sw")}
+    onsets = [peaks["PF_Td"], peaks["PF_St"], peaks["PF_Lo"], peaks["PF_Sw"]]
+    assert onsets == sorted(onsets) and min(np.diff(onsets)) > 0.05 * (b - a)
