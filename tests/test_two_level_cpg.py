@@ -34,6 +34,13 @@ def test_rg_period_depends_on_tonic_drive_as_the_reference_states(drive, expecte
     assert period_ms(out[:, 0, IDX["RG_F"]]) == pytest.approx(expected_ms, rel=0.05)
 
 
+def test_transition_neurons_burst_briefly_at_the_phase_switches():
+    out = run(1.4)[:, 0]
+    for name in ("PF_Td", "PF_Lo"):
+        x = out[:, IDX[name]]
+        assert 0.0 < np.mean(x > 0.5 * x.max()) < 0.15  # a burst, not a plateau over the phase
+
+
 def test_low_drive_is_quiescent():
     out = run(1.0)  # reference: no oscillation, RG at about -42.5 mV
     assert np.ptp(out[-2000:, 0, IDX["RG_F"]]) < 1e-3
@@ -80,8 +87,8 @@ def test_leg_load_feedback_lengthens_stance_and_cycle_and_too_much_stops_it():
 
 @pytest.mark.xfail(
     strict=True,
-    reason="known gap: with the fill-in PF wiring PF_td and PF_st (and PF_lf and PF_sw) start together at the RG "
-    "phase switch; the transition neurons do not yet burst phasically (README, pneumatic quadruped)",
+    reason="known gap: with the fill-in PF wiring PF_td and PF_lf burst phasically at the RG phase switches, "
+    "but PF_st (PF_sw) peaks 4 ms before PF_td (PF_lf) instead of after it (README, pneumatic quadruped)",
 )
 def test_pf_neurons_burst_in_order_td_st_lf_sw():
     out = run(1.4)[:, 0]

@@ -39,8 +39,8 @@ EXCITATORY: tuple[tuple[str, str, float], ...] = (
     ("RG_E", "In_E", 0.41),
     ("RG_F", "PF_Sw", 0.7),  # Markin RG -> PF
     ("RG_E", "PF_St", 0.7),
-    ("RG_E", "PF_Td", 0.7),  # fill-in: touch-down = a phasic burst at the start of the extensor phase
-    ("RG_F", "PF_Lo", 0.7),  # fill-in: lift-off = a phasic burst at the start of the flexor phase
+    ("RG_E", "PF_Td", 0.3),  # fill-in: touch-down = a phasic burst at the start of the extensor phase
+    ("RG_F", "PF_Lo", 0.3),  # fill-in: lift-off = a phasic burst at the start of the flexor phase
     ("PF_Td", "In_Td", 0.41),  # fill-in: relays that hold stance/swing back while a transition bursts
     ("PF_Lo", "In_Lo", 0.41),
     ("PF_Sw", "Mn1", 1.95),  # fill-in motor map (controllers.md 1.4 suggestion, cat-like)
@@ -65,9 +65,12 @@ INHIBITORY: tuple[tuple[str, str, float], ...] = (
     ("In_F", "PF_Td", 6.6),
 )
 #: Tonic drive gains c_i (Markin: 0.08 to RG, 0.4 to PF); motoneurons get none.
-DRIVE: dict[str, float] = {"RG_F": 0.08, "RG_E": 0.08, "PF_Sw": 0.4, "PF_St": 0.4, "PF_Lo": 0.2, "PF_Td": 0.2}
+DRIVE: dict[str, float] = {"RG_F": 0.08, "RG_E": 0.08, "PF_Sw": 0.4, "PF_St": 0.4}
 #: tau_h,max (ms) of the transition neurons: fast NaP inactivation makes them burst phasically (fill-in).
-TRANSITION_TAU_H = 60.0
+TRANSITION_TAU_H = 40.0
+#: g_NaP (nS) of the transition neurons (fill-in; the PF value is 0.5): a strong, fast-inactivating NaP
+#: current turns the RG phase switch into a 15-30 ms burst instead of a plateau.
+TRANSITION_G_NAP = 3.5
 #: Which values above are not in the public record.
 FILL_IN = ("PF_Lo/PF_Td wiring, drive and tau_h", "In_Td/In_Lo", "motoneuron map")
 
@@ -212,7 +215,8 @@ def two_level_step(
         exc[..., rg] += np.clip(coupling, 0.0, None).T @ f[..., rg]
         inh[..., rg] += np.clip(-coupling, 0.0, None).T @ f[..., rg]
 
-    g_nap = np.select([_IS_RG, _IS_MN], [p.g_nap[0], p.g_nap[2]], p.g_nap[1]) * _TYPE1
+    g_nap = np.select([_IS_RG, _IS_MN, _IS_TRANSITION], [p.g_nap[0], p.g_nap[2], TRANSITION_G_NAP], p.g_nap[1])
+    g_nap = g_nap * _TYPE1
     m_nap = 1.0 / (1.0 + np.exp(-(v + 47.1) / 3.1))
     m_k = 1.0 / (1.0 + np.exp(-(v + 44.5) / 5.0))
     g_na = g_nap * m_nap * h
