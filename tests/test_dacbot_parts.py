@@ -74,12 +74,12 @@ def test_reflex_is_paralysed_without_sensor_changes():
     np.testing.assert_allclose(u1, u2, atol=1e-9)
 
 
-def _reflex_run(seconds=60.0, **kwargs):
+def _reflex_run(seconds=60.0, gain=2.2, aea=90.0, **kwargs):
     from bioloco_gym.controllers.dacbot import make_dacbot
 
     env = make_dacbot(**kwargs)
     obs, _ = env.reset(seed=0)
-    action = env.get_wrapper_attr("params").to_action({"motor_gain": 2.2, "aea_threshold": 90.0})
+    action = env.get_wrapper_attr("params").to_action({"motor_gain": gain, "aea_threshold": aea})
     contacts, speed, fell = [], [], False
     for _ in range(int(seconds / env.unwrapped.dt)):
         obs, _, terminated, _, info = env.step(action)
@@ -92,13 +92,29 @@ def _reflex_run(seconds=60.0, **kwargs):
     return c, env.unwrapped.sample_dt, np.array(speed), fell
 
 
-def test_dacbot_reflex_alternates_for_60_s_without_falling():
+#: A neighbourhood of reflex parameters around G = 2.2, Theta_A = 90 deg: claims must hold across it.
+NEIGHBOURHOOD = [(g, a) for g in (2.1, 2.2, 2.3) for a in (89.0, 90.0, 91.0)]
+
+
+def test_dacbot_reflex_steps_for_60_s_without_falling_across_parameters():
     from bioloco_gym.analysis.gait import gait_report
 
-    c, dt, _, fell = _reflex_run()
-    report = gait_report(c, dt, window_s=20.0)
-    assert not fell and report.label == "alternating"
-    assert abs(report.relative_phase[1] - 0.5) <= 0.1
+    for gain, aea in NEIGHBOURHOOD:
+        c, dt, _, fell = _reflex_run(gain=gain, aea=aea)
+        assert not fell, (gain, aea)
+        assert all(gait_report(c, dt, window_s=20.0).stepping), (gain, aea)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (envs_assets/dacbot/README.md): left-right alternation (0.5 +- 0.1) holds in only 2 of the 9 "
+    "neighbouring (G, Theta_A) settings; the others step irregularly",
+)
+def test_dacbot_reflex_alternates_across_parameters():
+    from bioloco_gym.analysis.gait import gait_report
+
+    labels = [gait_report(*_reflex_run(gain=g, aea=a)[:2], window_s=20.0).label for g, a in NEIGHBOURHOOD]
+    assert labels.count("alternating") >= 8, labels
 
 
 def test_dacbot_reflex_is_paralysed_after_sensor_failure():
@@ -107,13 +123,13 @@ def test_dacbot_reflex_is_paralysed_after_sensor_failure():
     c, dt, _, _ = _reflex_run(sensor_failure_time=30.0)
     before = gait_report(c[: len(c) // 2], dt, window_s=10.0)
     after = gait_report(c[-int(20.0 / dt) :], dt)
-    assert before.label == "alternating" and not any(after.stepping)
+    assert all(before.stepping) and not any(after.stepping)
 
 
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (envs_assets/dacbot/README.md): the reflex steps in place and the 0.21 m/s belt carries the "
-    "robot backwards; measured speed over the belt -0.01 m/s",
+    "robot backwards; measured speed over the belt -0.01 to -0.05 m/s",
 )
 def test_dacbot_reflex_walks_at_the_belt_speed():
     _, _, speed, _ = _reflex_run()
