@@ -180,9 +180,12 @@ def test_feedback_false_changes_only_gamma():
     assert not np.array_equal(info_on["cpg"], info_off["cpg"])  # only the feedback differs
 
 
-def test_unstable_physics_ends_episode_with_finite_observation():
+@pytest.mark.parametrize("steps_before", [0, 5])
+def test_unstable_physics_ends_episode_with_finite_observation(steps_before):
     env = gym.make("BioLoco/Lilibot-v0")
     env.reset(seed=0)
+    for _ in range(steps_before):
+        env.step(np.zeros(5))
     env.unwrapped.data.qvel[:] = 1e12  # blow the simulation up
     obs, _, terminated, _, info = env.step(np.zeros(5))
     assert terminated and info["physics_unstable"]

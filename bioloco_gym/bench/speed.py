@@ -1,8 +1,8 @@
 """``bioloco bench speed``: env throughput against raw ``mj_step`` on the same model, in one process run.
 
 The ratio that matters (ARCHITECTURE.md section 5) is physics steps per second inside the env divided by
-physics steps per second of a bare ``mj_step`` loop on a copy of the same compiled model. Each figure is a
-median over ``repeats``.
+physics steps per second of a bare ``mj_step`` loop on the same compiled model, both timed in turn within each
+repeat; every figure is a median over ``repeats``.
 """
 
 from __future__ import annotations
@@ -64,15 +64,20 @@ def env_speed(
             mujoco.mj_step(model, data, nstep=substeps)
 
     run_env(10)
-    env_rate = _median_rate(run_env, steps, repeats)
-    raw_rate = _median_rate(run_raw, steps, repeats)
+    # Env and raw loops alternate within each repeat, so both see the same machine load; the ratio is the median
+    # of the per-repeat ratios.
+    env_rates, raw_rates = [], []
+    for _ in range(repeats):
+        env_rates.append(_median_rate(run_env, steps, 1))
+        raw_rates.append(_median_rate(run_raw, steps, 1))
+    env_rate, raw_rate = statistics.median(env_rates), statistics.median(raw_rates)
     result: dict[str, Any] = {
         "env_id": env_id,
         "physics_substeps_per_env_step": substeps,
         "env_steps_per_s": env_rate,
         "env_physics_steps_per_s": env_rate * substeps,
         "raw_mj_step_per_s": raw_rate * substeps,
-        "ratio": env_rate / raw_rate,
+        "ratio": statistics.median(e / r for e, r in zip(env_rates, raw_rates, strict=True)),
         "vector": {},
     }
     env.close()

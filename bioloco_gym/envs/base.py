@@ -208,6 +208,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         """
         if self._unstable:
             return
+        tick_start = float(self.data.time)
         np.clip(ctrl, self._ctrl_lo, self._ctrl_hi, out=self.data.ctrl[: self.nu])
         substeps = self.clock.substeps_per_sample
         sensordata = self.data.sensordata
@@ -217,14 +218,14 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             self._before_substeps()
             mujoco.mj_step(self.model, self.data, nstep=substeps)
             # Only copies here; everything derived from the samples is computed once per step, vectorised.
-            np.take(sensordata, self._sampled_adr, out=self._sensor_buf[i])
+            sensordata.take(self._sampled_adr, out=self._sensor_buf[i])
             self._force_buf[i] = forces
             self._velocity_buf[i] = velocities
             i += 1
         self._sample_index = i
         self._on_tick(self._sensor_buf[i - 1] + self._noise_buf[i - 1])
         # Once per tick is enough: MuJoCo's warning counters only grow until the next reset.
-        if not self._physics_ok():
+        if not self._physics_ok(tick_start):
             self._unstable = True
 
     def configure_sampling(self, sensor_adr: np.ndarray, noise_std: float) -> None:
@@ -240,17 +241,25 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         return spaces.Box(-self.OBS_LIMIT, self.OBS_LIMIT, (size,), dtype=np.float32)
 
     def _clipped_observation(self) -> np.ndarray:
-        obs = np.nan_to_num(self._observation(), nan=0.0, posinf=self.OBS_LIMIT, neginf=-self.OBS_LIMIT)
-        return np.clip(obs, -self.OBS_LIMIT, self.OBS_LIMIT).astype(np.float32)
+        obs = np.clip(self._observation(), -self.OBS_LIMIT, self.OBS_LIMIT)
+        if not np.isfinite(obs).all():  # only NaN survives the clip
+            obs = np.nan_to_num(obs, nan=0.0)
+        return obs.astype(np.float32)
 
-    def _physics_ok(self) -> bool:
+    def _physics_ok(self, tick_start: float) -> bool:
+        # On bad accelerations, positions or velocities MuJoCo warns and resets the data, which restarts the clock:
+        # a tick that did not advance the clock by its full length is the cheap sign. A tick that starts at 0
+        # cannot tell a reset from a start, so there the warning counters are read.
+        if not np.isfinite(self.data.qvel).all():
+            return False
+        if tick_start > 0.0:
+            return abs(float(self.data.time) - tick_start - self.tick_dt) < 0.5 * float(self.model.opt.timestep)
         warnings = self.data.warning
-        bad = (
+        return (
             warnings[mujoco.mjtWarning.mjWARN_BADQACC].number
             + warnings[mujoco.mjtWarning.mjWARN_BADQPOS].number
             + warnings[mujoco.mjtWarning.mjWARN_BADQVEL].number
-        )
-        return bad == 0 and bool(np.isfinite(self.data.qpos).all() and np.isfinite(self.data.qvel).all())
+        ) == 0
 
     def begin_step(self) -> None:
         """Start the sample buffers of a new env step (called by :meth:`step` and controller wrappers)."""
@@ -289,7 +298,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             "foot_contact": self.foot_contact(),
             "foot_contact_samples": self._contacts_from_samples(samples),
             "x_velocity": distance / (n * self.sample_dt),
-            "power": float(np.mean(self._step_power)),
+            "power": float(self._step_power.sum()) / n,
             "fallen": False,
             "time": float(self.data.time),
             **self._extra_info(),

@@ -78,6 +78,9 @@ DEFAULT_TILT_SCHEDULE: tuple[tuple[float, float, float], ...] = (
 )
 
 TERRAINS = ("flat", "tilt_plane")
+#: Eqs. 3-4 of the paper in this env's leg order (LF, RF, LH, RH); the paper numbers legs RF, RH, LF, LH.
+_GRF_SLOPE = np.array([-1.1, 1.1, -1.1, 1.1])
+_GRF_INTERCEPT = np.array([-0.25, -0.3, -0.3, -0.25])
 
 
 def _roll_pitch(quat: np.ndarray) -> tuple[float, float]:
@@ -202,11 +205,9 @@ class LilibotBodyEnv(MujocoBodyEnv):
         knee = slice(2, None, 3)
         current = self.motor_currents[knee]
         velocity = self.joint_velocities[knee]
-        k = np.array([-1.1, 1.1, -1.1, 1.1])  # LF, RF, LH, RH
-        b0 = np.array([-0.25, -0.3, -0.3, -0.25])
         # Stance loads the knee in extension; the sign below makes that a positive current in the
         # right-leg frame, so the paper's k > 0 reads load as positive there.
-        return np.clip(k * -current + b0 + 1.2 * velocity, 0.0, 1.2)
+        return np.clip(_GRF_SLOPE * -current + _GRF_INTERCEPT + 1.2 * velocity, 0.0, 1.2)
 
     def _power_from_samples(self, forces: np.ndarray, velocities: np.ndarray) -> np.ndarray:
         current = np.abs(forces).sum(axis=1) / TORQUE_CONSTANT + STANDBY_CURRENT * forces.shape[1]
