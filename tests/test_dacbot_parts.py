@@ -74,12 +74,13 @@ def test_reflex_is_paralysed_without_sensor_changes():
     np.testing.assert_allclose(u1, u2, atol=1e-9)
 
 
-def _reflex_run(seconds=60.0, gain=2.2, aea=90.0, **kwargs):
+def _reflex_run(seconds=60.0, gain=2.2, aea=90.0, controller="reflex", **kwargs):
     from bioloco_gym.controllers.dacbot import make_dacbot
 
-    env = make_dacbot(**kwargs)
+    env = make_dacbot(controller=controller, **kwargs)
     obs, _ = env.reset(seed=0)
-    action = env.get_wrapper_attr("params").to_action({"motor_gain": gain, "aea_threshold": aea})
+    values = {"motor_gain": gain, "aea_threshold": aea, "learning_rate": 1.0, "cpg_amplitude": 2.2}
+    action = env.get_wrapper_attr("params").to_action(values)
     contacts, speed, fell = [], [], False
     for _ in range(int(seconds / env.unwrapped.dt)):
         obs, _, terminated, _, info = env.step(action)
@@ -134,3 +135,26 @@ def test_dacbot_reflex_is_paralysed_after_sensor_failure():
 def test_dacbot_reflex_walks_at_the_belt_speed():
     _, _, speed, _ = _reflex_run()
     assert abs(np.mean(speed[-400:]) - 0.21) <= 0.2 * 0.21
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (README, DACBOT): the reflex steps irregularly (0.3-1.1 Hz over 10 s windows), and the AFDCs "
+    "settle at 0.23 Hz instead of the stepping frequency",
+)
+def test_dacbot_cpgs_learn_the_stepping_frequency_within_45_s():
+    from bioloco_gym.analysis.gait import gait_report
+    from bioloco_gym.controllers.dacbot import make_dacbot
+
+    env = make_dacbot(controller="adaptive")
+    obs, _ = env.reset(seed=0)
+    values = {"motor_gain": 2.2, "aea_threshold": 90.0, "learning_rate": 1.0, "cpg_amplitude": 2.2}
+    action = env.get_wrapper_attr("params").to_action(values)
+    contacts, freq = [], []
+    for _ in range(int(60.0 / env.unwrapped.dt)):
+        obs, _, _, _, info = env.step(action)
+        contacts.append(info["foot_contact_samples"])
+        freq.append(info["cpg"][:, 2])
+    report = gait_report(np.concatenate(contacts), env.unwrapped.sample_dt, window_s=15.0)
+    stepping_hz = 1.0 / report.period
+    assert np.all(np.abs(np.array(freq)[int(45.0 / env.unwrapped.dt) :] - stepping_hz) < 0.1 * stepping_hz)
