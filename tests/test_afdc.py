@@ -52,3 +52,13 @@ def test_speed_change_raises_the_frequency_within_10_s():
     _, freq, _ = drive([0.53, 0.53], 20.0, state=state)
     settled = np.flatnonzero(np.abs(freq[:, 0] - 0.53) < 0.053)
     assert settled.size and settled[0] / TICK_HZ < 10.0  # paper: 0.45 -> 0.53 Hz in ~6 s
+
+
+def test_without_learning_the_frequency_stays_put():
+    # The mechanism switched off (mu = 0): the same input leaves the oscillators at their 0.8 Hz.
+    p = AFDCParams()
+    state = afdc_initial_state(2, p)
+    for t in range(int(60 * TICK_HZ)):
+        signal = 0.2 * np.sin(2 * np.pi * 0.45 * t / TICK_HZ - np.array([0.0, np.pi]))
+        state = afdc_step(state, p, signal, mu=0.0)
+    assert np.allclose(state.frequency * TICK_HZ, 0.8)
