@@ -47,3 +47,15 @@ def hand_tuned(env: gym.Env[Any, Any]) -> HandTunedPolicy:
     preset = preset_for(env.spec.id)
     param_map = env.get_wrapper_attr("params")
     return HandTunedPolicy(param_map.to_action(dict(preset.values)), preset)
+
+
+def default_policy(env: gym.Env[Any, Any]) -> HandTunedPolicy:
+    """The hand-tuned policy where the env has a preset; otherwise the all-zero (mid-range) action.
+
+    Used by benchmarks and rendering, which must run on body envs too.
+    """
+    try:
+        return hand_tuned(env)
+    except ValueError:
+        zero = np.zeros(env.action_space.shape or (), dtype=np.float32)
+        return HandTunedPolicy(zero, Preset(name="mid_range", env_id=env.spec.id if env.spec else "", values={}))

@@ -7,7 +7,6 @@ from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
-import numpy as np
 
 
 def render_video(
@@ -21,15 +20,11 @@ def render_video(
     os.environ.setdefault("PYOPENGL_PLATFORM", os.environ["MUJOCO_GL"])
     import imageio.v2 as imageio
 
-    import bioloco_gym
     from bioloco_gym.envs.base import body_of
+    from bioloco_gym.policies import default_policy
 
     env = gym.make(env_id, render_mode="rgb_array", **env_kwargs)
-    try:
-        policy = bioloco_gym.hand_tuned(env)
-        act = lambda obs: policy.predict(obs)[0]  # noqa: E731
-    except ValueError:
-        act = lambda obs: np.zeros(env.action_space.shape or (), dtype=np.float32)  # noqa: E731
+    policy = default_policy(env)
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     obs, _ = env.reset(seed=seed)
@@ -37,7 +32,7 @@ def render_video(
     try:
         with imageio.get_writer(out, fps=fps, macro_block_size=1) as writer:
             for i in range(int(round(seconds / body_of(env).dt))):
-                obs, _, terminated, truncated, _ = env.step(act(obs))
+                obs, _, terminated, truncated, _ = env.step(policy.predict(obs)[0])
                 if i % every == 0:
                     writer.append_data(env.render())  # type: ignore[attr-defined]
                 if terminated or truncated:

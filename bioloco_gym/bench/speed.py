@@ -18,6 +18,7 @@ import mujoco
 import numpy as np
 
 from bioloco_gym.envs.base import body_of
+from bioloco_gym.policies import default_policy
 
 
 def _median_rate(fn: Any, n: int, repeats: int) -> float:
@@ -38,16 +39,11 @@ def env_speed(
     vec_steps: int = 50,
 ) -> dict[str, Any]:
     """Speed figures of one env id (see the module docstring)."""
-    import bioloco_gym
-
     env = gym.make(env_id)
     body = body_of(env)
     obs, _ = env.reset(seed=0)
-    try:
-        action = bioloco_gym.hand_tuned(env).action
-    except ValueError:
-        action = np.zeros(env.action_space.shape or (), dtype=np.float32)
-    substeps = body.clock.substeps_per_sample * body.clock.samples_per_tick * body.clock.ticks_per_step
+    action = default_policy(env).action
+    substeps = body.clock.substeps_per_step
 
     def run_env(n: int) -> None:
         for _ in range(n):

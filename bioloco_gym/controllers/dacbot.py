@@ -39,7 +39,7 @@ CONTROLLERS = ("adaptive", "reflex")
 
 
 class DACBOTController(ControllerWrapper):
-    """Reflex control of DACBOT; see the module docstring."""
+    """DACBOT's reflex network, with decoupled AFDC CPGs and control selection in adaptive mode."""
 
     param_specs = (
         ParamSpec(name="motor_gain", low=1.0, high=3.0, unit="V", doc="G of eq. 3 (hips; knees scale with it)"),

@@ -40,6 +40,11 @@ class Clock:
     samples_per_tick: int
     ticks_per_step: int
 
+    @property
+    def substeps_per_step(self) -> int:
+        """Physics substeps in one env step."""
+        return self.substeps_per_sample * self.samples_per_tick * self.ticks_per_step
+
     def __post_init__(self) -> None:
         for name in ("substeps_per_sample", "samples_per_tick", "ticks_per_step"):
             if getattr(self, name) < 1:
