@@ -1,6 +1,5 @@
 """Lint, type check and packaging: CI enforces what pyproject.toml configures."""
 
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -10,12 +9,17 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 
-@pytest.mark.skipif(shutil.which("ruff") is None, reason="ruff is in the test extra")
 def test_ruff_clean():
-    proc = subprocess.run(
-        ["ruff", "check", "bioloco_gym", "tests", "scripts"], cwd=ROOT, capture_output=True, text=True
-    )
-    assert proc.returncode == 0, proc.stdout
+    pytest.importorskip("ruff")
+    # Through the interpreter, so that the test extra's ruff runs even when the venv's bin/ is not on PATH.
+    for command in (["check"], ["format", "--check"]):
+        proc = subprocess.run(
+            [sys.executable, "-m", "ruff", *command, "bioloco_gym", "tests", "scripts"],
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+        )
+        assert proc.returncode == 0, proc.stdout
 
 
 def test_mypy_clean():

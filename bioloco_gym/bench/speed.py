@@ -2,7 +2,9 @@
 
 The ratio that matters (ARCHITECTURE.md section 5) is physics steps per second inside the env divided by
 physics steps per second of a bare ``mj_step`` loop on the same compiled model, both timed in turn within each
-repeat; every figure is a median over ``repeats``.
+repeat; every figure is a median over ``repeats``. The bare loop replays the env's own trajectory (its start
+state and the controls it held), because the cost of a MuJoCo step depends on the state: a standing robot has
+other contacts than a walking one.
 """
 
 from __future__ import annotations
@@ -45,25 +47,33 @@ def env_speed(
     action = default_policy(env).action
     substeps = body.clock.substeps_per_step
 
+    model, data = body.model, body.data
+    spec = mujoco.mjtState.mjSTATE_INTEGRATION
+    start_state = np.empty(mujoco.mj_stateSize(model, spec))
+    raw_data = mujoco.MjData(model)
+    controls = np.zeros((steps, model.nu))
+
     def run_env(n: int) -> None:
-        for _ in range(n):
+        for k in range(n):
             _, _, terminated, truncated, _ = env.step(action)
+            controls[k % steps] = data.ctrl
             if terminated or truncated:
                 env.reset()
 
-    model = body.model
-    data = mujoco.MjData(model)
-    data.ctrl[:] = 0.0
-
     def run_raw(n: int) -> None:
-        for _ in range(n):
-            mujoco.mj_step(model, data, nstep=substeps)
+        # The same physics work as the env's: from the env's state at the start of the repeat, with the
+        # controls the env held (one per env step), so contacts and gait match those of the timed env loop.
+        mujoco.mj_setState(model, raw_data, start_state, spec)
+        for k in range(n):
+            raw_data.ctrl[:] = controls[k % steps]
+            mujoco.mj_step(model, raw_data, nstep=substeps)
 
-    run_env(10)
+    run_env(min(steps, 40))
     # Env and raw loops alternate within each repeat, so both see the same machine load; the ratio is the median
     # of the per-repeat ratios.
     env_rates, raw_rates = [], []
     for _ in range(repeats):
+        mujoco.mj_getState(model, data, start_state, spec)
         env_rates.append(_median_rate(run_env, steps, 1))
         raw_rates.append(_median_rate(run_raw, steps, 1))
     env_rate, raw_rate = statistics.median(env_rates), statistics.median(raw_rates)

@@ -63,7 +63,7 @@ class ParamMap:
             raise ValueError(f"action must have shape ({len(self.specs)},), got {action.shape}")
         if not np.all(np.isfinite(action)):
             raise ValueError("action holds NaN or infinite values")
-        return self._low + self._span * 0.5 * (np.clip(action, -1.0, 1.0) + 1.0)
+        return self._low + self._span * 0.5 * (np.minimum(np.maximum(action, -1.0), 1.0) + 1.0)
 
     def to_action(self, values: dict[str, float]) -> np.ndarray:
         """Normalised action for named physical values (every parameter must be given).

@@ -66,6 +66,11 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     weight: float
     #: Leg names in the order of ``info["foot_contact"]``.
     leg_names: tuple[str, ...] = ()
+    #: Whether :meth:`_before_substeps` moves something in the scene; when False the sample loop skips the call.
+    drives_scene: bool = False
+    _WARN_BADQACC = int(mujoco.mjtWarning.mjWARN_BADQACC)
+    _WARN_BADQPOS = int(mujoco.mjtWarning.mjWARN_BADQPOS)
+    _WARN_BADQVEL = int(mujoco.mjtWarning.mjWARN_BADQVEL)
     #: Every observation element is clipped to +-OBS_LIMIT (only unstable physics gets near it).
     OBS_LIMIT = 1000.0
     #: Reward weights: the one place where the terms of :meth:`reward_terms` are weighted. With a
@@ -97,6 +102,10 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self.model = model
         self.data = mujoco.MjData(model)
         self.clock = clock
+        self.sample_dt = float(model.opt.timestep) * clock.substeps_per_sample
+        self.tick_dt = self.sample_dt * clock.samples_per_tick
+        self.dt = self.tick_dt * clock.ticks_per_step
+        self._time_tolerance = 0.5 * float(model.opt.timestep)
         self.render_mode = render_mode
         self._camera = camera
         self._render_size = render_size
@@ -126,20 +135,14 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._last_obs: np.ndarray | None = None
 
     # ----------------------------------------------------------------------------------------- clocks
-    @property
-    def sample_dt(self) -> float:
-        """Seconds between sensor samples."""
-        return float(self.model.opt.timestep) * self.clock.substeps_per_sample
-
-    @property
-    def tick_dt(self) -> float:
-        """Seconds per control tick."""
-        return self.sample_dt * self.clock.samples_per_tick
-
-    @property
-    def dt(self) -> float:
-        """Seconds per env step."""
-        return self.tick_dt * self.clock.ticks_per_step
+    # The clock lengths are fixed at construction (``model.opt.timestep`` does not change), so they are plain
+    # attributes set in ``__init__``: the step loop reads them many times and a property call costs more.
+    #: Seconds between sensor samples.
+    sample_dt: float
+    #: Seconds per control tick.
+    tick_dt: float
+    #: Seconds per env step.
+    dt: float
 
     # ---------------------------------------------------------------------------------- robot hooks
     @abstractmethod
@@ -213,24 +216,32 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         """
         if self._unstable:
             return
-        tick_start = float(self.data.time)
-        np.clip(ctrl, self._ctrl_lo, self._ctrl_hi, out=self.data.ctrl[: self.nu])
+        # np.minimum(np.maximum()) is np.clip without its Python-level dispatch, which costs more than the
+        # arithmetic on arrays this small; the same holds in the other per-tick and per-step clips.
+        held = self.data.ctrl[: self.nu]
+        np.minimum(np.maximum(ctrl, self._ctrl_lo, out=held), self._ctrl_hi, out=held)
+        model, data = self.model, self.data
+        tick_start = float(data.time)
         substeps = self.clock.substeps_per_sample
-        sensordata = self.data.sensordata
-        forces, velocities = self.data.actuator_force[: self.nu], self.data.actuator_velocity[: self.nu]
+        hook = self._before_substeps if self.drives_scene else None
+        sensordata, adr = data.sensordata, self._sampled_adr
+        forces, velocities = data.actuator_force[: self.nu], data.actuator_velocity[: self.nu]
+        sensor_buf, force_buf, velocity_buf = self._sensor_buf, self._force_buf, self._velocity_buf
         i = self._sample_index
         for _ in range(self.clock.samples_per_tick):
-            self._before_substeps()
-            mujoco.mj_step(self.model, self.data, nstep=substeps)
+            if hook is not None:
+                hook()
+            mujoco.mj_step(model, data, nstep=substeps)
             # Only copies here; everything derived from the samples is computed once per step, vectorised.
-            sensordata.take(self._sampled_adr, out=self._sensor_buf[i])
-            self._force_buf[i] = forces
-            self._velocity_buf[i] = velocities
+            sensordata.take(adr, out=sensor_buf[i])
+            force_buf[i] = forces
+            velocity_buf[i] = velocities
             i += 1
         self._sample_index = i
-        self._on_tick(self._sensor_buf[i - 1] + self._noise_buf[i - 1])
-        # Once per tick is enough: MuJoCo's warning counters only grow until the next reset.
-        if not self._physics_ok(tick_start):
+        self._on_tick(sensor_buf[i - 1] + self._noise_buf[i - 1])
+        # A reset by MuJoCo (bad accelerations) restarts the clock: a tick that did not advance it by its full
+        # length is the cheap sign, checked every tick so that a controller stops driving a broken state.
+        if abs(float(data.time) - tick_start - self.tick_dt) > self._time_tolerance:
             self._unstable = True
 
     def configure_sampling(self, sensor_adr: np.ndarray, noise_std: float) -> None:
@@ -246,25 +257,21 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         return spaces.Box(-self.OBS_LIMIT, self.OBS_LIMIT, (size,), dtype=np.float32)
 
     def _clipped_observation(self) -> np.ndarray:
-        obs = np.clip(self._observation(), -self.OBS_LIMIT, self.OBS_LIMIT)
+        obs = np.minimum(np.maximum(self._observation(), -self.OBS_LIMIT), self.OBS_LIMIT)
         if not np.isfinite(obs).all():  # only NaN survives the clip
             obs = np.nan_to_num(obs, nan=0.0)
         return obs.astype(np.float32)
 
-    def _physics_ok(self, tick_start: float) -> bool:
-        # On bad accelerations, positions or velocities MuJoCo warns and resets the data, which restarts the clock:
-        # a tick that did not advance the clock by its full length is the cheap sign. A tick that starts at 0
-        # cannot tell a reset from a start, so there the warning counters are read.
-        if not np.isfinite(self.data.qvel).all():
-            return False
-        if tick_start > 0.0:
-            return abs(float(self.data.time) - tick_start - self.tick_dt) < 0.5 * float(self.model.opt.timestep)
+    def _physics_failed(self) -> bool:
+        # MuJoCo's warning counters only grow until the next reset, so one read per step sees any bad
+        # acceleration, position or velocity since the episode began (also one in an episode's first substep,
+        # which the per-tick clock check cannot tell from a start).
         warnings = self.data.warning
         return (
-            warnings[mujoco.mjtWarning.mjWARN_BADQACC].number
-            + warnings[mujoco.mjtWarning.mjWARN_BADQPOS].number
-            + warnings[mujoco.mjtWarning.mjWARN_BADQVEL].number
-        ) == 0
+            warnings[self._WARN_BADQACC].number
+            + warnings[self._WARN_BADQPOS].number
+            + warnings[self._WARN_BADQVEL].number
+        ) > 0
 
     def begin_step(self) -> None:
         """Start the sample buffers of a new env step (called by :meth:`step` and controller wrappers)."""
@@ -276,6 +283,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     def finish_step(self) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         """Observation, reward, termination and info at the end of an env step."""
         n = max(self._sample_index, 1)
+        if not self._unstable and self._physics_failed():
+            self._unstable = True
         if self._unstable:
             obs = self._last_obs if self._last_obs is not None else self._clipped_observation() * 0
             info = self._base_info(n)

@@ -53,6 +53,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
     """DACBOT body env; see the module docstring (env card)."""
 
     leg_names: tuple[str, ...] = LEG_NAMES
+    drives_scene = True  # the treadmill belt is driven every sample
 
     def __init__(
         self,

@@ -120,6 +120,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         if schedule.ndim != 2 or schedule.shape[1] != 3 or np.any(np.diff(schedule[:, 0]) < 0):
             raise ValueError("tilt_schedule must be rows (time_s, pitch_deg, roll_deg) with rising times")
         self.tilt_schedule = schedule
+        self.drives_scene = terrain == "tilt_plane"
         model = load_scene("lilibot", terrain, robot_xml(leg_config, payload_kg=payload_kg))
         super().__init__(
             model=model,
@@ -202,12 +203,12 @@ class LilibotBodyEnv(MujocoBodyEnv):
         The paper indexes legs RF, RH, LF, LH as 0-3: k = 1.1 for the right legs and -1.1 for the left ones,
         b = -0.3 + 1.2 v for RF and LH and -0.25 + 1.2 v for RH and LF.
         """
-        knee = slice(2, None, 3)
-        current = self.motor_currents[knee]
-        velocity = self.joint_velocities[knee]
+        # The knee entries only (every third actuator and joint), with the same arithmetic as motor_currents.
+        current = self._current_sign[2::3] * self.data.actuator_force[2::3] / TORQUE_CONSTANT
+        velocity = self.data.qvel[self._qvel_idx[2::3]]
         # Stance loads the knee in extension; the sign below makes that a positive current in the
         # right-leg frame, so the paper's k > 0 reads load as positive there.
-        return np.clip(_GRF_SLOPE * -current + _GRF_INTERCEPT + 1.2 * velocity, 0.0, 1.2)
+        return np.minimum(np.maximum(_GRF_SLOPE * -current + _GRF_INTERCEPT + 1.2 * velocity, 0.0), 1.2)
 
     def _power_from_samples(self, forces: np.ndarray, velocities: np.ndarray) -> np.ndarray:
         current = np.abs(forces).sum(axis=1) / TORQUE_CONSTANT + STANDBY_CURRENT * forces.shape[1]

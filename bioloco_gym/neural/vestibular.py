@@ -15,6 +15,7 @@ Batch axis: legs.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -49,6 +50,17 @@ class VestibularParams:
         if self.gain < 0:
             raise ValueError(f"gain must be >= 0, got {self.gain}")
 
+    # Cached: the per-tick update would otherwise build these arrays every tick.
+    @cached_property
+    def integration_rates(self) -> np.ndarray:
+        """(hip_rate, knee_rate) as an array."""
+        return np.array([self.hip_rate, self.knee_rate])
+
+    @cached_property
+    def output_weights(self) -> np.ndarray:
+        """(hip_out, knee_out) as an array."""
+        return np.array([self.hip_out, self.knee_out])
+
 
 def vestibular_step(
     state: np.ndarray,
@@ -78,5 +90,5 @@ def vestibular_step(
     s = params.roll_weight * roll_side * roll + params.pitch_weight * pitch_side * pitch
     # sigma(s + 4) + sigma(s - 4) - 1, written with tanh (sigma(x) = (1 + tanh(x / 2)) / 2).
     n3 = 0.5 * (np.tanh(0.5 * s + 2.0) + np.tanh(0.5 * s - 2.0))
-    new_state = params.leak * state + (g * n3)[:, None] * np.array([params.hip_rate, params.knee_rate])
-    return new_state, new_state * np.array([params.hip_out, params.knee_out])
+    new_state = params.leak * state + (g * n3)[:, None] * params.integration_rates
+    return new_state, new_state * params.output_weights
