@@ -22,21 +22,7 @@ def test_trot_emerges_from_in_phase_start(leg_config):
     assert run.distance > 0.3  # walks forward: > 1.5 cm/s over 20 s
 
 
-@pytest.mark.parametrize(
-    "leg_config",
-    [
-        pytest.param(
-            name,
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="known gap (README): the all-elbow phases settle at 12.0 s, not within 10 s (paper: 8 s)",
-            ),
-        )
-        if name == "all_elbow"
-        else name
-        for name in ORIENTATIONS
-    ],
-)
+@pytest.mark.parametrize("leg_config", ORIENTATIONS)
 def test_trot_settles_within_ten_seconds(leg_config):
     run, report = lilibot_run(leg_config=leg_config)
     assert is_trot(report)
@@ -63,8 +49,9 @@ def test_without_grf_feedback_cpgs_stay_in_phase_and_no_trot(leg_config):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="known gap (README): with 1.25 kg on the trunk all four orientations keep walking without a fall and "
-    "the label is trot in all four, but all-knee misses the 0.12-cycle criterion by 0.004 (RF-LH 0.124)",
+    reason="known gap (README): with 1.25 kg on the trunk all four orientations keep walking without a fall; "
+    "all-elbow and inward trot, but all-knee and outward walk (fore-hind phase 0.134 / 0.216 cycles off the "
+    "trot, tolerance 0.12)",
 )
 def test_trot_with_paper_payload_in_every_orientation():
     for leg_config in ORIENTATIONS:
