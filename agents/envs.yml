@@ -15,3 +15,8 @@ BioLoco/DACBOTBody-v0:
   max_episode_steps: 600        # 30 s on the belt
   env_kwargs:
     belt_speed: 0.21
+
+BioLoco/DACBOT-v0:
+  max_episode_steps: 1200       # 60 s: the CPGs learn the rhythm within ~30 s
+  env_kwargs:
+    belt_speed: 0.21

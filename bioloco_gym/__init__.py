@@ -6,6 +6,7 @@
 
 from bioloco_gym import presets as _presets  # noqa: F401  (registers the presets)
 from bioloco_gym.policies import HandTunedPolicy, hand_tuned
+from bioloco_gym.presets import dacbot as _dacbot_presets  # noqa: F401
 from bioloco_gym.presets import lilibot as _lilibot_presets  # noqa: F401
 from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS, register_all
 

@@ -93,6 +93,7 @@ def _evaluate(args: argparse.Namespace) -> None:
                     body_of(env).leg_names,
                     f"{args.gait_diagram}/{name}.png",
                     title=f"{args.env} {spec}",
+                    debounce_s=run.debounce,
                 )
             )
     print(format_table(rows))

@@ -7,6 +7,7 @@ from gymnasium.envs.registration import register, registry
 #: Controller envs (action = named controller parameters), by id.
 CONTROLLER_ENVS: dict[str, str] = {
     "BioLoco/Lilibot-v0": "bioloco_gym.controllers.lilibot:make_lilibot",
+    "BioLoco/DACBOT-v0": "bioloco_gym.controllers.dacbot:make_dacbot",
 }
 #: Body envs (action = normalised actuator commands), by id.
 BODY_ENVS: dict[str, str] = {
@@ -18,6 +19,7 @@ MAX_EPISODE_STEPS: dict[str, int] = {
     "BioLoco/Lilibot-v0": 1000,
     "BioLoco/LilibotBody-v0": 1000,
     "BioLoco/DACBOTBody-v0": 1200,  # 60 s at 20 Hz
+    "BioLoco/DACBOT-v0": 3000,  # 150 s: the paper's runs learn for ~40 s and fail the sensors at ~110 s
 }
 
 

@@ -8,7 +8,7 @@ import numpy as np
 
 import bioloco_gym
 from bioloco_gym.analysis.energy import specific_resistance
-from bioloco_gym.analysis.gait import circular_distance, gait_report
+from bioloco_gym.analysis.gait import circular_distance
 from bioloco_gym.analysis.oscillators import oscillator_phases, phase_differences
 from bioloco_gym.bench.conditions import CONDITIONS
 from bioloco_gym.bench.rollout import rollout
@@ -33,7 +33,7 @@ def run(seconds=20.0, seed=0, **kwargs):
     env = gym.make("BioLoco/Lilibot-v0", **kwargs)
     r = rollout(env, bioloco_gym.hand_tuned(env), seconds, seed=seed)
     env.close()
-    return r, gait_report(r.contacts, r.sample_dt, window_s=5.0)
+    return r, r.gait(window_s=5.0)
 
 
 def main():

@@ -93,7 +93,9 @@ def test_info_contract(env_id):
     assert np.isfinite(info["x_velocity"]) and info["power"] > 0
     assert info["fallen"] in (True, False)
     if env_id in CONTROLLER_ENVS:
-        assert np.asarray(info["cpg"]).shape == (len(legs), 2)
+        # One row per leg's oscillator: its outputs (and, where the controller learns one, its frequency).
+        cpg = np.asarray(info["cpg"])
+        assert cpg.ndim == 2 and cpg.shape[0] == len(legs) and cpg.shape[1] >= 2 and np.isfinite(cpg).all()
         names = env.get_wrapper_attr("param_names")
         assert len(names) == env.action_space.shape[0]
 

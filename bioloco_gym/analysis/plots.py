@@ -45,9 +45,13 @@ def gait_diagram(
     *,
     title: str = "",
     t_range: tuple[float, float] | None = None,
+    debounce_s: tuple[float, float] = (0.06, 0.04),
 ) -> Path:
-    """Stance phases as black bars per leg over time (the papers' Fig. 9 style)."""
-    c = debounce(contacts, dt)
+    """Stance phases as black bars per leg over time (the papers' Fig. 9 style).
+
+    ``debounce_s``: (longest swing gap filled, shortest stance kept), as in the gait analysis.
+    """
+    c = debounce(contacts, dt, *debounce_s)
     t = np.arange(len(c)) * dt
     fig, ax = plt.subplots(figsize=(8, 0.45 * len(leg_names) + 1.0))
     for row, _name in enumerate(leg_names):

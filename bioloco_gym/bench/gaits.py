@@ -29,6 +29,7 @@ class Task:
     seed: int
     seconds: float
     plot_dir: str | None
+    window_s: float = 5.0
 
 
 def figure_stem(env_id: str, condition: str) -> str:
@@ -42,7 +43,6 @@ def run_task(task: Task) -> dict[str, Any]:
 
     import bioloco_gym
     from bioloco_gym.analysis.energy import mean_speed, specific_resistance
-    from bioloco_gym.analysis.gait import gait_report
     from bioloco_gym.bench.rollout import rollout
     from bioloco_gym.envs.base import body_of
 
@@ -52,15 +52,15 @@ def run_task(task: Task) -> dict[str, Any]:
         legs = body_of(env).leg_names
     finally:
         env.close()
-    report = gait_report(run.contacts, run.sample_dt, window_s=min(5.0, task.seconds / 2))
+    report = run.gait(window_s=min(task.window_s, task.seconds / 2))
     if task.plot_dir is not None:
         from bioloco_gym.analysis.gait import debounce, stride_phases, touchdowns
         from bioloco_gym.analysis.plots import gait_diagram, oscillator_outputs, phase_convergence
 
         stem = Path(task.plot_dir) / figure_stem(task.env_id, task.condition)
         title = f"{task.env_id} {task.condition} (seed {task.seed})"
-        gait_diagram(run.contacts, run.sample_dt, legs, f"{stem}.png", title=title)
-        times, phases = stride_phases(touchdowns(debounce(run.contacts, run.sample_dt)), run.sample_dt)
+        gait_diagram(run.contacts, run.sample_dt, legs, f"{stem}.png", title=title, debounce_s=run.debounce)
+        times, phases = stride_phases(touchdowns(debounce(run.contacts, run.sample_dt, *run.debounce)), run.sample_dt)
         phase_convergence(times, phases, legs, f"{stem}_phases.png", title=title)
         if run.cpg.size:
             oscillator_outputs(run.cpg, run.step_dt, legs, f"{stem}_cpg.png", title=title)
@@ -75,6 +75,7 @@ def run_task(task: Task) -> dict[str, Any]:
         "condition": task.condition,
         "seed": task.seed,
         "seconds": task.seconds,
+        "window_s": task.window_s,
         "label": report.label,
         "period": clean(report.period),
         "duty_factor": [clean(x) for x in report.duty_factor],
@@ -135,7 +136,15 @@ def bench_gaits(
     env_ids = list(env_ids) if env_ids else list(CONTROLLER_ENVS)
     seeds = list(seeds)
     tasks = [
-        Task(env_id, c.name, c.kwargs, seed, seconds, str(out) if seed == seeds[0] else None)
+        Task(
+            env_id,
+            c.name,
+            c.kwargs,
+            seed,
+            max(seconds, c.min_seconds),
+            str(out) if seed == seeds[0] else None,
+            c.window_s,
+        )
         for env_id in env_ids
         for c in conditions_for(env_id)
         for seed in seeds
@@ -155,6 +164,7 @@ def _write_csv(path: Path, results: list[dict[str, Any]]) -> None:
         "env_id",
         "condition",
         "seed",
+        "seconds",
         "label",
         "period",
         "converged_at",
@@ -183,8 +193,10 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
     lines = [
         "# Gait-emergence benchmark",
         "",
-        f"Hand-tuned parameters, {seconds:g} s per run, seeds {seeds}; metrics over the last 5 s "
-        "(convergence over the whole run). Paper values in brackets where the paper gives one.",
+        f"Hand-tuned parameters, {seconds:g} s per run (longer where a condition needs it: the seconds column of "
+        f"results.csv), seeds {seeds}; metrics over each condition's analysis window at the end of the run "
+        "(`bioloco_gym/bench/conditions.py`: 5 s for Lilibot, 20 s for DACBOT's 2.2 s stride; convergence over "
+        "the whole run). Paper values in brackets where the paper gives one.",
         "",
         "| env | condition | seed | gait [paper] | period (s) | duty factors | converged at (s) [paper] "
         "| speed (m/s) | specific resistance [paper] | fell |",

@@ -8,6 +8,7 @@ from typing import Any, Protocol
 import gymnasium as gym
 import numpy as np
 
+from bioloco_gym.analysis.gait import GaitReport, gait_report
 from bioloco_gym.envs.base import body_of
 
 
@@ -37,6 +38,7 @@ class Rollout:
         fallen: Whether the episode ended in a fall.
         unstable: Whether the physics went unstable.
         weight: Robot weight m g, N.
+        debounce: The body's contact debounce (fill gap, min stance), s, for :meth:`gait`.
         infos: Extra per-step series requested by ``record``.
     """
 
@@ -49,6 +51,7 @@ class Rollout:
     fallen: bool
     unstable: bool
     weight: float
+    debounce: tuple[float, float] = (0.06, 0.04)
     infos: dict[str, np.ndarray] = field(default_factory=dict)
 
     @property
@@ -60,6 +63,13 @@ class Rollout:
     def distance(self) -> float:
         """Forward distance, m."""
         return float(np.sum(self.x_velocity) * self.step_dt)
+
+    def gait(self, window_s: float | None = None) -> GaitReport:
+        """:func:`~bioloco_gym.analysis.gait.gait_report` of the contacts with the robot's own debounce."""
+        fill_gap_s, min_stance_s = self.debounce
+        return gait_report(
+            self.contacts, self.sample_dt, window_s=window_s, fill_gap_s=fill_gap_s, min_stance_s=min_stance_s
+        )
 
 
 def rollout(
@@ -114,5 +124,6 @@ def rollout(
         fallen=fallen,
         unstable=unstable,
         weight=body.weight,
+        debounce=body.contact_debounce,
         infos={k: np.asarray(v) for k, v in extra.items()},
     )

@@ -122,6 +122,10 @@ class ControllerWrapper(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarr
     def cpg_info(self) -> Any:
         """The oscillator outputs or phases for ``info["cpg"]``."""
 
+    def controller_info(self) -> dict[str, Any]:
+        """Controller-specific entries of ``info`` (none by default)."""
+        return {}
+
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
@@ -138,6 +142,7 @@ class ControllerWrapper(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarr
         obs, reward, terminated, truncated, info = self.body.finish_step()
         info["cpg"] = self.cpg_info()
         info["controller_params"] = dict(zip(self.param_names, values.tolist(), strict=True))
+        info.update(self.controller_info())
         return self._observe(obs), reward, terminated, truncated, info
 
     def _observe(self, body_obs: np.ndarray) -> np.ndarray:

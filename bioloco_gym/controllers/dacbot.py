@@ -1,24 +1,35 @@
-"""``BioLoco/DACBOT-v0`` (not registered yet): DACBOT's adaptive parallel reflex- and decoupled-CPG control (seed 002).
+"""``BioLoco/DACBOT-v0``: DACBOT's adaptive parallel reflex- and decoupled-CPG control (seed 002) over its body.
 
-Env card (draft)
-----------------
+Env card
+--------
 Sensory preprocessing (eq. 1, :class:`~bioloco_gym.controllers.sensors.LowPass`), optional sensor failure
 (:class:`~bioloco_gym.controllers.sensors.SensorFailure`), the RunBot-type reflex network
 (:mod:`bioloco_gym.neural.reflex`) giving motor voltages U = G (r_E - r_F); with ``controller="adaptive"`` (the
 default) also two decoupled AFDC CPGs (:mod:`bioloco_gym.neural.afdc`), each fed only its own leg's filtered hip
-angle rescaled to +-0.2, the Table 1 stage mapping of each CPG's H1 and the control selection
-(:mod:`bioloco_gym.neural.stage_mapping`). 20 Hz, one env step = one tick.
+angle (centred and rescaled to +-0.2, :class:`HipRange`), the Table 1 stage mapping of each CPG's H1 and the
+control selection (:mod:`bioloco_gym.neural.stage_mapping`): the reflex drives while the foot switches report,
+the CPGs when they have been silent for 1 s. 20 Hz, one env step = one tick.
 
-Action (Box(-1, 1, (4,))): ``motor_gain`` G (1.0 - 3.0 V, paper 2.2), ``aea_threshold`` Theta_A (75 - 120 deg,
-DACBOT gait profile 95), ``learning_rate`` mu (0 - 3, paper 1.0), ``cpg_amplitude`` (0 - 2.2 V).
+Action (Box(-1, 1, (4,))), ``param_names`` in order:
 
-Observation: the body's 12 values. ``info["cpg"]``: (2, 3), per leg the AFDC outputs H0, H1 and its frequency (Hz).
+==================  ============  =====  =======================================================
+name                range         unit   meaning
+==================  ============  =====  =======================================================
+``motor_gain``      1.0 - 3.0     V      G of eq. 3 (hips; the knees scale with it), paper 2.2
+``aea_threshold``   75 - 120      deg    Theta_A, the hip's anterior extreme angle, lab 95
+``learning_rate``   0 - 3         1      AFDC learning rate mu (eq. 9), paper 1.0
+``cpg_amplitude``   0 - 2.2       V      motor voltage of the CPG stages
+==================  ============  =====  =======================================================
+
+Observation (18): the body's 12 values followed by the AFDC outputs H0, H1 of the left and right CPG and their
+frequencies (Hz). ``info["cpg"]``: (2, 3), per leg H0, H1 and the frequency in Hz; ``info["driving"]``:
+``"reflex"`` or ``"cpg"``.
 
 Arguments (besides the body's): ``controller`` (``"adaptive"``, ``"reflex"``), ``sensor_failure_time`` (s or
-None), ``feedback`` (False: the controller reads no sensors at all, as after a failure at t = 0).
+None: from then on the contacts read off and the joint angles freeze, as in the paper), ``feedback`` (False: the
+controller reads no sensors at all, as after a failure at t = 0).
 
-Status: the reflex does not walk over the belt in this model and steps irregularly, so the CPGs do not learn a
-steady rhythm (README, DACBOT); the id stays unregistered until they do.
+Version history: v0, first release.
 """
 
 from __future__ import annotations
@@ -110,7 +121,11 @@ class DACBOTController(ControllerWrapper):
         return out
 
     def controller_observation(self) -> np.ndarray:
-        return np.zeros(0)
+        hz = self._cpg.frequency / self.dacbot.tick_dt
+        return np.concatenate([self._cpg.outputs[:, :2].ravel(), hz])
+
+    def controller_info(self) -> dict[str, Any]:
+        return {"driving": self._driving}
 
     def cpg_info(self) -> Any:
         """(2, 3): per leg the AFDC outputs H0, H1 and its frequency in Hz."""
@@ -119,25 +134,38 @@ class DACBOTController(ControllerWrapper):
 
 
 class HipRange:
-    """Running min/max of each hip angle, mapping it to [-0.2, 0.2] (the AFDC input, as in the lab's code)."""
+    """Each hip angle as the AFDC input: centred on its running mean, scaled by its running range to +-0.2.
 
-    def __init__(self, relax: float = 0.999) -> None:
+    The lab's code rescales the hip by its running min/max to [-0.2, 0.2] (controllers.md 3.4). Here the centre
+    is a running mean instead of the min/max midpoint: the stance hip rests at its rear stop longer than the
+    swing hip at its front one, and the DC offset that the midpoint leaves (-0.08 of 0.2, measured) drives
+    the AFDC's phi down past the stepping frequency towards zero; a rhythm without it is learned (README, DACBOT).
+
+    Args:
+        relax: Per-tick retention of the running extremes (they relax towards the centre so the range follows
+            a changing gait).
+        mean_retention: Per-tick retention of the running mean (0.98: ~2.5 s at 20 Hz, about one stride).
+    """
+
+    def __init__(self, relax: float = 0.999, mean_retention: float = 0.98) -> None:
         self.relax = relax
+        self.mean_retention = mean_retention
         self.lo: np.ndarray | None = None
         self.hi: np.ndarray | None = None
+        self.mean: np.ndarray | None = None
 
     def __call__(self, hips: np.ndarray) -> np.ndarray:
-        """Rescaled hip signals (zero until the range spans a degree)."""
-        if self.lo is None or self.hi is None:
-            self.lo, self.hi = hips.copy(), hips.copy()
+        """Centred, rescaled hip signals (zero until the range spans a degree)."""
+        if self.lo is None or self.hi is None or self.mean is None:
+            self.lo, self.hi, self.mean = hips.copy(), hips.copy(), hips.copy()
         centre = 0.5 * (self.lo + self.hi)
-        # The extremes relax slowly towards the centre, so the range follows a changing gait.
         self.lo = np.minimum(hips, centre + self.relax * (self.lo - centre))
         self.hi = np.maximum(hips, centre + self.relax * (self.hi - centre))
+        self.mean = self.mean_retention * self.mean + (1.0 - self.mean_retention) * hips
         span = self.hi - self.lo
-        return np.where(span > 1.0, 0.4 * (hips - self.lo) / np.maximum(span, 1e-9) - 0.2, 0.0)
+        return np.where(span > 1.0, 0.4 * (hips - self.mean) / np.maximum(span, 1e-9), 0.0)
 
 
 def make_dacbot(**kwargs: Any) -> DACBOTController:
-    """Entry point of the (not yet registered) ``BioLoco/DACBOT-v0`` (kwargs: the env card's)."""
+    """Entry point of ``BioLoco/DACBOT-v0``: the body env wrapped by its controller (kwargs: the env card's)."""
     return make_stack(DACBOTBodyEnv, DACBOTController, **kwargs)

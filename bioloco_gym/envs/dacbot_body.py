@@ -13,7 +13,10 @@ Observation (12, float32): hip and knee angles in the paper's degrees (hip 90 = 
 knee 180 = straight), their velocities (deg/s), foot contact switches (0/1), torso pitch (rad) and pitch rate
 (rad/s) from the IMU. The paper's controller reads only angles and contacts; the IMU was for logging.
 
-Reward: the shared terms of :class:`~bioloco_gym.envs.base.MujocoBodyEnv` with the speed over the belt.
+Reward: the shared terms of :class:`~bioloco_gym.envs.base.MujocoBodyEnv`, with ``forward_velocity`` the speed
+at which the stance feet carry the robot over the belt: belt speed minus the mean slip of the feet that touch
+(0 with no foot down). The torso's own speed over the belt (``info["x_velocity"]``) is the belt speed whatever
+the legs do, because the support frame holds the hips (model card, choice 1), so it cannot reward walking.
 
 Starting state: standing with both legs straight, the belt at rest; the belt ramps to its speed over 2 s.
 
@@ -54,6 +57,9 @@ class DACBOTBodyEnv(MujocoBodyEnv):
 
     leg_names: tuple[str, ...] = LEG_NAMES
     drives_scene = True  # the treadmill belt is driven every sample
+    # A foot bounces off the belt for up to ~0.1 s at touchdown and the swing toe brushes it: at a 2.2 s stride
+    # a stance shorter than 0.25 s (11 % of the cycle) is a scuff, and gaps up to 0.15 s are one stance.
+    contact_debounce = (0.15, 0.25)
 
     def __init__(
         self,
@@ -61,7 +67,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         belt_speed: BeltSpeed = 0.21,
         added_mass: Sequence[float] = (0.0, 0.0),
         elastic_band: Sequence[float] = (0.0, 0.0),
-        contact_threshold_n: float = 0.3,
+        contact_threshold_n: float = 1.0,
         target_speed: float | None = None,
         render_mode: str | None = None,
     ) -> None:
@@ -96,6 +102,8 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         self.configure_sampling(model.sensor_adr[touch], 0.0)
         self._contact_force = np.zeros(len(LEG_NAMES))
         self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+        self._feet = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{s}_foot") for s in LEG_NAMES]
+        self._velocity6 = np.zeros(6)
         self.weight = 9.81 * float(model.body_subtreemass[self._torso])
         motor = VoltageMotor()
         self._motor_k = motor.voltage / motor.no_load_speed
@@ -158,8 +166,27 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         hip_height = self.data.xpos[self._torso, 2] - 0.03
         return bool(hip_height < 0.12 or abs(self.pitch) > math.radians(60))
 
+    def reward_terms(self, x_velocity: float, energy: float, fallen: bool) -> dict[str, float]:
+        belt = self.treadmill.speed(self.data)
+        down = self.foot_contact()
+        carried = belt - float(np.abs(self.foot_slip()[down]).mean()) if down.any() else 0.0
+        return super().reward_terms(carried, energy, fallen)
+
+    def foot_slip(self) -> np.ndarray:
+        """Fore-aft speed of each foot over the belt (m/s, L, R): ground truth for analysis, not a sensor.
+
+        A foot that walks on the belt moves with it (slip near 0 in stance); a foot dragged along does not.
+        """
+        belt = -self.treadmill.speed(self.data)  # belt velocity along +x
+        slip = np.empty(len(self._feet))
+        for i, foot in enumerate(self._feet):
+            mujoco.mj_objectVelocity(self.model, self.data, mujoco.mjtObj.mjOBJ_BODY, foot, self._velocity6, 0)
+            slip[i] = self._velocity6[3] - belt
+        return slip
+
     def _extra_info(self) -> dict[str, Any]:
         return {
+            "foot_slip": self.foot_slip(),
             "belt_speed": self.treadmill.speed(self.data),
             "joint_angles_deg": self.joint_angles_deg,
             "pitch": self.pitch,

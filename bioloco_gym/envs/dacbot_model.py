@@ -1,7 +1,8 @@
 """MJCF generation for DACBOT (seed 002, Manoonpong lab, "Adaptive parallel reflex- and decoupled CPG-based control").
 
-A planar biped held in the sagittal plane by its support frame: the torso may move fore-aft, up and down and
-pitch (slide x, slide z, hinge y), nothing else. Both legs are one :class:`BipedLeg` description. Optional
+A planar biped suspended over the treadmill by its support frame: a shaft through the hips sits in rubber
+dampers, so the torso may move fore-aft, up and down and pitch (slide x, slide z, hinge y) against their springs,
+and nothing else. Both legs are one :class:`BipedLeg` description. Optional
 asymmetries of the paper's section 3.2: a mass on one lower leg, a rubber band on one upper leg.
 
 Joint conventions (the env converts to the paper's degrees): hip 0 = vertical, positive = thigh forward;
@@ -39,7 +40,7 @@ class BipedLeg:
     hip_range: tuple[float, float] = (-0.5236, 0.5236)
     knee_range: tuple[float, float] = (-1.5708, 0.0)
     ankle_stiffness: float = 0.5
-    ankle_damping: float = 0.01
+    ankle_damping: float = 0.05
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -51,16 +52,20 @@ class BipedTorso:
         mass: Torso mass (520 g robot minus two legs).
         support_pitch_stiffness: Rubber dampers of the support shaft, N·m/rad about pitch.
         support_pitch_damping: Their damping, N·m·s/rad.
-        support_x_stiffness: Rubber dampers fore-aft, N/m (0: x is free, the robot must keep up with the belt).
+        support_x_stiffness: Rubber dampers fore-aft, N/m (0: x is free).
         support_x_damping: Their damping, N·s/m.
+        support_z_stiffness: Rubber dampers up-down, N/m, relaxed at the standing height (0: z is free).
+        support_z_damping: Their damping, N·s/m.
     """
 
     size: tuple[float, float, float] = (0.10, 0.07, 0.06)
     mass: float = 0.37
-    support_pitch_stiffness: float = 2.0
-    support_pitch_damping: float = 0.02
-    support_x_stiffness: float = 0.0
-    support_x_damping: float = 0.05
+    support_pitch_stiffness: float = 20.0
+    support_pitch_damping: float = 0.4
+    support_x_stiffness: float = 200.0
+    support_x_damping: float = 2.0
+    support_z_stiffness: float = 100.0
+    support_z_damping: float = 1.0
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -79,7 +84,7 @@ class VoltageMotor:
 
     voltage: float = 2.2
     stall_torque: float = 0.7
-    no_load_speed: float = 1.5
+    no_load_speed: float = 6.0
     armature: float = 0.0005
 
 
@@ -166,7 +171,8 @@ def robot_xml(
     <body name="torso" pos="0 0 {hip_z + 0.5 * h + 0.003:.4f}">
       <joint name="root_x" type="slide" axis="1 0 0" stiffness="{torso.support_x_stiffness}"
              damping="{torso.support_x_damping}"/>
-      <joint name="root_z" type="slide" axis="0 0 1"/>
+      <joint name="root_z" type="slide" axis="0 0 1" stiffness="{torso.support_z_stiffness}"
+             damping="{torso.support_z_damping}"/>
       <joint name="root_pitch" type="hinge" axis="0 -1 0" stiffness="{torso.support_pitch_stiffness}"
              damping="{torso.support_pitch_damping}"/>
       <geom name="torso" type="box" size="{0.5 * d} {0.5 * w} {0.5 * h}" mass="{torso.mass}" contype="2" conaffinity="1"

@@ -15,8 +15,9 @@ stage     H1                        hip         knee
 anti-phase CPGs produce by themselves.) Motor voltage = amplitude x sign.
 
 Control selection: the reflex drives while the foot contact switches report; when neither foot has touched for
-``missing_ticks`` ticks, the CPG takes over at the first tick where its hip commands agree in sign with the
-reflex's last ones (the paper: "the coherence ... is monitored through its phase before the switching occurs");
+``missing_ticks`` ticks, the CPG takes over at the first tick where its hip commands agree in sign with those
+the reflex gave on the last tick with contact, on every hip the reflex was driving (at least a quarter of the
+larger drive) (the paper: "the coherence ... is monitored through its phase before the switching occurs");
 contacts present again for ``missing_ticks`` ticks hand control back. A one-tick rule misfires during normal
 walking (modelling notes), hence the duration.
 """
@@ -77,11 +78,15 @@ def select(
     without = 0 if touching else state.ticks_without_contact + 1
     with_ = state.ticks_with_contact + 1 if touching else 0
     hips = np.asarray(reflex_voltage)[[0, 2]]
-    last_hips = state.last_reflex_hips if not np.any(hips) else (float(hips[0]), float(hips[1]))
+    # The reference phase is the reflex's drive while it still walked: once the contacts are gone its output
+    # is the paralysed one, which says nothing about the gait the CPGs learned.
+    last_hips = (float(hips[0]), float(hips[1])) if touching and np.any(hips) else state.last_reflex_hips
     cpg = state.cpg
     if not cpg and without >= missing_ticks:
-        agree = np.sign(np.asarray(cpg_voltage)[[0, 2]]) == np.sign(np.asarray(last_hips))
-        cpg = bool(np.all(agree))
+        reference = np.asarray(last_hips)
+        driven = np.abs(reference) >= 0.25 * np.max(np.abs(reference))  # hips the reflex was really driving
+        agree = np.sign(np.asarray(cpg_voltage)[[0, 2]]) == np.sign(reference)
+        cpg = bool(np.any(driven) and np.all(agree[driven]))
     elif cpg and with_ >= missing_ticks:
         cpg = False
     new_state = SelectionState(cpg, without, with_, last_hips)

@@ -10,7 +10,6 @@ import gymnasium as gym
 import numpy as np
 
 from bioloco_gym.analysis.energy import specific_resistance
-from bioloco_gym.analysis.gait import gait_report
 from bioloco_gym.bench.rollout import Policy, Rollout, rollout
 
 
@@ -30,7 +29,7 @@ class EpisodeMetrics:
 
 def episode_metrics(run: Rollout, seed: int) -> EpisodeMetrics:
     """Gait and energetics of a recorded episode (phases over its last 5 s)."""
-    report = gait_report(run.contacts, run.sample_dt, window_s=min(5.0, run.duration / 2))
+    report = run.gait(window_s=min(5.0, run.duration / 2))
     speed = run.distance / run.duration if run.duration else float("nan")
     return EpisodeMetrics(
         seed=seed,

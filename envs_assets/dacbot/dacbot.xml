@@ -11,11 +11,12 @@
   </default>
   <worldbody>
     <body name="torso" pos="0 0 0.2550">
-      <joint name="root_x" type="slide" axis="1 0 0" stiffness="0.0"
-             damping="0.05"/>
-      <joint name="root_z" type="slide" axis="0 0 1"/>
-      <joint name="root_pitch" type="hinge" axis="0 -1 0" stiffness="2.0"
-             damping="0.02"/>
+      <joint name="root_x" type="slide" axis="1 0 0" stiffness="200.0"
+             damping="2.0"/>
+      <joint name="root_z" type="slide" axis="0 0 1" stiffness="100.0"
+             damping="1.0"/>
+      <joint name="root_pitch" type="hinge" axis="0 -1 0" stiffness="20.0"
+             damping="0.4"/>
       <geom name="torso" type="box" size="0.035 0.05 0.03" mass="0.37" contype="2" conaffinity="1"
             rgba="0.2 0.4 0.8 1"/>
       <site name="imu" size="0.005"/>
@@ -29,7 +30,7 @@
           <joint name="L_knee" axis="0 -1 0" range="-1.5708 0.0" armature="0.0005"/>
           <geom class="link" type="capsule" size="0.007" fromto="0 0 0 0 0 -0.1" mass="0.017499999999999998"/>
           <body name="L_foot" pos="0 0 -0.1">
-            <joint name="L_ankle" axis="0 -1 0" range="-0.5 0.5" stiffness="0.5" damping="0.01"/>
+            <joint name="L_ankle" axis="0 -1 0" range="-0.5 0.5" stiffness="0.5" damping="0.05"/>
             <geom name="L_foot" class="foot" type="box" size="0.025 0.012 0.006"
                   pos="0.008 0 -0.006" mass="0.0075"/>
             <site name="L_foot_site" type="box" pos="0.008 0 -0.006" size="0.029 0.016 0.010"
@@ -45,7 +46,7 @@
           <joint name="R_knee" axis="0 -1 0" range="-1.5708 0.0" armature="0.0005"/>
           <geom class="link" type="capsule" size="0.007" fromto="0 0 0 0 0 -0.1" mass="0.017499999999999998"/>
           <body name="R_foot" pos="0 0 -0.1">
-            <joint name="R_ankle" axis="0 -1 0" range="-0.5 0.5" stiffness="0.5" damping="0.01"/>
+            <joint name="R_ankle" axis="0 -1 0" range="-0.5 0.5" stiffness="0.5" damping="0.05"/>
             <geom name="R_foot" class="foot" type="box" size="0.025 0.012 0.006"
                   pos="0.008 0 -0.006" mass="0.0075"/>
             <site name="R_foot_site" type="box" pos="0.008 0 -0.006" size="0.029 0.016 0.010"
@@ -56,10 +57,10 @@
     </body>
   </worldbody>
   <actuator>
-    <dcmotor name="L_hip" joint="L_hip" input="voltage" nominal="2.2 0.7 1.5" ctrlrange="-2.2 2.2"/>
-    <dcmotor name="L_knee" joint="L_knee" input="voltage" nominal="2.2 0.7 1.5" ctrlrange="-2.2 2.2"/>
-    <dcmotor name="R_hip" joint="R_hip" input="voltage" nominal="2.2 0.7 1.5" ctrlrange="-2.2 2.2"/>
-    <dcmotor name="R_knee" joint="R_knee" input="voltage" nominal="2.2 0.7 1.5" ctrlrange="-2.2 2.2"/>
+    <dcmotor name="L_hip" joint="L_hip" input="voltage" nominal="2.2 0.7 6.0" ctrlrange="-2.2 2.2"/>
+    <dcmotor name="L_knee" joint="L_knee" input="voltage" nominal="2.2 0.7 6.0" ctrlrange="-2.2 2.2"/>
+    <dcmotor name="R_hip" joint="R_hip" input="voltage" nominal="2.2 0.7 6.0" ctrlrange="-2.2 2.2"/>
+    <dcmotor name="R_knee" joint="R_knee" input="voltage" nominal="2.2 0.7 6.0" ctrlrange="-2.2 2.2"/>
   </actuator>
   <sensor>
     <touch name="L_contact" site="L_foot_site"/>

@@ -1,0 +1,158 @@
+"""The DACBOT paper's headline claims (seed 002), each with its mechanism switched off where one exists.
+
+Runs use the preset ``dacbot_ras2020`` on the 0.21 m/s belt unless stated; gait metrics come from the foot
+switches (``info["foot_contact_samples"]``) with DACBOT's contact debounce, CPG frequencies from ``info["cpg"]``.
+"""
+
+import numpy as np
+import pytest
+from helpers import dacbot_run
+
+from bioloco_gym.analysis.gait import GaitReport
+from bioloco_gym.analysis.oscillators import oscillator_phases
+from bioloco_gym.bench.rollout import Rollout
+
+BELT = 0.21
+#: A neighbourhood of reflex parameters around the preset (G 2.2, Theta_A 95 deg): claims must hold across it.
+NEIGHBOURHOOD = [(g, a) for g in (2.1, 2.2, 2.3) for a in (90.0, 95.0, 100.0)]
+
+
+def window(run: Rollout, t0: float, t1: float) -> GaitReport:
+    """Gait report of the contacts between t0 and t1 (s)."""
+    rows = slice(int(t0 / run.sample_dt), int(t1 / run.sample_dt))
+    part = Rollout(
+        contacts=run.contacts[rows],
+        sample_dt=run.sample_dt,
+        step_dt=run.step_dt,
+        x_velocity=run.x_velocity,
+        power=run.power,
+        cpg=run.cpg,
+        fallen=run.fallen,
+        unstable=run.unstable,
+        weight=run.weight,
+        debounce=run.debounce,
+    )
+    return part.gait()
+
+
+def cpg_hz(run: Rollout, t: float) -> np.ndarray:
+    """(2,) CPG frequencies (Hz) at time t."""
+    return run.cpg[int(t / run.step_dt) - 1, :, 2]
+
+
+def stepping_hz(report: GaitReport) -> float:
+    return 1.0 / report.period
+
+
+def alternates(report: GaitReport, tol: float = 0.1) -> bool:
+    return report.label == "alternating" and abs(report.relative_phase[1] - 0.5) <= tol
+
+
+# ------------------------------------------------------------------------------------------- reflex alone
+def test_reflex_walks_alternating_on_the_belt_for_60_s():
+    run = dacbot_run(60.0, controller="reflex")
+    assert not run.fallen and run.duration == pytest.approx(60.0)
+    report = window(run, 40.0, 60.0)
+    assert alternates(report), report
+    # Speed over the belt (ground speed plus belt speed), as the issue asks; with the support frame holding
+    # the hips over the belt this is the belt speed by construction (model card, choice 1).
+    assert abs(np.mean(run.x_velocity[-400:]) - BELT) <= 0.2 * BELT
+
+
+@pytest.mark.parametrize("gain, aea", NEIGHBOURHOOD)
+def test_reflex_gait_holds_across_parameters(gain, aea):
+    run = dacbot_run(60.0, values=(("motor_gain", gain), ("aea_threshold", aea)), controller="reflex")
+    assert not run.fallen
+    assert alternates(window(run, 40.0, 60.0)), (gain, aea)
+
+
+def test_reflex_is_paralysed_after_sensor_failure():
+    run = dacbot_run(60.0, controller="reflex", sensor_failure_time=30.0)
+    assert all(window(run, 10.0, 30.0).stepping)
+    assert not any(window(run, 40.0, 60.0).stepping)
+
+
+# ------------------------------------------------------------------------------------ adaptive controller
+def test_cpgs_start_in_phase_and_learn_the_stepping_rhythm_within_45_s():
+    run = dacbot_run(60.0)
+    start = run.cpg[0]
+    assert np.allclose(start[0, :2], start[1, :2])  # in phase
+    assert np.allclose(start[:, 2], 0.8, atol=0.05)  # ~0.77 Hz in the paper
+    stepping = stepping_hz(window(run, 30.0, 60.0))
+    learned = run.cpg[int(45.0 / run.step_dt) :, :, 2]
+    assert np.all(np.abs(learned - stepping) <= 0.1 * stepping), (stepping, learned[[0, -1]])
+    # The left and right CPGs end half a cycle apart, although nothing couples them.
+    phases = oscillator_phases(run.cpg[-100:, :, :2])
+    lag = np.mod(phases[:, 1] - phases[:, 0], 1.0)
+    assert np.all(np.abs(lag - 0.5) <= 0.1), lag[[0, -1]]
+
+
+def test_without_learning_the_cpgs_keep_their_own_frequency():
+    run = dacbot_run(60.0, values=(("learning_rate", 0.0),))
+    assert np.allclose(cpg_hz(run, 60.0), 0.8, atol=0.01)
+    stepping = stepping_hz(window(run, 30.0, 60.0))
+    assert np.all(np.abs(cpg_hz(run, 60.0) - stepping) > 0.1 * stepping)
+
+
+def test_after_sensor_failure_the_cpgs_keep_it_walking_for_30_s():
+    run = dacbot_run(145.0, sensor_failure_time=110.0)
+    assert not run.fallen and run.duration == pytest.approx(145.0)
+    driving = run.infos["driving"]
+    after = slice(int(112.0 / run.step_dt), None)
+    assert np.all(driving[after] == "cpg") and np.all(driving[: int(110.0 / run.step_dt)] == "reflex")
+    report = window(run, 112.0, 145.0)
+    assert alternates(report), report
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (README, DACBOT): on the 0.37 m/s belt the reflex steps more slowly (0.435 -> 0.417 Hz) "
+    "and the CPGs follow it down (0.44 -> 0.42 Hz, settled within 10 s); in the paper the cadence rises, 0.45 -> "
+    "0.53 Hz. Here the stance hip is swept by its motor to the rear stop, not carried by the belt",
+)
+def test_faster_belt_raises_the_cpg_frequency_within_10_s():
+    run = dacbot_run(100.0, belt_speed=((0.0, BELT), (60.0, BELT), (62.0, 0.37)))
+    slow = cpg_hz(run, 60.0)
+    settled = run.cpg[int(72.0 / run.step_dt) :, :, 2]
+    assert np.all(settled.mean(axis=0) > 1.05 * slow)
+    assert np.all(np.ptp(settled, axis=0) < 0.02 * settled.mean(axis=0))
+
+
+# ------------------------------------------------------------------------------------------- asymmetries
+def _both_legs_step_at_one_frequency(run: Rollout) -> None:
+    assert not run.fallen and run.duration == pytest.approx(60.0)
+    report = window(run, 30.0, 60.0)
+    assert all(report.stepping), report
+    # Per-leg stride frequency from each leg's own touchdowns.
+    from bioloco_gym.analysis.gait import debounce, touchdowns
+
+    rows = slice(int(30.0 / run.sample_dt), None)
+    events = touchdowns(debounce(run.contacts[rows], run.sample_dt, *run.debounce))
+    hz = [1.0 / (np.median(np.diff(e)) * run.sample_dt) for e in events]
+    assert abs(hz[0] - hz[1]) <= 0.05 * np.mean(hz), hz
+
+
+@pytest.mark.parametrize(
+    "side",
+    [
+        pytest.param(
+            "left",
+            marks=pytest.mark.xfail(
+                strict=True,
+                reason="known gap (README, DACBOT): with 197 g on the left shank the right foot scuffs the belt "
+                "once a stride from ~47 s on, so its contacts count two touchdowns a stride (left 0.41 Hz, "
+                "right twice that); the reflex keeps both legs stepping at one rhythm",
+            ),
+        ),
+        "right",
+    ],
+)
+def test_walks_with_a_weighted_leg(side):
+    mass = (0.197, 0.0) if side == "left" else (0.0, 0.197)
+    _both_legs_step_at_one_frequency(dacbot_run(60.0, added_mass=mass))
+
+
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_walks_with_an_elastic_band_on_one_leg(side):
+    band = (39.4, 0.0) if side == "left" else (0.0, 39.4)
+    _both_legs_step_at_one_frequency(dacbot_run(60.0, elastic_band=band))
