@@ -32,7 +32,7 @@ def window(run: Rollout, t0: float, t1: float) -> GaitReport:
         weight=run.weight,
         debounce=run.debounce,
     )
-    return part.gait()
+    return part.gait(window_s=t1 - t0)
 
 
 def cpg_hz(run: Rollout, t: float) -> np.ndarray:

@@ -19,14 +19,12 @@ class Condition:
             ``specific_resistance``, ...), with ``source``.
         min_seconds: Shortest run the condition needs (a slow gait, a rhythm to learn, a fault to inject);
             the benchmark runs ``max(seconds, min_seconds)``.
-        window_s: Analysis window at the end of the run (enough strides for a stable gait estimate).
     """
 
     name: str
     kwargs: dict[str, Any]
     paper: dict[str, Any] = field(default_factory=dict)
     min_seconds: float = 0.0
-    window_s: float = 5.0
 
 
 #: Lilibot (seed 004): specific resistance over 1 m per orientation (section 3.1), trot within 8 s (Fig. 9).
@@ -53,7 +51,7 @@ CONDITIONS: dict[str, list[Condition]] = {
     ],
     # DACBOT (seed 002): 0.45 Hz stepping on the 0.21 m/s belt (section 3.1); after a sensor failure the reflex
     # alone is paralysed, the adaptive controller walks on with its CPGs (sections 3.1-3.2). Runs of 60 s with a
-    # failure at 30 s; a 20 s window holds 9 strides.
+    # failure at 30 s.
     "BioLoco/DACBOT-v0": [
         Condition(
             name=f"{controller}/{fault}",
@@ -64,7 +62,6 @@ CONDITIONS: dict[str, list[Condition]] = {
                 else {"label": "alternating", "period": round(1 / 0.45, 2), "source": "seed 002 sections 3.1-3.2"}
             ),
             min_seconds=60.0,
-            window_s=20.0,
         )
         for controller in ("reflex", "adaptive")
         for fault in ("sensors_ok", "sensor_failure")

@@ -29,7 +29,6 @@ class Task:
     seed: int
     seconds: float
     plot_dir: str | None
-    window_s: float = 5.0
 
 
 def figure_stem(env_id: str, condition: str) -> str:
@@ -52,7 +51,7 @@ def run_task(task: Task) -> dict[str, Any]:
         legs = body_of(env).leg_names
     finally:
         env.close()
-    report = run.gait(window_s=min(task.window_s, task.seconds / 2))
+    report = run.gait()
     if task.plot_dir is not None:
         from bioloco_gym.analysis.gait import debounce, stride_phases, touchdowns
         from bioloco_gym.analysis.plots import gait_diagram, oscillator_outputs, phase_convergence
@@ -75,7 +74,7 @@ def run_task(task: Task) -> dict[str, Any]:
         "condition": task.condition,
         "seed": task.seed,
         "seconds": task.seconds,
-        "window_s": task.window_s,
+        "window_s": run.gait_window_s,
         "label": report.label,
         "period": clean(report.period),
         "duty_factor": [clean(x) for x in report.duty_factor],
@@ -143,7 +142,6 @@ def bench_gaits(
             seed,
             max(seconds, c.min_seconds),
             str(out) if seed == seeds[0] else None,
-            c.window_s,
         )
         for env_id in env_ids
         for c in conditions_for(env_id)
@@ -195,8 +193,8 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
         "",
         f"Hand-tuned parameters, {seconds:g} s per run (longer where a condition needs it: the seconds column of "
         f"results.csv), seeds {seeds}; metrics over each condition's analysis window at the end of the run "
-        "(`bioloco_gym/bench/conditions.py`: 5 s for Lilibot, 20 s for DACBOT's 2.2 s stride; convergence over "
-        "the whole run). Paper values in brackets where the paper gives one.",
+        "(the body's `gait_window_s`: 5 s for Lilibot, 20 s for DACBOT's 2.2 s stride; convergence over the "
+        "whole run). Paper values in brackets where the paper gives one.",
         "",
         "| env | condition | seed | gait [paper] | period (s) | duty factors | converged at (s) [paper] "
         "| speed (m/s) | specific resistance [paper] | fell |",

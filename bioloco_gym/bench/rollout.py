@@ -39,6 +39,7 @@ class Rollout:
         unstable: Whether the physics went unstable.
         weight: Robot weight m g, N.
         debounce: The body's contact debounce (fill gap, min stance), s, for :meth:`gait`.
+        gait_window_s: The body's analysis window, s, the default of :meth:`gait`.
         infos: Extra per-step series requested by ``record``.
     """
 
@@ -52,6 +53,7 @@ class Rollout:
     unstable: bool
     weight: float
     debounce: tuple[float, float] = (0.06, 0.04)
+    gait_window_s: float = 5.0
     infos: dict[str, np.ndarray] = field(default_factory=dict)
 
     @property
@@ -65,7 +67,12 @@ class Rollout:
         return float(np.sum(self.x_velocity) * self.step_dt)
 
     def gait(self, window_s: float | None = None) -> GaitReport:
-        """:func:`~bioloco_gym.analysis.gait.gait_report` of the contacts with the robot's own debounce."""
+        """:func:`~bioloco_gym.analysis.gait.gait_report` of the contacts with the robot's own debounce.
+
+        ``window_s``: analysis window at the end; default the robot's ``gait_window_s`` (at most half the run).
+        """
+        if window_s is None:
+            window_s = min(self.gait_window_s, 0.5 * len(self.contacts) * self.sample_dt)
         fill_gap_s, min_stance_s = self.debounce
         return gait_report(
             self.contacts, self.sample_dt, window_s=window_s, fill_gap_s=fill_gap_s, min_stance_s=min_stance_s
@@ -125,5 +132,6 @@ def rollout(
         unstable=unstable,
         weight=body.weight,
         debounce=body.contact_debounce,
+        gait_window_s=body.gait_window_s,
         infos={k: np.asarray(v) for k, v in extra.items()},
     )

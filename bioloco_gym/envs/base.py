@@ -69,6 +69,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     #: Debounce of the foot contact switches for gait analysis: (longest swing gap filled, shortest stance
     #: kept), seconds. A robot whose feet bounce at touchdown sets longer ones (see its env card).
     contact_debounce: ClassVar[tuple[float, float]] = (0.06, 0.04)
+    #: Analysis window (s) at the end of a run for the gait metrics: several strides of this robot's gait.
+    gait_window_s: ClassVar[float] = 5.0
     #: Whether :meth:`_before_substeps` moves something in the scene; when False the sample loop skips the call.
     drives_scene: bool = False
     _WARN_BADQACC = int(mujoco.mjtWarning.mjWARN_BADQACC)

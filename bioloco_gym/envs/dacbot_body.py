@@ -60,6 +60,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
     # A foot bounces off the belt for up to ~0.1 s at touchdown and the swing toe brushes it: at a 2.2 s stride
     # a stance shorter than 0.25 s (11 % of the cycle) is a scuff, and gaps up to 0.15 s are one stance.
     contact_debounce = (0.15, 0.25)
+    gait_window_s = 20.0  # nine 2.2 s strides
 
     def __init__(
         self,

@@ -1,4 +1,9 @@
-"""One evaluation for every kind of policy: speed, cost of transport, gait label, convergence, falls."""
+"""One evaluation for every kind of policy: speed, cost of transport, gait label, convergence, falls.
+
+``speed`` is the torso's speed over ground (or belt); ``walking_speed`` the speed the reward's
+``forward_velocity`` term credits, the same for most robots, and for DACBOT, whose frame holds the torso over the
+belt, the speed at which the stance feet carry it (belt speed minus their slip).
+"""
 
 from __future__ import annotations
 
@@ -19,6 +24,7 @@ class EpisodeMetrics:
 
     seed: int
     speed: float
+    walking_speed: float
     cost_of_transport: float
     label: str
     relative_phase: tuple[float, ...]
@@ -28,12 +34,14 @@ class EpisodeMetrics:
 
 
 def episode_metrics(run: Rollout, seed: int) -> EpisodeMetrics:
-    """Gait and energetics of a recorded episode (phases over its last 5 s)."""
-    report = run.gait(window_s=min(5.0, run.duration / 2))
+    """Gait and energetics of a recorded episode (gait over the robot's analysis window at the end)."""
+    report = run.gait()
     speed = run.distance / run.duration if run.duration else float("nan")
+    credited = run.infos.get("reward_forward_velocity")
     return EpisodeMetrics(
         seed=seed,
         speed=speed,
+        walking_speed=float(np.mean(credited)) if credited is not None and len(credited) else float("nan"),
         cost_of_transport=specific_resistance(run.power, run.step_dt, run.distance, run.weight),
         label=report.label,
         relative_phase=report.relative_phase,
@@ -51,7 +59,8 @@ def evaluate_policy(
     for seed in seeds:
         env = gym.make(env_id, max_episode_steps=10**7, **env_kwargs)
         try:
-            results.append(episode_metrics(rollout(env, policy, seconds, seed=seed), seed))
+            run = rollout(env, policy, seconds, seed=seed, record=("reward_forward_velocity",))
+            results.append(episode_metrics(run, seed))
         finally:
             env.close()
     return results
@@ -69,6 +78,7 @@ def summarise(metrics: list[EpisodeMetrics]) -> dict[str, Any]:
     return {
         "episodes": len(metrics),
         "speed": _finite_mean([m.speed for m in metrics]),
+        "walking_speed": _finite_mean([m.walking_speed for m in metrics]),
         "cost_of_transport": _finite_mean([m.cost_of_transport for m in metrics]),
         "label": max(set(labels), key=labels.count),
         "period": _finite_mean([m.period for m in metrics]),
@@ -79,7 +89,7 @@ def summarise(metrics: list[EpisodeMetrics]) -> dict[str, Any]:
 
 def format_table(rows: dict[str, dict[str, Any]]) -> str:
     """Markdown table of named summaries (one row per policy)."""
-    cols = ["speed", "cost_of_transport", "label", "period", "converged_at", "fall_rate"]
+    cols = ["speed", "walking_speed", "cost_of_transport", "label", "period", "converged_at", "fall_rate"]
     out = ["| policy | " + " | ".join(cols) + " |", "|---" * (len(cols) + 1) + "|"]
     for name, s in rows.items():
         cells = [f"{s[c]:.3f}" if isinstance(s[c], float) else str(s[c]) for c in cols]
