@@ -20,3 +20,13 @@ BioLoco/DACBOT-v0:
   max_episode_steps: 1200       # 60 s: the CPGs learn the rhythm within ~30 s
   env_kwargs:
     belt_speed: 0.21
+
+BioLoco/PneumaticQuadruped-v0:
+  max_episode_steps: 400        # 20 s of 50 ms valve windows
+  env_kwargs:
+    belt_speed: 0.75
+
+BioLoco/PneumaticQuadrupedBody-v0:
+  max_episode_steps: 400        # 20 s of 50 ms valve windows
+  env_kwargs:
+    belt_speed: 0.75

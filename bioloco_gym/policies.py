@@ -7,7 +7,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from bioloco_gym.presets import Preset, preset_for
+from bioloco_gym.presets import Preset, preset_for, preset_named
 
 
 class HandTunedPolicy:
@@ -39,12 +39,19 @@ class HandTunedPolicy:
 def hand_tuned(env: gym.Env[Any, Any]) -> HandTunedPolicy:
     """The paper's hand-tuned parameters for a controller env, as an SB3-style policy.
 
+    A controller that offers several of the paper's settings names the one its keyword arguments chose in a
+    ``preset_name`` attribute (e.g. the pneumatic quadruped's weak or strong network); otherwise the env id's
+    default preset applies.
+
     Raises:
         ValueError: if the env is a body env or has no preset.
     """
     if env.spec is None:
         raise ValueError("hand_tuned needs an env made with gym.make (it looks the preset up by id)")
-    preset = preset_for(env.spec.id)
+    try:
+        preset = preset_named(env.get_wrapper_attr("preset_name"))
+    except AttributeError:
+        preset = preset_for(env.spec.id)
     param_map = env.get_wrapper_attr("params")
     return HandTunedPolicy(param_map.to_action(dict(preset.values)), preset)
 

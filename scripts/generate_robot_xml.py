@@ -2,12 +2,13 @@
 
 from pathlib import Path
 
-from bioloco_gym.envs import dacbot_model, lilibot_model
+from bioloco_gym.envs import dacbot_model, lilibot_model, pneumatic_model
 
 ASSETS = Path(__file__).resolve().parents[1] / "envs_assets"
 GENERATED = {
     "lilibot/lilibot.xml": lambda: lilibot_model.robot_xml("all_elbow"),
     "dacbot/dacbot.xml": lambda: dacbot_model.robot_xml(),
+    "pneumatic_quadruped/pneumatic_quadruped.xml": lambda: pneumatic_model.robot_xml(),
 }
 
 if __name__ == "__main__":

@@ -9,7 +9,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-import bioloco_gym  # noqa: F401
+import bioloco_gym
 
 ENV = {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "osmesa")}
 
@@ -30,7 +30,8 @@ def test_bench_gaits_quick_writes_report_and_separates_feedback(tmp_path):
     results = json.loads((tmp_path / "results.json").read_text())
     assert (tmp_path / "report.md").read_text().count("![gait diagram]") == len(results)
     assert (tmp_path / "results.csv").read_text().count("\n") == len(results) + 1
-    for r in results:
+    assert {r["env_id"] for r in results} == set(bioloco_gym.CONTROLLER_ENVS)
+    for r in (r for r in results if r["env_id"] == "BioLoco/Lilibot-v0"):
         assert (r["label"] == "trot") == r["condition"].endswith("feedback_on"), r
     assert len(list(tmp_path.glob("*_phases.png"))) == len(results)
     assert len(list(tmp_path.glob("*_cpg.png"))) == len(results)

@@ -66,6 +66,29 @@ CONDITIONS: dict[str, list[Condition]] = {
         for controller in ("reflex", "adaptive")
         for fault in ("sensors_ok", "sensor_failure")
     ],
+    # Pneumatic quadruped (seed 000, section 3): without leg-load feedback a pronk at 1.0 m/s with the CPG's own
+    # 0.47 s cycle; with it a pace at 0.75 m/s, cycle 0.58 s; suspended, the legs stay in phase; the strong
+    # network (alpha -0.1, beta +0.1) did not run steadily.
+    "BioLoco/PneumaticQuadruped-v0": [
+        Condition(
+            name="feedback_off",
+            kwargs={"feedback": False, "belt_speed": 1.0},
+            paper={"label": "pronk", "period": 0.47, "source": "seed 000 section 3.1"},
+            min_seconds=20.0,
+        ),
+        Condition(
+            name="feedback_on",
+            kwargs={"feedback": True, "belt_speed": 0.75},
+            paper={"label": "pace", "period": 0.58, "source": "seed 000 section 3.2"},
+            min_seconds=20.0,
+        ),
+        Condition(name="suspended", kwargs={"feedback": True, "suspended": True}, min_seconds=20.0),
+        Condition(
+            name="strong_coupling",
+            kwargs={"feedback": True, "belt_speed": 0.75, "coupling": "strong"},
+            min_seconds=20.0,
+        ),
+    ],
 }
 
 

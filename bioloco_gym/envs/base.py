@@ -221,10 +221,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         """
         if self._unstable:
             return
-        # np.minimum(np.maximum()) is np.clip without its Python-level dispatch, which costs more than the
-        # arithmetic on arrays this small; the same holds in the other per-tick and per-step clips.
-        held = self.data.ctrl[: self.nu]
-        np.minimum(np.maximum(ctrl, self._ctrl_lo, out=held), self._ctrl_hi, out=held)
+        self._apply_command(ctrl)
         model, data = self.model, self.data
         tick_start = float(data.time)
         substeps = self.clock.substeps_per_sample
@@ -248,6 +245,17 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         # length is the cheap sign, checked every tick so that a controller stops driving a broken state.
         if abs(float(data.time) - tick_start - self.tick_dt) > self._time_tolerance:
             self._unstable = True
+
+    def _apply_command(self, ctrl: np.ndarray) -> None:
+        """Turn a tick's command into MuJoCo controls (default: the actuator controls themselves, clipped).
+
+        A body whose actuators have dynamics MuJoCo does not model (e.g. valves and muscle pressures) overrides
+        this; it runs once per control tick, before the tick's physics substeps.
+        """
+        # np.minimum(np.maximum()) is np.clip without its Python-level dispatch, which costs more than the
+        # arithmetic on arrays this small; the same holds in the other per-tick and per-step clips.
+        held = self.data.ctrl[: self.nu]
+        np.minimum(np.maximum(ctrl, self._ctrl_lo, out=held), self._ctrl_hi, out=held)
 
     def configure_sampling(self, sensor_adr: np.ndarray, noise_std: float) -> None:
         """Declare the ``sensordata`` entries sampled at the sensor rate and their Gaussian noise (std)."""

@@ -32,11 +32,13 @@ class Preset:
 
 
 _PRESETS: dict[str, Preset] = {}
+_BY_NAME: dict[str, Preset] = {}
 
 
 def register_preset(preset: Preset) -> Preset:
     """Add a preset; the first one registered for an env id is its hand-tuned default."""
     _PRESETS.setdefault(preset.env_id, preset)
+    _BY_NAME[preset.name] = preset
     return preset
 
 
@@ -50,3 +52,14 @@ def preset_for(env_id: str) -> Preset:
     if key not in _PRESETS:
         raise ValueError(f"no hand-tuned preset for {env_id!r}; presets exist for {sorted(_PRESETS)}")
     return _PRESETS[key]
+
+
+def preset_named(name: str) -> Preset:
+    """A preset by its name (an env may offer several, e.g. the paper's weak and strong networks).
+
+    Raises:
+        ValueError: for an unknown name, listing the known ones.
+    """
+    if name not in _BY_NAME:
+        raise ValueError(f"no preset named {name!r}; known: {sorted(_BY_NAME)}")
+    return _BY_NAME[name]

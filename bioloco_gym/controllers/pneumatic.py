@@ -1,0 +1,157 @@
+"""``BioLoco/PneumaticQuadruped-v0``: four two-level CPGs with leg-loading feedback driving 24 valved muscles.
+
+Env card
+--------
+Seed 000 (Fukuoka lab, Appl. Sci. 2022), section 2.3 and Appendix A. Per leg one two-level CPG
+(:mod:`bioloco_gym.neural.two_level_cpg`: RG-F / RG-E half-centre, PF_td / PF_st / PF_lf / PF_sw, six
+motoneurons); the RG neurons of contralateral legs inhibit each other with weight alpha and those of ipsilateral
+legs excite each other with beta (Fig. 6: a pace network); the leg load inhibits that leg's RG-F (eq. A5):
+
+    feedback = 1 / (1 + exp(-(load_leg - 5) k_f))   while the foot switch reads >= 5 N (and, as in the lab's
+                                                    code, while the RG extensor is the more active), else 0
+
+with load_leg the tension of the leg's two-joint extensor (:attr:`PneumaticQuadrupedBodyEnv.leg_load`). Every
+50 ms each motoneuron's f(V) sets its muscle's valve duty, f / 0.6 of the window (section 2.3.2). The CPGs are
+integrated by exponential Euler at 1 ms, two steps per 2 ms control tick (the robot's sampling time); an env step
+is one 50 ms valve window.
+
+Action (Box(-1, 1, (5,))), ``param_names`` in order:
+
+==================  =============  =====  ==============================================================
+name                range          unit   meaning
+==================  =============  =====  ==============================================================
+``drive``           1.0 - 3.0      1      tonic descending drive d (sets the CPG's own cycle)
+``feedback_gain``   0.0 - 2.0      1      w of eq. A3, leg load onto RG-F
+``alpha``           -0.2 - 0.0     1      contralateral RG coupling (negative = inhibitory)
+``beta``            0.0 - 0.2      1      ipsilateral RG coupling (positive = excitatory)
+``load_gain``       0.0 - 0.2      1/N    k_f of eq. A5
+==================  =============  =====  ==============================================================
+
+Observation: the body's 57 values and f(RG-F), f(RG-E) of the four legs. ``info["cpg"]``: (4, 2) the same.
+
+Arguments (besides the body's): ``feedback`` (False sets w to 0, nothing else changes), ``coupling``
+(``"weak"``: the paper's alpha = -0.02, beta = +0.02, the default; ``"strong"``: -0.1, +0.1): which preset
+``bioloco_gym.hand_tuned(env)`` applies.
+
+Version history: v0, first release.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from bioloco_gym.controllers.base import ControllerWrapper, ParamSpec, make_stack
+from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N, PneumaticQuadrupedBodyEnv
+from bioloco_gym.envs.pneumatics import fill_share
+from bioloco_gym.neural.two_level_cpg import (
+    IDX,
+    TwoLevelParams,
+    TwoLevelState,
+    population_output,
+    two_level_initial_state,
+    two_level_step,
+)
+
+COUPLINGS = ("weak", "strong")
+#: Motoneuron columns of :data:`~bioloco_gym.neural.two_level_cpg.NEURONS`, in muscle order Mn1..Mn6.
+_MN = [IDX[f"Mn{i}"] for i in range(1, 7)]
+_RG = [IDX["RG_F"], IDX["RG_E"]]
+
+
+def coupling_matrix(leg_names: tuple[str, ...], alpha: float, beta: float) -> np.ndarray:
+    """(legs, legs) RG coupling of Fig. 6: alpha between contralateral legs, beta between ipsilateral ones."""
+    n = len(leg_names)
+    c = np.zeros((n, n))
+    for i, a in enumerate(leg_names):
+        for j, b in enumerate(leg_names):
+            if a[1] == b[1] and a[0] != b[0]:  # same girdle, other side
+                c[i, j] = alpha
+            elif a[0] == b[0] and a[1] != b[1]:  # same side, other girdle
+                c[i, j] = beta
+    return c
+
+
+class PneumaticQuadrupedController(ControllerWrapper):
+    """Two-level CPGs with leg-load feedback and the pace network; see the module docstring."""
+
+    param_specs = (
+        ParamSpec(name="drive", low=1.0, high=3.0, unit="1", doc="tonic descending drive d"),
+        ParamSpec(name="feedback_gain", low=0.0, high=2.0, unit="1", doc="leg-load feedback gain w"),
+        ParamSpec(name="alpha", low=-0.2, high=0.0, unit="1", doc="contralateral RG coupling alpha"),
+        ParamSpec(name="beta", low=0.0, high=0.2, unit="1", doc="ipsilateral RG coupling beta"),
+        ParamSpec(name="load_gain", low=0.0, high=0.2, unit="1/N", doc="sigmoid gain k_f of eq. A5"),
+    )
+
+    def __init__(
+        self,
+        env: gym.Env[np.ndarray, np.ndarray],
+        *,
+        feedback: bool = True,
+        coupling: str = "weak",
+    ) -> None:
+        if coupling not in COUPLINGS:
+            raise ValueError(f"coupling must be one of {list(COUPLINGS)}, got {coupling!r}")
+        if not isinstance(env.unwrapped, PneumaticQuadrupedBodyEnv):
+            raise TypeError("PneumaticQuadrupedController wraps a PneumaticQuadrupedBodyEnv")
+        self.quadruped: PneumaticQuadrupedBodyEnv = env.unwrapped
+        self.feedback = bool(feedback)
+        self.coupling = coupling
+        #: The preset ``hand_tuned`` applies: the paper's weak network or its strong one.
+        self.preset_name = f"pneumatic_fukuoka2022_{coupling}"
+        self.cpg = TwoLevelParams()
+        n = len(self.quadruped.leg_names)
+        self._state: TwoLevelState = two_level_initial_state(n)
+        self._shares = np.zeros(self.quadruped.nu)
+        self._feedback = np.zeros(n)
+        self._tick_in_step = 0
+        super().__init__(env, feedback=feedback, coupling=coupling)
+
+    def reset_controller(self, rng: np.random.Generator) -> None:
+        # All four CPGs start in the same state (the paper: legs in phase while suspended); only the foot
+        # switches' noise and the body can pull them apart.
+        self._state = two_level_initial_state(len(self.quadruped.leg_names))
+        self._shares[:] = 0.0
+        self._feedback[:] = 0.0
+        self._tick_in_step = 0
+
+    def leg_feedback(self, load_gain: float) -> np.ndarray:
+        """(legs,) eq. A5 with the stance gate of the lab's code."""
+        f = self._rg_outputs()
+        stance = self.quadruped.foot_contact() & (f[:, 1] > f[:, 0])
+        sigmoid = 1.0 / (1.0 + np.exp(-(self.quadruped.leg_load - STANCE_FORCE_N) * load_gain))
+        return np.where(stance, sigmoid, 0.0)
+
+    def _rg_outputs(self) -> np.ndarray:
+        return population_output(self._state.v, self.cpg.neuron)[:, _RG]
+
+    def control_tick(self, values: np.ndarray) -> np.ndarray:
+        drive, gain, alpha, beta, load_gain = values
+        params = TwoLevelParams(drive=float(drive), feedback_gain=float(gain) if self.feedback else 0.0)
+        coupling = coupling_matrix(self.quadruped.leg_names, float(alpha), float(beta))
+        self._feedback = self.leg_feedback(float(load_gain))
+        steps = max(1, int(round(self.quadruped.tick_dt * 1000.0 / params.dt_ms)))
+        for _ in range(steps):
+            self._state = two_level_step(self._state, params, feedback=self._feedback, coupling=coupling)
+        # The valve duty of a 50 ms window is set at its start from the motoneurons' f(V) (section 2.3.2).
+        if self._tick_in_step == 0:
+            mn = population_output(self._state.v, self.cpg.neuron)[:, _MN]
+            self._shares = fill_share(mn, self.quadruped.muscle).ravel()
+        self._tick_in_step = (self._tick_in_step + 1) % self.quadruped.clock.ticks_per_step
+        return self._shares
+
+    def controller_observation(self) -> np.ndarray:
+        return self._rg_outputs().ravel()
+
+    def cpg_info(self) -> Any:
+        return self._rg_outputs()
+
+    def controller_info(self) -> dict[str, Any]:
+        return {"load_feedback": self._feedback.copy()}
+
+
+def make_pneumatic(**kwargs: Any) -> PneumaticQuadrupedController:
+    """Entry point of ``BioLoco/PneumaticQuadruped-v0`` (kwargs: the env card's)."""
+    return make_stack(PneumaticQuadrupedBodyEnv, PneumaticQuadrupedController, **kwargs)

@@ -1,0 +1,230 @@
+"""``BioLoco/PneumaticQuadrupedBody-v0``: the pneumatic-muscle quadruped on its treadmill, 24 valves, no controller.
+
+Env card
+--------
+The Fukuoka lab's quadruped (seed 000, "Pace Running of a Quadruped Robot Driven by Pneumatic Muscle Actuators",
+Appl. Sci. 2022): 520 x 280 mm, 7.4 kg rigid torso, 12 pitch joints (fore: scapula, shoulder, elbow; hind: hip,
+knee, ankle), six McKibben muscles a leg (:mod:`bioloco_gym.envs.pneumatic_model`), hung from elastic strings
+fore and aft over a treadmill.
+
+Action (24, Box(-1, 1)): the valve duty of every muscle, legs ``LF, RF, LH, RH`` x muscles ``Mn1..Mn6``
+(:data:`~bioloco_gym.envs.pneumatic_model.MUSCLE_NAMES`), mapped to the share of each 50 ms window the valve
+fills the muscle ((a + 1) / 2); for the rest of the window it vents (section 2.3.2).
+
+Muscles: pressure relaxes towards the 0.6 MPa supply while the valve fills and towards atmosphere while it vents,
+first order with tau 40 ms; tension from pressure and contraction by the McKibben law of
+:func:`~bioloco_gym.envs.pneumatics.mckibben_force` (800 N at 0.6 MPa and no contraction, 0 at 34 %), applied to
+the muscle's tendon every 2 ms control tick.
+
+Observation (57, float32): joint angles (12, rad, 0 = standing, positive = extension), joint velocities (12),
+muscle pressures / 0.6 MPa (24), foot switches (4, 0/1), IMU roll and pitch (rad, right side down and nose down
+positive) and angular rates (3). The paper's controller reads only the foot switches and the leg load.
+
+Leg load (``info["leg_load"]``, N): the tension of each leg's two-joint extensor computed from its pressure and
+length, the paper's estimate "from the extension of the two-joint muscle actuator". Foot switch: the touch sensor
+under the foot with seeded Gaussian noise (``grf_noise_n``, 1 N), stance at >= 5 N (eq. A5).
+
+Reward: the shared terms; ``forward_velocity`` is the speed over the belt. Power (``info["power"]``): the
+pneumatic work of pressurising the muscles, sum over muscles of V dp/dt while the pressure rises (V = 0.15 L, a
+30 mm x 0.25 m muscle), a lower bound on the compressor's work.
+
+Starting state: standing, all muscles vented, belt at rest (it ramps to its speed over 2 s). Episode end: torso
+centre below 0.2 m or tilted over 45 degrees; unstable physics. Clocks: physics 1 ms (implicitfast); foot
+switches sampled every 2 ms; control tick 2 ms (the paper's sampling time); env step 25 ticks = 50 ms (one valve
+window).
+
+Arguments: ``belt_speed`` (m/s or keyframes; 1.0 = the paper's pronk), ``suspended`` (strings shortened by 15 cm
+so the feet cannot touch), ``grf_noise_n``, ``target_speed``, ``render_mode``.
+
+Version history: v0, first release.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
+from bioloco_gym.envs.pneumatic_model import (
+    FORE_LEG,
+    HIND_LEG,
+    LEG_NAMES,
+    MUSCLE_NAMES,
+    muscle_rest_lengths,
+    robot_xml,
+    standing_lengths,
+)
+from bioloco_gym.envs.pneumatics import MuscleParams, mckibben_force, pressure_step, valve_open
+from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
+
+#: Volume of one muscle (m^3): 30 mm diameter x 0.25 m, for the pneumatic power.
+MUSCLE_VOLUME = 0.15e-3
+#: Foot force at which a leg counts as in stance (eq. A5).
+STANCE_FORCE_N = 5.0
+
+
+def _roll_pitch(quat: np.ndarray) -> tuple[float, float]:
+    w, x, y, z = (float(v) for v in quat)
+    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+    return roll, pitch
+
+
+class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
+    """Pneumatic quadruped body env; see the module docstring (env card)."""
+
+    leg_names: tuple[str, ...] = LEG_NAMES
+    drives_scene = True  # the treadmill belt
+
+    def __init__(
+        self,
+        *,
+        belt_speed: BeltSpeed = 1.0,
+        suspended: bool = False,
+        grf_noise_n: float = 1.0,
+        target_speed: float | None = None,
+        render_mode: str | None = None,
+    ) -> None:
+        if grf_noise_n < 0:
+            raise ValueError(f"grf_noise_n must be >= 0, got {grf_noise_n}")
+        self.belt = BeltSchedule(belt_speed)
+        self.suspended = bool(suspended)
+        self.grf_noise_n = float(grf_noise_n)
+        model = load_scene("pneumatic_quadruped", "treadmill", robot_xml(suspended=self.suspended))
+        n_muscles = len(LEG_NAMES) * len(MUSCLE_NAMES)
+        super().__init__(
+            model=model,
+            clock=Clock(substeps_per_sample=2, samples_per_tick=1, ticks_per_step=25),
+            render_mode=render_mode,
+            target_speed=target_speed,
+            robot_actuators=n_muscles,
+        )
+        self.treadmill = Treadmill(model, self.belt)
+        self.muscle = MuscleParams()
+
+        def sensor_adr(name: str) -> int:
+            return int(model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)])
+
+        joints = [f"{leg}_{j}" for leg in LEG_NAMES for j in (FORE_LEG if leg[1] == "F" else HIND_LEG).joints]
+        joint_ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in joints]
+        self._qpos_idx = model.jnt_qposadr[joint_ids]
+        self._qvel_idx = model.jnt_dofadr[joint_ids]
+        tendons = [
+            mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_TENDON, f"{leg}_{m}")
+            for leg in LEG_NAMES
+            for m in MUSCLE_NAMES
+        ]
+        self._tendon_ids = np.array(tendons)
+        legs = [FORE_LEG if leg[1] == "F" else HIND_LEG for leg in LEG_NAMES]
+        self._standing_length = np.concatenate([standing_lengths(leg) for leg in legs])
+        self._rest_length = np.concatenate([muscle_rest_lengths(leg) for leg in legs])
+        self._load_muscle = np.arange(len(LEG_NAMES)) * len(MUSCLE_NAMES) + MUSCLE_NAMES.index("biarticular_extensor")
+        self.configure_sampling(np.array([sensor_adr(f"{leg}_foot_force") for leg in LEG_NAMES]), self.grf_noise_n)
+        self._quat_adr = slice(sensor_adr("imu_quat"), sensor_adr("imu_quat") + 4)
+        self._gyro_adr = slice(sensor_adr("imu_gyro"), sensor_adr("imu_gyro") + 3)
+        self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+        self.weight = 9.81 * float(model.body_subtreemass[self._torso])
+        self.pressure = np.zeros(n_muscles)
+        self.tension = np.zeros(n_muscles)
+        self.foot_force = np.zeros(len(LEG_NAMES))
+        self._fill_power = np.zeros(self._force_buf.shape[0])
+        self.contact_threshold_n = STANCE_FORCE_N
+        self.observation_space = self.observation_box(57)
+
+    # ----------------------------------------------------------------------------- valves, muscles
+    def command_from_action(self, action: np.ndarray) -> np.ndarray:
+        """Valve duties in [0, 1] from a normalised action in [-1, 1] (raises on bad shape or NaN)."""
+        action = np.asarray(action, dtype=np.float64)
+        if action.shape != self.action_space.shape:
+            raise ValueError(f"action must have shape {self.action_space.shape}, got {action.shape}")
+        if not np.all(np.isfinite(action)):
+            raise ValueError("action holds NaN or infinite values")
+        return 0.5 * (np.minimum(np.maximum(action, -1.0), 1.0) + 1.0)
+
+    def muscle_lengths(self) -> np.ndarray:
+        """Current length of every muscle (m): standing length plus the tendon's excursion."""
+        return self._standing_length + self.data.ten_length[self._tendon_ids]
+
+    def _apply_command(self, ctrl: np.ndarray) -> None:
+        # ctrl: the 24 valve duties of this window. Valves, then pressures over the tick, then tensions.
+        is_open = valve_open(float(self.data.time), ctrl, self.muscle)
+        new = pressure_step(self.pressure, is_open, self.tick_dt, self.muscle)
+        rise = np.maximum(new - self.pressure, 0.0)
+        self.pressure = new
+        contraction = 1.0 - self.muscle_lengths() / self._rest_length
+        self.tension = mckibben_force(self.pressure, contraction, self.muscle)
+        self.data.ctrl[: self.nu] = -self.tension  # a tendon motor pulls with negative force
+        if self._sample_index < len(self._fill_power):
+            self._fill_power[self._sample_index] = MUSCLE_VOLUME * 1e6 * float(rise.sum()) / self.tick_dt
+
+    def _power_from_samples(self, forces: np.ndarray, velocities: np.ndarray) -> np.ndarray:
+        return self._fill_power[: len(forces)].copy()
+
+    @property
+    def leg_load(self) -> np.ndarray:
+        """(4,) tension of each leg's two-joint extensor (N): the paper's leg-load estimate."""
+        return self.tension[self._load_muscle]
+
+    # ---------------------------------------------------------------------------------- sensing
+    def _on_tick(self, latest_sample: np.ndarray) -> None:
+        np.maximum(latest_sample, 0.0, out=self.foot_force)
+
+    def foot_contact(self) -> np.ndarray:
+        return self.foot_force >= self.contact_threshold_n
+
+    def _contacts_from_samples(self, samples: np.ndarray) -> np.ndarray:
+        return samples >= self.contact_threshold_n
+
+    @property
+    def inclination(self) -> tuple[float, float]:
+        """IMU roll and pitch (rad)."""
+        return _roll_pitch(self.data.sensordata[self._quat_adr])
+
+    def _observation(self) -> np.ndarray:
+        roll, pitch = self.inclination
+        return np.concatenate(
+            [
+                self.data.qpos[self._qpos_idx],
+                self.data.qvel[self._qvel_idx],
+                self.pressure / self.muscle.supply_pressure,
+                self.foot_contact().astype(float),
+                (roll, pitch),
+                self.data.sensordata[self._gyro_adr],
+            ]
+        )
+
+    # ----------------------------------------------------------------------------- task pieces
+    def _before_substeps(self) -> None:
+        self.treadmill.drive(self.data)
+
+    def _base_info(self, n: int) -> dict[str, Any]:
+        info = super()._base_info(n)
+        info["x_velocity"] += self.treadmill.speed(self.data)  # speed over the belt
+        return info
+
+    def has_fallen(self) -> bool:
+        up_z = self.data.xmat[self._torso, 8]
+        return bool(self.data.xpos[self._torso, 2] < 0.2 or up_z < math.cos(math.radians(45.0)))
+
+    def _reset_robot(self) -> None:
+        self.pressure[:] = 0.0
+        self.tension[:] = 0.0
+        self._fill_power[:] = 0.0
+
+    def _extra_info(self) -> dict[str, Any]:
+        roll, pitch = self.inclination
+        return {
+            "leg_load": self.leg_load.copy(),
+            "foot_force": self.foot_force.copy(),
+            "roll": roll,
+            "pitch": pitch,
+            "belt_speed": self.treadmill.speed(self.data),
+        }
+
+
+def make_pneumatic_body(**kwargs: Any) -> PneumaticQuadrupedBodyEnv:
+    """Entry point of the registered body env (unknown keywords raise ``ValueError``)."""
+    return make_body(PneumaticQuadrupedBodyEnv, **kwargs)

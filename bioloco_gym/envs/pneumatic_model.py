@@ -1,0 +1,248 @@
+"""MJCF generation for the Fukuoka lab's pneumatic-muscle quadruped (seed 000, sections 2.1-2.2).
+
+A rigid 520 x 280 mm, 7.4 kg torso on four 3-link legs whose joints all turn about the pitch axis (fore: scapula,
+shoulder, elbow; hind: hip, knee, ankle). Each leg carries six McKibben muscles as MuJoCo fixed tendons with
+constant moment arms: a flexor and an extensor on the proximal and middle joints (four single-joint muscles) and
+two two-joint muscles over the middle and distal joints. The muscles are ``motor`` actuators on their tendons
+whose tension the body env computes from the muscle pressure and length (:mod:`bioloco_gym.envs.pneumatics`);
+MuJoCo only applies it. Elastic strings fore and aft hang the torso from fixed anchors, as on the paper's
+treadmill.
+
+Conventions: every joint is 0 in the standing posture; a positive angle **extends** the joint (the proximal joint
+swings the leg backwards, the middle and distal joints open). A flexor tendon therefore lengthens with a positive
+angle (coefficient +r) and an extensor shortens (-r). All legs are one :class:`PneumaticLeg` description with
+fore and hind instances.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+LEG_NAMES: tuple[str, ...] = ("LF", "RF", "LH", "RH")
+#: Muscles of a leg, in motoneuron order Mn1..Mn6 (controllers.md 1.4).
+MUSCLE_NAMES: tuple[str, ...] = (
+    "prox_flexor",
+    "prox_extensor",
+    "mid_flexor",
+    "mid_extensor",
+    "biarticular_flexor",
+    "biarticular_extensor",
+)
+
+
+@dataclass(frozen=True, kw_only=True)
+class PneumaticLeg:
+    """One leg (m, kg, rad). Link angles are from the vertical in the standing posture, positive = foot forward.
+
+    Attributes:
+        joints: Joint names, proximal to distal.
+        lengths: Link lengths.
+        angles: Standing link angles (a cat-like zig-zag).
+        masses: Link masses.
+        joint_range: Range of every joint about standing (+-30 deg, the prototype's range).
+        damping: Joint damping, N·m·s/rad (muscle and joint viscosity).
+        moment_arm: Moment arm of every muscle about every joint it crosses.
+    """
+
+    joints: tuple[str, str, str]
+    lengths: tuple[float, float, float]
+    angles: tuple[float, float, float]
+    masses: tuple[float, float, float] = (0.2, 0.18, 0.12)
+    joint_range: float = math.radians(30.0)
+    damping: float = 0.5
+    moment_arm: float = 0.012
+
+    @property
+    def height(self) -> float:
+        """Vertical extent of the standing leg, joint to foot centre."""
+        return sum(length * math.cos(a) for length, a in zip(self.lengths, self.angles, strict=True))
+
+    def axis_signs(self) -> tuple[int, int, int]:
+        """Sign of the y axis that makes a positive angle extend each joint (see the module docstring)."""
+        signs = [1]  # proximal: positive about +y swings a downward link backwards
+        for upper, lower in zip(self.angles[:-1], self.angles[1:], strict=True):
+            signs.append(1 if lower - upper > 0 else -1)
+        return signs[0], signs[1], signs[2]
+
+
+#: Fore legs: scapula, upper arm, forearm; hind legs: thigh, shank, metatarsus. Lengths after the cat (seed:
+#: "determined based on the biological findings"; values not given), chosen so both stand 0.305 m tall.
+FORE_LEG = PneumaticLeg(
+    joints=("scapula", "shoulder", "elbow"),
+    lengths=(0.09, 0.12, 0.12),
+    angles=(math.radians(20.0), math.radians(-30.0), math.radians(5.0)),
+)
+HIND_LEG = PneumaticLeg(
+    joints=("hip", "knee", "ankle"),
+    lengths=(0.14, 0.13, 0.09),
+    angles=(math.radians(30.0), math.radians(-40.0), math.radians(20.0)),
+)
+
+
+@dataclass(frozen=True, kw_only=True)
+class PneumaticTorso:
+    """The rigid torso and its suspension.
+
+    Attributes:
+        size: Length (x), width (y), height (z) of the torso box (paper: 520 x 280 mm).
+        mass: Torso mass: 7.4 kg minus the legs.
+        string_stiffness: Each elastic string, N/m (tension only).
+        string_sag: How far below the running height the strings alone would hold the torso (paper: ~50 mm).
+        string_height: Height of the string anchors above the torso's running position.
+    """
+
+    size: tuple[float, float, float] = (0.52, 0.28, 0.08)
+    mass: float = 5.4
+    string_stiffness: float = 500.0
+    string_sag: float = 0.05
+    string_height: float = 0.6
+
+
+def muscle_table(leg: PneumaticLeg) -> list[tuple[str, dict[int, float]]]:
+    """(muscle name, {joint index: tendon coefficient}) in Mn order; +r lengthens with extension (a flexor).
+
+    The two-joint muscles cross the middle and distal joints: the biarticular extensor extends the distal joint
+    and flexes the middle one (the gastrocnemius / triceps pattern whose tension estimates the leg load), the
+    biarticular flexor the reverse.
+    """
+    r = leg.moment_arm
+    return [
+        ("prox_flexor", {0: r}),
+        ("prox_extensor", {0: -r}),
+        ("mid_flexor", {1: r}),
+        ("mid_extensor", {1: -r}),
+        ("biarticular_flexor", {1: -r, 2: r}),
+        ("biarticular_extensor", {1: r, 2: -r}),
+    ]
+
+
+def _leg_xml(name: str, leg: PneumaticLeg, x: float, y: float, z: float) -> str:
+    signs = leg.axis_signs()
+    lo, hi = -leg.joint_range, leg.joint_range
+    parts: list[str] = []
+    # Nested bodies: each link hangs from its joint along its standing direction.
+    px, pz = 0.0, 0.0
+    indent = "      "
+    for i, (joint, length, angle, mass) in enumerate(zip(leg.joints, leg.lengths, leg.angles, leg.masses, strict=True)):
+        pos = f"{x:.4f} {y:.4f} {z:.4f}" if i == 0 else f"{px:.5f} 0 {pz:.5f}"
+        ex, ez = length * math.sin(angle), -length * math.cos(angle)
+        parts.append(
+            f'{indent}<body name="{name}_{joint}_link" pos="{pos}">\n'
+            f'{indent}  <joint name="{name}_{joint}" axis="0 {signs[i]} 0" range="{lo:.4f} {hi:.4f}" '
+            f'damping="{leg.damping}" armature="0.001"/>\n'
+            f'{indent}  <geom class="link" type="capsule" size="0.012" fromto="0 0 0 {ex:.5f} 0 {ez:.5f}" mass="{mass}"/>'
+        )
+        px, pz = ex, ez
+        indent += "  "
+    parts.append(
+        f'{indent}<geom name="{name}_foot" class="foot" type="sphere" size="0.02" pos="{px:.5f} 0 {pz:.5f}" mass="0.02"/>\n'
+        f'{indent}<site name="{name}_foot_site" type="sphere" pos="{px:.5f} 0 {pz:.5f}" size="0.024" rgba="0 0 0 0"/>'
+    )
+    for _ in leg.joints:
+        indent = indent[:-2]
+        parts.append(f"{indent}</body>")
+    return "\n".join(parts)
+
+
+def muscle_rest_lengths(leg: PneumaticLeg, standing_contraction: float = 0.15) -> tuple[float, ...]:
+    """Relaxed length of each muscle: its standing length is 15 % contracted (both antagonists can pull)."""
+    standing = [0.25 if len(coefs) == 1 else 0.30 for _, coefs in muscle_table(leg)]
+    return tuple(length / (1.0 - standing_contraction) for length in standing)
+
+
+def standing_lengths(leg: PneumaticLeg) -> tuple[float, ...]:
+    """Muscle length in the standing posture (the tendon's reference; tendon length adds sum(coef q))."""
+    return tuple(0.25 if len(coefs) == 1 else 0.30 for _, coefs in muscle_table(leg))
+
+
+def robot_xml(
+    *,
+    fore: PneumaticLeg = FORE_LEG,
+    hind: PneumaticLeg = HIND_LEG,
+    torso: PneumaticTorso | None = None,
+    suspended: bool = False,
+) -> str:
+    """The robot MJCF (torso, legs, muscles, foot switches, IMU, suspension strings; no treadmill).
+
+    Args:
+        fore: Fore-leg description.
+        hind: Hind-leg description.
+        torso: Torso and suspension.
+        suspended: Shorten the strings so that the feet hang clear of the belt (the paper's "suspended in the air").
+    """
+    torso = torso or PneumaticTorso()
+    lx, ly, lz = (0.5 * v for v in torso.size)
+    stand = max(fore.height, hind.height) + 0.02  # foot radius
+    z0 = stand + lz  # torso centre in the standing posture
+    legs_xml, tendons, actuators, sensors = [], [], [], []
+    for name in LEG_NAMES:
+        leg = fore if name[1] == "F" else hind
+        x = (lx - 0.04) * (1 if name[1] == "F" else -1)
+        y = (ly - 0.03) * (1 if name[0] == "L" else -1)
+        legs_xml.append(_leg_xml(name, leg, x, y, -lz))
+        for muscle, coefs in muscle_table(leg):
+            joints = "".join(
+                f'\n      <joint joint="{name}_{leg.joints[j]}" coef="{c}"/>' for j, c in sorted(coefs.items())
+            )
+            tendons.append(f'    <fixed name="{name}_{muscle}">{joints}\n    </fixed>')
+            actuators.append(
+                f'    <motor name="{name}_{muscle}" tendon="{name}_{muscle}" gear="1" ctrlrange="-800 0"/>'
+            )
+        sensors.append(f'    <touch name="{name}_foot_force" site="{name}_foot_site"/>')
+    # Strings: from the torso's front and rear top to anchors straight above. Slack length chosen so that the
+    # strings alone (no foot on the belt) hold the torso string_sag below its standing height.
+    weight = 9.81 * (torso.mass + 2 * sum(fore.masses) + 2 * sum(hind.masses) + 0.08)
+    stretch = weight / (2.0 * torso.string_stiffness)
+    hang = torso.string_height + torso.string_sag  # anchor-to-torso distance when hanging on the strings
+    slack = hang - stretch
+    if suspended:
+        slack -= 0.15  # lift the torso 15 cm: the feet swing in the air
+    strings = "\n".join(
+        f'    <spatial name="string_{end}" stiffness="{torso.string_stiffness}" springlength="0 {slack:.4f}" '
+        f'width="0.003" rgba="0.9 0.9 0.2 1">\n      <site site="anchor_{end}"/>\n      <site site="torso_{end}"/>\n'
+        f"    </spatial>"
+        for end in ("front", "rear")
+    )
+    anchors = "\n".join(
+        f'    <site name="anchor_{end}" pos="{sx:.3f} 0 {z0 + lz + torso.string_height:.4f}" size="0.01"/>'
+        for end, sx in (("front", lx - 0.02), ("rear", -(lx - 0.02)))
+    )
+    return f"""<mujoco model="pneumatic_quadruped">
+  <!-- Generated by bioloco_gym.envs.pneumatic_model.robot_xml(); do not edit by hand. -->
+  <compiler angle="radian" autolimits="true"/>
+  <default>
+    <default class="link">
+      <geom contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1"/>
+    </default>
+    <default class="foot">
+      <geom contype="2" conaffinity="1" friction="1.0 0.02 0.001" condim="3" rgba="0.2 0.2 0.2 1"/>
+    </default>
+  </default>
+  <worldbody>
+{anchors}
+    <body name="torso" pos="0 0 {z0 + 0.003:.4f}">
+      <freejoint name="root"/>
+      <geom name="torso" type="box" size="{lx} {ly} {lz}" mass="{torso.mass}" contype="2" conaffinity="1"
+            rgba="0.3 0.5 0.3 1"/>
+      <site name="imu" size="0.01"/>
+      <site name="torso_front" pos="{lx - 0.02:.3f} 0 {lz:.3f}" size="0.01"/>
+      <site name="torso_rear" pos="{-(lx - 0.02):.3f} 0 {lz:.3f}" size="0.01"/>
+      <camera name="track" mode="trackcom" pos="0.3 -1.4 0.5" xyaxes="1 0.2 0 0 0.3 1"/>
+{chr(10).join(legs_xml)}
+    </body>
+  </worldbody>
+  <tendon>
+{chr(10).join(tendons)}
+{strings}
+  </tendon>
+  <actuator>
+{chr(10).join(actuators)}
+  </actuator>
+  <sensor>
+{chr(10).join(sensors)}
+    <framequat name="imu_quat" objtype="site" objname="imu"/>
+    <gyro name="imu_gyro" site="imu"/>
+  </sensor>
+</mujoco>
+"""
