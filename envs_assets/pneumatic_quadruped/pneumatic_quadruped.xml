@@ -10,15 +10,15 @@
     </default>
   </default>
   <worldbody>
-    <site name="anchor_front" pos="0.240 0 1.0080" size="0.01"/>
-    <site name="anchor_rear" pos="-0.240 0 1.0080" size="0.01"/>
+    <site name="anchor_front" pos="0.240 0.000 1.0080" size="0.01"/>
+    <site name="anchor_rear" pos="-0.240 0.000 1.0080" size="0.01"/>
     <body name="torso" pos="0 0 0.3710">
       <freejoint name="root"/>
       <geom name="torso" type="box" size="0.26 0.14 0.04" mass="5.4" contype="2" conaffinity="1"
             rgba="0.3 0.5 0.3 1"/>
       <site name="imu" size="0.01"/>
-      <site name="torso_front" pos="0.240 0 0.040" size="0.01"/>
-      <site name="torso_rear" pos="-0.240 0 0.040" size="0.01"/>
+      <site name="torso_front" pos="0.240 0.000 0.040" size="0.01"/>
+      <site name="torso_rear" pos="-0.240 0.000 0.040" size="0.01"/>
       <camera name="track" mode="trackcom" pos="0.3 -1.4 0.5" xyaxes="1 0.2 0 0 0.3 1"/>
       <body name="LF_scapula_link" pos="0.2200 0.1100 -0.0400">
         <joint name="LF_scapula" axis="0 1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001"/>
