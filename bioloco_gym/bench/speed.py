@@ -32,6 +32,35 @@ def _median_rate(fn: Any, n: int, repeats: int) -> float:
     return statistics.median(rates)
 
 
+def _controller_cost_us(env: gym.Env[Any, Any], run_env: Any, steps: int) -> float | None:
+    """Microseconds per env step spent in the neural controller's ticks (None for a body env).
+
+    Times ``control_tick`` (CPGs, reflexes, their feedback and output mapping) over ``steps`` env steps.
+    """
+    from bioloco_gym.controllers.base import ControllerWrapper
+
+    layer: Any = env
+    while not isinstance(layer, ControllerWrapper):
+        if not hasattr(layer, "env"):
+            return None
+        layer = layer.env
+    tick = layer.control_tick
+    spent = [0.0]
+
+    def timed(values: np.ndarray) -> np.ndarray:
+        start = time.perf_counter()
+        out = tick(values)
+        spent[0] += time.perf_counter() - start
+        return out
+
+    layer.control_tick = timed
+    try:
+        run_env(steps)
+    finally:
+        del layer.control_tick  # back to the class method
+    return 1e6 * spent[0] / steps
+
+
 def env_speed(
     env_id: str,
     *,
@@ -77,6 +106,7 @@ def env_speed(
         env_rates.append(_median_rate(run_env, steps, 1))
         raw_rates.append(_median_rate(run_raw, steps, 1))
     env_rate, raw_rate = statistics.median(env_rates), statistics.median(raw_rates)
+    controller_us = _controller_cost_us(env, run_env, steps)
     result: dict[str, Any] = {
         "env_id": env_id,
         "physics_substeps_per_env_step": substeps,
@@ -84,6 +114,7 @@ def env_speed(
         "env_physics_steps_per_s": env_rate * substeps,
         "raw_mj_step_per_s": raw_rate * substeps,
         "ratio": statistics.median(e / r for e, r in zip(env_rates, raw_rates, strict=True)),
+        "controller_us_per_env_step": controller_us,
         "vector": {},
     }
     env.close()
@@ -110,14 +141,17 @@ def bench_speed(
     env_ids = env_ids or [*CONTROLLER_ENVS, *BODY_ENVS]
     results = [env_speed(e, **kwargs) for e in env_ids]
     header = (
-        f"{'env':32s} {'env steps/s':>12s} {'physics/s':>11s} {'raw mj_step/s':>14s} {'ratio':>6s}  vec (env steps/s)"
+        f"{'env':32s} {'env steps/s':>12s} {'physics/s':>11s} {'raw mj_step/s':>14s} {'ratio':>6s} "
+        f"{'ctrl us/step':>12s}  vec (env steps/s)"
     )
     print(header)
     for r in results:
         vec = ", ".join(f"N={k}: {v:.0f}" for k, v in r["vector"].items())
+        cost = r["controller_us_per_env_step"]
+        ctrl = "-" if cost is None else f"{cost:.0f}"
         print(
             f"{r['env_id']:32s} {r['env_steps_per_s']:12.0f} {r['env_physics_steps_per_s']:11.0f} "
-            f"{r['raw_mj_step_per_s']:14.0f} {r['ratio']:6.2f}  {vec}"
+            f"{r['raw_mj_step_per_s']:14.0f} {r['ratio']:6.2f} {ctrl:>12s}  {vec}"
         )
     if out is not None:
         Path(out).parent.mkdir(parents=True, exist_ok=True)

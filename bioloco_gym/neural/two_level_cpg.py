@@ -22,6 +22,7 @@ controllers.md 1.4 suggests and tuned on the burst order, see the tests). Batch 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
@@ -159,11 +160,35 @@ _IS_MN = np.array([n.startswith("Mn") for n in NEURONS])
 _IS_TRANSITION = np.isin(np.arange(len(NEURONS)), [IDX["PF_Td"], IDX["PF_Lo"]])
 
 
+@dataclass(frozen=True)
+class _Constants:
+    """Per-neuron constant vectors of one :class:`NeuronParams` (built once, not every step)."""
+
+    v_half: np.ndarray
+    k: np.ndarray
+    g_nap: np.ndarray
+    g_k: np.ndarray
+    e_leak: np.ndarray
+    tau_h_max: np.ndarray
+
+
+@lru_cache(maxsize=8)
+def _constants(p: NeuronParams) -> _Constants:
+    g_nap = np.select([_IS_RG, _IS_MN, _IS_TRANSITION], [p.g_nap[0], p.g_nap[2], TRANSITION_G_NAP], p.g_nap[1])
+    return _Constants(
+        v_half=np.where(_IS_MN, p.v_half_mn, p.v_half),
+        k=np.where(_IS_MN, p.k_mn, p.k),
+        g_nap=g_nap * _TYPE1,
+        g_k=p.g_k * _TYPE1,
+        e_leak=np.where(_TYPE1, p.e_leak, p.e_leak_inter),
+        tau_h_max=np.select([_IS_RG, _IS_TRANSITION], [p.tau_h_rg, TRANSITION_TAU_H], p.tau_h_other),
+    )
+
+
 def population_output(v: np.ndarray, p: NeuronParams) -> np.ndarray:
     """f(V) of eq. A4 for every neuron (motoneurons with their own V_1/2 and k)."""
-    v_half = np.where(_IS_MN, p.v_half_mn, p.v_half)
-    k = np.where(_IS_MN, p.k_mn, p.k)
-    return np.where(v >= p.v_th, 1.0 / (1.0 + np.exp(-(v - v_half) / k)), 0.0)
+    c = _constants(p)
+    return np.where(v >= p.v_th, 1.0 / (1.0 + np.exp(-(v - c.v_half) / c.k)), 0.0)
 
 
 @dataclass(frozen=True)
@@ -212,23 +237,21 @@ def two_level_step(
     inh[..., IDX["RG_F"]] += params.feedback_gain * np.asarray(feedback)
     if coupling is not None:
         rg = [IDX["RG_F"], IDX["RG_E"]]  # RG-F couples to RG-F, RG-E to RG-E
-        exc[..., rg] += np.clip(coupling, 0.0, None).T @ f[..., rg]
-        inh[..., rg] += np.clip(-coupling, 0.0, None).T @ f[..., rg]
+        exc[..., rg] += np.maximum(coupling, 0.0).T @ f[..., rg]
+        inh[..., rg] += np.maximum(-coupling, 0.0).T @ f[..., rg]
 
-    g_nap = np.select([_IS_RG, _IS_MN, _IS_TRANSITION], [p.g_nap[0], p.g_nap[2], TRANSITION_G_NAP], p.g_nap[1])
-    g_nap = g_nap * _TYPE1
+    const = _constants(p)
     m_nap = 1.0 / (1.0 + np.exp(-(v + 47.1) / 3.1))
     m_k = 1.0 / (1.0 + np.exp(-(v + 44.5) / 5.0))
-    g_na = g_nap * m_nap * h
-    g_k = p.g_k * _TYPE1 * m_k**4
-    e_leak = np.where(_TYPE1, p.e_leak, p.e_leak_inter)
+    g_na = const.g_nap * m_nap * h
+    g_k = const.g_k * m_k**4
+    e_leak = const.e_leak
     g_e, g_i = p.g_syn_e * exc, p.g_syn_i * inh
     g_total = g_na + g_k + p.g_leak + g_e + g_i
     v_inf = (g_na * p.e_na + g_k * p.e_k + p.g_leak * e_leak + g_e * p.e_syn_e + g_i * p.e_syn_i) / g_total
     v_new = v_inf + (v - v_inf) * np.exp(-params.dt_ms * g_total / p.c)
 
     h_inf = 1.0 / (1.0 + np.exp((v + 51.0) / 4.0))
-    tau_max = np.select([_IS_RG, _IS_TRANSITION], [p.tau_h_rg, TRANSITION_TAU_H], p.tau_h_other)
-    tau_h = tau_max / np.cosh((v + 51.0) / 8.0)
+    tau_h = const.tau_h_max / np.cosh((v + 51.0) / 8.0)
     h_new = h_inf + (h - h_inf) * np.exp(-params.dt_ms / tau_h)
     return TwoLevelState(v=v_new, h=np.where(_TYPE1, h_new, 0.0))
