@@ -53,11 +53,12 @@ def _controller_cost_us(env: gym.Env[Any, Any], run_env: Any, steps: int) -> flo
         spent[0] += time.perf_counter() - start
         return out
 
-    layer.control_tick = timed
+    patched: Any = layer  # an instance attribute shadows the method for this run only
+    patched.control_tick = timed
     try:
         run_env(steps)
     finally:
-        del layer.control_tick  # back to the class method
+        del patched.control_tick  # back to the class method
     return 1e6 * spent[0] / steps
 
 
