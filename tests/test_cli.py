@@ -100,6 +100,28 @@ def test_rgb_array_frame_shape_and_dtype():
     assert frame.shape == (480, 640, 3) and frame.dtype == np.uint8 and frame.std() > 1
 
 
+@pytest.mark.parametrize("env_id", sorted(bioloco_gym.BODY_ENVS))
+def test_the_tracking_camera_sees_the_robot(env_id):
+    # A scene's extent sets MuJoCo's near clipping plane: a 500 m treadmill belt once clipped the robot away.
+    import mujoco
+
+    env = gym.make(env_id)
+    env.reset(seed=0)
+    body = env.unwrapped
+    renderer = mujoco.Renderer(body.model, 120, 160)
+    renderer.enable_segmentation_rendering()
+    camera = mujoco.mj_name2id(body.model, mujoco.mjtObj.mjOBJ_CAMERA, "track")
+    renderer.update_scene(body.data, camera=camera)
+    ids, types = renderer.render()[..., 0], renderer.render()[..., 1]
+    renderer.close()
+    env.close()
+    robot_root = body.model.body_rootid[body.model.cam_bodyid[camera]]
+    geom = types == int(mujoco.mjtObj.mjOBJ_GEOM)
+    robot = np.zeros_like(geom)
+    robot[geom] = body.model.body_rootid[body.model.geom_bodyid[ids[geom]]] == robot_root
+    assert robot.mean() > 0.02, robot.mean()
+
+
 def test_list_prints_registered_ids():
     assert "BioLoco/Lilibot-v0" in bioloco("list").stdout
 

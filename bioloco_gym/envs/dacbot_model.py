@@ -179,7 +179,7 @@ def robot_xml(
             rgba="0.2 0.4 0.8 1"/>
       <site name="imu" size="0.005"/>
       <site name="band_anchor" pos="{-0.5 * d} 0 {-0.5 * h}" size="0.004"/>
-      <camera name="track" mode="trackcom" pos="0 -0.8 0.1" xyaxes="1 0 0 0 0 1"/>{"".join(legs)}
+      <camera name="track" mode="trackcom" pos="0.3 -0.45 -0.1" xyaxes="0.83 0.55 0 0 0.1 1"/>{"".join(legs)}
     </body>
   </worldbody>{tendon_block}
   <actuator>

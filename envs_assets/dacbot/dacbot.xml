@@ -21,7 +21,7 @@
             rgba="0.2 0.4 0.8 1"/>
       <site name="imu" size="0.005"/>
       <site name="band_anchor" pos="-0.035 0 -0.03" size="0.004"/>
-      <camera name="track" mode="trackcom" pos="0 -0.8 0.1" xyaxes="1 0 0 0 0 1"/>
+      <camera name="track" mode="trackcom" pos="0.3 -0.45 -0.1" xyaxes="0.83 0.55 0 0 0.1 1"/>
       <body name="L_thigh" pos="0 0.025 -0.03">
         <joint name="L_hip" axis="0 -1 0" range="-0.5236 0.5236" armature="0.0005"/>
         <geom class="link" type="capsule" size="0.008" fromto="0 0 0 0 0 -0.11" mass="0.05"/>

@@ -4,6 +4,9 @@
        file adds the suspension strings and their anchors. -->
   <include file="pneumatic_quadruped.xml"/>
   <option timestep="0.001" integrator="implicitfast" cone="pyramidal"/>
+  <!-- The 500 m belt would set the model extent, and with it the near clipping plane (2.5 m): the robot would not
+       render. The statistic fixes the extent to the robot's scale. -->
+  <statistic center="0 0 0.2" extent="1"/>
   <visual>
     <global offwidth="640" offheight="480"/>
     <headlight ambient="0.4 0.4 0.4" diffuse="0.6 0.6 0.6"/>
