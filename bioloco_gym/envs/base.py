@@ -14,6 +14,7 @@ each env card:
 from __future__ import annotations
 
 import inspect
+import math
 from abc import abstractmethod
 from dataclasses import dataclass
 from typing import Any, ClassVar, TypeVar
@@ -207,12 +208,20 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         Raises:
             ValueError: if the action has the wrong shape or holds NaN or infinity.
         """
+        return self._ctrl_mid + self._ctrl_half * np.clip(self.validated_action(action), -1.0, 1.0)
+
+    def validated_action(self, action: np.ndarray) -> np.ndarray:
+        """``action`` as float64 after checking its shape and that it is finite.
+
+        Raises:
+            ValueError: if the action has the wrong shape or holds NaN or infinity.
+        """
         action = np.asarray(action, dtype=np.float64)
         if action.shape != self.action_space.shape:
             raise ValueError(f"action must have shape {self.action_space.shape}, got {action.shape}")
         if not np.all(np.isfinite(action)):
             raise ValueError("action holds NaN or infinite values")
-        return self._ctrl_mid + self._ctrl_half * np.clip(action, -1.0, 1.0)
+        return action
 
     def tick(self, ctrl: np.ndarray) -> None:
         """Hold actuator controls ``ctrl`` for one control tick, sampling sensors and power on the way.
@@ -394,6 +403,14 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         if self._viewer is not None:
             self._viewer.close()
             self._viewer = None
+
+
+def roll_pitch(quat: np.ndarray) -> tuple[float, float]:
+    """Roll (right side down positive) and pitch (nose down positive) of a body quaternion (w, x, y, z), rad."""
+    w, x, y, z = (float(v) for v in quat)  # scalar maths: numpy is slower on four numbers
+    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+    return roll, pitch
 
 
 BodyT = TypeVar("BodyT", bound=MujocoBodyEnv)

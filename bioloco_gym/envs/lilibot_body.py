@@ -48,14 +48,13 @@ Version history: v0, first release.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from typing import Any
 
 import mujoco
 import numpy as np
 
-from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
+from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, roll_pitch
 from bioloco_gym.envs.lilibot_model import LEG_NAMES, ServoModel, knee_directions, robot_xml
 
 #: Supply voltage (V), motor torque constant (N·m/A) and standby current (A) of an XM430-W350.
@@ -81,14 +80,6 @@ TERRAINS = ("flat", "tilt_plane")
 #: Eqs. 3-4 of the paper in this env's leg order (LF, RF, LH, RH); the paper numbers legs RF, RH, LF, LH.
 _GRF_SLOPE = np.array([-1.1, 1.1, -1.1, 1.1])
 _GRF_INTERCEPT = np.array([-0.25, -0.3, -0.3, -0.25])
-
-
-def _roll_pitch(quat: np.ndarray) -> tuple[float, float]:
-    """Roll (right side down positive) and pitch (nose down positive) of a body quaternion (w, x, y, z)."""
-    w, x, y, z = (float(v) for v in quat)  # scalar maths: numpy is slower on four numbers
-    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
-    return roll, pitch
 
 
 class LilibotBodyEnv(MujocoBodyEnv):
@@ -189,7 +180,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
     @property
     def inclination(self) -> tuple[float, float]:
         """IMU roll and pitch (rad)."""
-        return _roll_pitch(self.data.sensordata[self._quat_adr])
+        return roll_pitch(self.data.sensordata[self._quat_adr])
 
     @property
     def gyro(self) -> np.ndarray:

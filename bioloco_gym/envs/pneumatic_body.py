@@ -47,7 +47,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
+from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, roll_pitch
 from bioloco_gym.envs.pneumatic_model import (
     FORE_LEG,
     HIND_LEG,
@@ -64,13 +64,6 @@ from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
 MUSCLE_VOLUME = 0.15e-3
 #: Foot force at which a leg counts as in stance (eq. A5).
 STANCE_FORCE_N = 5.0
-
-
-def _roll_pitch(quat: np.ndarray) -> tuple[float, float]:
-    w, x, y, z = (float(v) for v in quat)
-    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
-    return roll, pitch
 
 
 class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
@@ -137,12 +130,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
     # ----------------------------------------------------------------------------- valves, muscles
     def command_from_action(self, action: np.ndarray) -> np.ndarray:
         """Valve duties in [0, 1] from a normalised action in [-1, 1] (raises on bad shape or NaN)."""
-        action = np.asarray(action, dtype=np.float64)
-        if action.shape != self.action_space.shape:
-            raise ValueError(f"action must have shape {self.action_space.shape}, got {action.shape}")
-        if not np.all(np.isfinite(action)):
-            raise ValueError("action holds NaN or infinite values")
-        return 0.5 * (np.minimum(np.maximum(action, -1.0), 1.0) + 1.0)
+        return 0.5 * (np.minimum(np.maximum(self.validated_action(action), -1.0), 1.0) + 1.0)
 
     def muscle_lengths(self) -> np.ndarray:
         """Current length of every muscle (m): standing length plus the tendon's excursion."""
@@ -181,7 +169,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
     @property
     def inclination(self) -> tuple[float, float]:
         """IMU roll and pitch (rad)."""
-        return _roll_pitch(self.data.sensordata[self._quat_adr])
+        return roll_pitch(self.data.sensordata[self._quat_adr])
 
     def _observation(self) -> np.ndarray:
         roll, pitch = self.inclination
