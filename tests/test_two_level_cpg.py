@@ -85,16 +85,40 @@ def test_leg_load_feedback_lengthens_stance_and_cycle_and_too_much_stops_it():
     assert np.mean(e2 > f2) > 0.99  # too large a gain holds the leg in stance (paper: the robot fails)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known gap: with the fill-in PF wiring PF_td and PF_lf burst phasically at the RG phase switches, "
-    "but PF_st (PF_sw) peaks 4 ms before PF_td (PF_lf) instead of after it (README, pneumatic quadruped)",
-)
-def test_pf_neurons_burst_in_order_td_st_lf_sw():
+PF_ORDER = ("PF_Td", "PF_St", "PF_Lo", "PF_Sw")
+
+
+def _pf_bursts():
+    """Per PF neuron, over one RG cycle from RG-E's rise: (onset, centre) of its activity above half its peak."""
     out = run(1.4)[:, 0]
     rg_e = out[:, IDX["RG_E"]]
     cycle = np.flatnonzero((rg_e[:-1] < 0.2) & (rg_e[1:] >= 0.2))
     a, b = cycle[1], cycle[2]
-    peaks = {n: np.argmax(out[a:b, IDX[n]]) for n in ("PF_Td", "PF_St", "PF_Lo", "PF_Sw")}
-    onsets = [peaks["PF_Td"], peaks["PF_St"], peaks["PF_Lo"], peaks["PF_Sw"]]
-    assert onsets == sorted(onsets) and min(np.diff(onsets)) > 0.05 * (b - a)
+    bursts = {}
+    for name in PF_ORDER:
+        x = out[a:b, IDX[name]]
+        active = np.flatnonzero(x > 0.5 * x.max())
+        # A burst that spans the cycle boundary (PF_Sw runs on into the next RG-E rise) is unwrapped first.
+        if active[0] == 0 and active[-1] == b - a - 1:
+            gap = np.argmax(np.diff(active)) + 1
+            active = np.concatenate([active[gap:], active[:gap] + (b - a)])
+        bursts[name] = (int(active[0]), float(active.mean()))
+    return bursts, b - a
+
+
+def test_pf_neurons_burst_in_order_td_st_lf_sw():
+    # The paper (Fig. 10): the four PF neurons burst in the order td - st - lf - sw. Order of the burst centres.
+    bursts, period = _pf_bursts()
+    centres = [bursts[n][1] for n in PF_ORDER]
+    assert centres == sorted(centres) and min(np.diff(centres)) > 0.05 * period, bursts
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap: with the fill-in PF wiring PF_st (PF_sw) starts 7 ms before PF_td's (PF_lf's) 10 ms burst "
+    "instead of after it: both are released by the same interneuron and PF_st has the stronger input "
+    "(README, pneumatic quadruped)",
+)
+def test_pf_stance_and_swing_start_after_the_transition_bursts():
+    bursts, _ = _pf_bursts()
+    assert bursts["PF_St"][0] > bursts["PF_Td"][0] and bursts["PF_Sw"][0] > bursts["PF_Lo"][0], bursts
