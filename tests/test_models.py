@@ -51,3 +51,39 @@ def test_knee_directions_follow_orientation(leg_config):
         knee_x = data.xpos[model.body(f"{leg}_tibia").id, 0] - data.xpos[model.body(f"{leg}_femur").id, 0]
         expected = front if leg.endswith("F") else hind
         assert (knee_x < 0) == (expected == "back")
+
+
+def _generated_files():
+    """The generator script's table: checked-in robot file -> function that writes it."""
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "scripts" / "generate_robot_xml.py"
+    spec = importlib.util.spec_from_file_location("generate_robot_xml", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.GENERATED
+
+
+@pytest.mark.parametrize("name", sorted(_generated_files()))
+def test_every_checked_in_robot_file_is_the_generator_output_and_has_a_card(name):
+    robot, filename = name.split("/")
+    assert asset_path(robot, filename).read_text() == _generated_files()[name]()
+    for doc in ("README.md", "CHANGELOG.md"):
+        assert asset_path(robot, doc).stat().st_size > 0
+
+
+@pytest.mark.parametrize("suspended", [False, True])
+def test_pneumatic_quadruped_matches_the_paper_and_runs_without_warnings(suspended):
+    from bioloco_gym.envs.pneumatic_model import robot_xml as pneumatic_xml
+
+    model = load_scene("pneumatic_quadruped", "treadmill", pneumatic_xml(suspended=suspended))
+    torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+    assert model.body_subtreemass[torso] == pytest.approx(7.4, abs=0.1)  # paper: 7.4 kg
+    size = model.geom_size[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "torso")]
+    assert 2 * size[0] == pytest.approx(0.52) and 2 * size[1] == pytest.approx(0.28)  # 520 x 280 mm
+    assert model.nu == 24 + 1 and model.njnt == 1 + 12 + 1  # 24 muscles + belt; free, 12 pitch joints, belt
+    data = mujoco.MjData(model)
+    mujoco.mj_step(model, data, nstep=1000)
+    assert np.isfinite(data.qpos).all()
+    assert sum(data.warning[w].number for w in range(len(data.warning))) == 0
