@@ -1,0 +1,35 @@
+"""Measure the pneumatic quadruped's README numbers: python scripts/pneumatic_claims.py (about half a minute)."""
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from test_pneumatic_claims import cpg_cycle_s, pneumatic_run  # noqa: E402
+
+CONDITIONS = {
+    "no feedback, belt 1.0 m/s": {"feedback": False, "belt_speed": 1.0},
+    "feedback, belt 0.75 m/s": {"feedback": True, "belt_speed": 0.75},
+    "feedback, suspended": {"feedback": True, "suspended": True},
+    "strong coupling, feedback, belt 0.75 m/s": {"feedback": True, "belt_speed": 0.75, "coupling": "strong"},
+}
+
+
+def main():
+    for name, kwargs in CONDITIONS.items():
+        run, g = pneumatic_run(**kwargs)
+        phases = ", ".join(f"{p:.2f}" for p in g.relative_phase[1:])
+        spread = np.nanmax(g.phase_spread) if g.n_strides else float("nan")
+        duty = " ".join(f"{d:.2f}" for d in g.duty_factor)
+        cpg_spread = np.ptp(run.cpg[-100:, :, 0], axis=1).max()
+        roll = np.rad2deg(np.std(run.infos["roll"][-200:]))
+        print(
+            f"{name}: {g.label}; RF, LH, RH after LF {phases} (spread {spread:.2f}); footfall cycle {g.period:.3f} s; "
+            f"CPG cycle {cpg_cycle_s(run):.3f} s; duty {duty}; CPG RG-F spread {cpg_spread:.3f}; "
+            f"roll std {roll:.1f} deg; fell {run.fallen}"
+        )
+
+
+if __name__ == "__main__":
+    main()
