@@ -144,6 +144,30 @@ def test_bad_kwargs_raise_value_error(kwargs, needle):
         gym.make("BioLoco/Lilibot-v0", **kwargs)
 
 
+@pytest.mark.parametrize(
+    "env_id, kwargs, needle",
+    [
+        ("BioLoco/DACBOT-v0", {"controller": "cpg_only"}, "adaptive"),
+        ("BioLoco/DACBOT-v0", {"belt_speed": -0.2}, "belt speeds"),
+        ("BioLoco/DACBOT-v0", {"sensor_failure_time": -1.0}, "sensor_failure_time"),
+        ("BioLoco/DACBOT-v0", {"added_mass": (-0.1, 0.0)}, "added_mass"),
+        ("BioLoco/PneumaticQuadruped-v0", {"coupling": "medium"}, "weak"),
+        ("BioLoco/PneumaticQuadruped-v0", {"belt_speed": [(0.0, 1.0), (0.0, 0.5)]}, "increasing"),
+        ("BioLoco/PneumaticQuadruped-v0", {"grf_noise_n": -1.0}, "grf_noise_n"),
+    ],
+)
+def test_bad_kwargs_of_the_other_robots_raise_value_error(env_id, kwargs, needle):
+    with pytest.raises(ValueError, match=needle):
+        gym.make(env_id, **kwargs)
+
+
+def test_coupling_kwarg_chooses_the_papers_network_for_hand_tuned():
+    weak = bioloco_gym.hand_tuned(gym.make("BioLoco/PneumaticQuadruped-v0"))
+    strong = bioloco_gym.hand_tuned(gym.make("BioLoco/PneumaticQuadruped-v0", coupling="strong"))
+    assert (weak.preset.values["alpha"], weak.preset.values["beta"]) == (-0.02, 0.02)
+    assert (strong.preset.values["alpha"], strong.preset.values["beta"]) == (-0.1, 0.1)
+
+
 @pytest.mark.parametrize("env_id", ALL_IDS)
 def test_unknown_keyword_is_a_value_error_listing_valid_ones(env_id):
     with pytest.raises(ValueError, match="render_mode"):
@@ -155,15 +179,17 @@ def test_make_without_import_prefix():
     assert env.action_space.shape == (5,)
 
 
-def test_hand_tuned_has_sb3_predict_and_cites_sources():
-    env = gym.make("BioLoco/Lilibot-v0")
+@pytest.mark.parametrize("env_id", sorted(CONTROLLER_ENVS))
+def test_hand_tuned_has_sb3_predict_and_cites_sources(env_id):
+    env = gym.make(env_id)
     policy = bioloco_gym.hand_tuned(env)
     obs, _ = env.reset(seed=0)
     action, state = policy.predict(obs, state=None, episode_start=None, deterministic=True)
     assert action.shape == env.action_space.shape and state is None
     assert set(policy.preset.sources) == set(env.get_wrapper_attr("param_names"))
+    assert all(len(source) > 10 for source in policy.preset.sources.values())
     batch, _ = policy.predict(np.stack([obs, obs]))
-    assert batch.shape == (2, 5)
+    assert batch.shape == (2, *env.action_space.shape)
 
 
 def test_hand_tuned_refuses_body_env():
@@ -182,13 +208,15 @@ def test_feedback_false_changes_only_gamma():
     assert not np.array_equal(info_on["cpg"], info_off["cpg"])  # only the feedback differs
 
 
+@pytest.mark.parametrize("env_id", ALL_IDS)
 @pytest.mark.parametrize("steps_before", [0, 5])
-def test_unstable_physics_ends_episode_with_finite_observation(steps_before):
-    env = gym.make("BioLoco/Lilibot-v0")
+def test_unstable_physics_ends_episode_with_finite_observation(env_id, steps_before):
+    env = gym.make(env_id)
     env.reset(seed=0)
+    zero = np.zeros(env.action_space.shape)
     for _ in range(steps_before):
-        env.step(np.zeros(5))
+        env.step(zero)
     env.unwrapped.data.qvel[:] = 1e12  # blow the simulation up
-    obs, _, terminated, _, info = env.step(np.zeros(5))
+    obs, _, terminated, _, info = env.step(zero)
     assert terminated and info["physics_unstable"]
     assert np.all(np.isfinite(obs))
