@@ -44,7 +44,7 @@ import gymnasium as gym
 import numpy as np
 
 from bioloco_gym.controllers.base import ControllerWrapper, ParamSpec, make_stack
-from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N, PneumaticQuadrupedBodyEnv
+from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
 from bioloco_gym.envs.pneumatics import fill_share
 from bioloco_gym.neural.two_level_cpg import (
     IDX,
@@ -56,6 +56,8 @@ from bioloco_gym.neural.two_level_cpg import (
 )
 
 COUPLINGS = ("weak", "strong")
+#: Centre of the load sigmoid of eq. A5 (N): feedback = 1 / (1 + exp(-(load_leg - 5) k_f)).
+LOAD_CENTRE_N = 5.0
 #: Motoneuron columns of :data:`~bioloco_gym.neural.two_level_cpg.NEURONS`, in muscle order Mn1..Mn6.
 _MN = [IDX[f"Mn{i}"] for i in range(1, 7)]
 _RG = [IDX["RG_F"], IDX["RG_E"]]
@@ -107,6 +109,7 @@ class PneumaticQuadrupedController(ControllerWrapper):
         self._shares = np.zeros(self.quadruped.nu)
         self._feedback = np.zeros(n)
         self._tick_in_step = 0
+        self._network: tuple[tuple[float, ...], TwoLevelParams, np.ndarray] | None = None
         super().__init__(env, feedback=feedback, coupling=coupling)
 
     def reset_controller(self, rng: np.random.Generator) -> None:
@@ -120,17 +123,24 @@ class PneumaticQuadrupedController(ControllerWrapper):
     def leg_feedback(self, load_gain: float) -> np.ndarray:
         """(legs,) eq. A5 with the stance gate of the lab's code."""
         f = self._rg_outputs()
-        stance = self.quadruped.foot_contact() & (f[:, 1] > f[:, 0])
-        sigmoid = 1.0 / (1.0 + np.exp(-(self.quadruped.leg_load - STANCE_FORCE_N) * load_gain))
+        stance = self.quadruped.foot_contact() & (f[:, 1] > f[:, 0])  # foot switch >= 5 N, extensor leads
+        sigmoid = 1.0 / (1.0 + np.exp(-(self.quadruped.leg_load - LOAD_CENTRE_N) * load_gain))
         return np.where(stance, sigmoid, 0.0)
+
+    def _network_for(self, drive: float, gain: float, alpha: float, beta: float) -> tuple[TwoLevelParams, np.ndarray]:
+        # Rebuilt only when the parameters change (a learned policy changes them per step, the presets never).
+        key = (drive, gain, alpha, beta)
+        if self._network is None or self._network[0] != key:
+            params = TwoLevelParams(drive=drive, feedback_gain=gain)
+            self._network = (key, params, coupling_matrix(self.quadruped.leg_names, alpha, beta))
+        return self._network[1], self._network[2]
 
     def _rg_outputs(self) -> np.ndarray:
         return population_output(self._state.v, self.cpg.neuron)[:, _RG]
 
     def control_tick(self, values: np.ndarray) -> np.ndarray:
-        drive, gain, alpha, beta, load_gain = values
-        params = TwoLevelParams(drive=float(drive), feedback_gain=float(gain) if self.feedback else 0.0)
-        coupling = coupling_matrix(self.quadruped.leg_names, float(alpha), float(beta))
+        drive, gain, alpha, beta, load_gain = (float(v) for v in values)
+        params, coupling = self._network_for(drive, gain if self.feedback else 0.0, alpha, beta)
         self._feedback = self.leg_feedback(float(load_gain))
         steps = max(1, int(round(self.quadruped.tick_dt * 1000.0 / params.dt_ms)))
         for _ in range(steps):
