@@ -66,10 +66,26 @@ def test_reflex_gait_holds_across_parameters(gain, aea):
     assert alternates(window(run, 40.0, 60.0)), (gain, aea)
 
 
+def stance_slip(run: Rollout, seconds: float = 20.0) -> float:
+    """Mean speed (m/s) of the feet in contact over the belt during the last ``seconds``."""
+    n = int(seconds / run.step_dt)
+    return float(np.abs(run.infos["foot_slip"][-n:][run.infos["foot_contact"][-n:]]).mean())
+
+
 def test_reflex_is_paralysed_after_sensor_failure():
     run = dacbot_run(60.0, controller="reflex", sensor_failure_time=30.0)
     assert all(window(run, 10.0, 30.0).stepping)
     assert not any(window(run, 40.0, 60.0).stepping)
+
+
+def test_walking_legs_carry_the_body_over_the_belt_where_paralysed_ones_are_dragged():
+    # The frame fixes the torso's speed over the belt, so walking shows in the feet: a stepping stance foot moves
+    # with the belt part of the time, a paralysed one is dragged at the full belt speed. (Measured 0.17 vs 0.21:
+    # the legs carry the body at only ~0.04 m/s, a gap the README states.)
+    walking = stance_slip(dacbot_run(60.0, controller="reflex"))
+    dragged = stance_slip(dacbot_run(60.0, controller="reflex", feedback=False))  # paralysed from the start
+    assert dragged == pytest.approx(BELT, rel=0.1)
+    assert walking < 0.9 * dragged
 
 
 # ------------------------------------------------------------------------------------ adaptive controller
