@@ -47,7 +47,9 @@ def run_task(task: Task) -> dict[str, Any]:
 
     env = gym.make(task.env_id, **task.kwargs)
     try:
-        run = rollout(env, bioloco_gym.hand_tuned(env), task.seconds, seed=task.seed)
+        run = rollout(
+            env, bioloco_gym.hand_tuned(env), task.seconds, seed=task.seed, record=("reward_forward_velocity",)
+        )
         legs = body_of(env).leg_names
     finally:
         env.close()
@@ -81,6 +83,9 @@ def run_task(task: Task) -> dict[str, Any]:
         "relative_phase": [clean(round(x, 4)) if isinstance(x, float) else x for x in report.relative_phase],
         "converged_at": report.converged_at,
         "speed": clean(mean_speed(run.x_velocity)),
+        # The speed the reward credits: the same as "speed" except on a frame-held robot (DACBOT), where it is the
+        # speed at which the stance feet carry it over the belt.
+        "walking_speed": clean(mean_speed(run.infos["reward_forward_velocity"])),
         "specific_resistance": clean(specific_resistance(run.power, run.step_dt, run.distance, run.weight)),
         "fallen": run.fallen,
         "leg_names": list(legs),
@@ -167,6 +172,7 @@ def _write_csv(path: Path, results: list[dict[str, Any]]) -> None:
         "period",
         "converged_at",
         "speed",
+        "walking_speed",
         "specific_resistance",
         "fallen",
         "duty_factor",
@@ -197,8 +203,8 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
         "whole run). Paper values in brackets where the paper gives one.",
         "",
         "| env | condition | seed | gait [paper] | period (s) | duty factors | converged at (s) [paper] "
-        "| speed (m/s) | specific resistance [paper] | fell |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| speed (m/s) | walking speed (m/s) | specific resistance [paper] | fell |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in sorted(results, key=lambda r: (r["env_id"], r["condition"], r["seed"])):
 
@@ -209,7 +215,8 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
         lines.append(
             f"| {r['env_id']} | {r['condition']} | {r['seed']} | {r['label']}{paper('label')} "
             f"| {_fmt(r['period'])} | {duty} | {_fmt(r['converged_at'], 1)}{paper('converged_at')} "
-            f"| {_fmt(r['speed'], 3)} | {_fmt(r['specific_resistance'])}{paper('specific_resistance')} "
+            f"| {_fmt(r['speed'], 3)} | {_fmt(r['walking_speed'], 3)} "
+            f"| {_fmt(r['specific_resistance'])}{paper('specific_resistance')} "
             f"| {'yes' if r['fallen'] else 'no'} |"
         )
     lines += [
