@@ -7,13 +7,13 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from helpers import dacbot_run  # noqa: E402
-from test_dacbot_claims import NEIGHBOURHOOD, cpg_hz, stepping_hz, window  # noqa: E402
+from test_dacbot_claims import NEIGHBOURHOOD, cpg_hz, stepping_hz  # noqa: E402
 
 from bioloco_gym.analysis.oscillators import oscillator_phases  # noqa: E402
 
 
 def gait_line(run, t0, t1):
-    g = window(run, t0, t1)
+    g = run.gait_between(t0, t1)
     return f"{g.label}, phase {g.relative_phase[1]:.2f}, {stepping_hz(g):.3f} Hz, duty {g.duty_factor[0]:.2f}"
 
 
@@ -24,12 +24,14 @@ def main():
     slip = np.abs(reflex.infos["foot_slip"][-400:][reflex.infos["foot_contact"][-400:]]).mean()
     print(f"stance foot slip over the belt: {slip:.3f} m/s")
     labels = [
-        window(dacbot_run(60.0, values=(("motor_gain", g), ("aea_threshold", a)), controller="reflex"), 40, 60).label
+        dacbot_run(60.0, values=(("motor_gain", g), ("aea_threshold", a)), controller="reflex")
+        .gait_between(40, 60)
+        .label
         for g, a in NEIGHBOURHOOD
     ]
     print(f"neighbourhood G x Theta_A: {labels.count('alternating')}/{len(labels)} alternating")
     failed = dacbot_run(60.0, controller="reflex", sensor_failure_time=30.0)
-    print(f"reflex after a sensor failure at 30 s: stepping {window(failed, 40, 60).stepping}")
+    print(f"reflex after a sensor failure at 30 s: stepping {failed.gait_between(40, 60).stepping}")
 
     adaptive = dacbot_run(60.0)
     hz = [np.round(cpg_hz(adaptive, t), 3).tolist() for t in (0.05, 20, 30, 45, 60)]

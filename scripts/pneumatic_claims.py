@@ -6,7 +6,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from test_pneumatic_claims import cpg_cycle_s, pneumatic_run  # noqa: E402
+from helpers import pneumatic_run  # noqa: E402
+from test_pneumatic_claims import cpg_cycle_s  # noqa: E402
 
 CONDITIONS = {
     "no feedback, belt 1.0 m/s": {"feedback": False, "belt_speed": 1.0},

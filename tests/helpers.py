@@ -12,13 +12,29 @@ from bioloco_gym.analysis.gait import GaitReport, circular_distance
 from bioloco_gym.bench.rollout import Rollout, rollout
 
 
-@lru_cache(maxsize=64)
-def lilibot_run(seconds: float = 20.0, seed: int = 0, **kwargs) -> tuple[Rollout, GaitReport]:
-    env = gym.make("BioLoco/Lilibot-v0", **kwargs)
+@lru_cache(maxsize=128)
+def preset_run(
+    env_id: str,
+    seconds: float,
+    seed: int = 0,
+    values: tuple[tuple[str, float], ...] = (),
+    record: tuple[str, ...] = (),
+    **kwargs,
+) -> Rollout:
+    """A rollout of a controller env under its preset (some parameter ``values`` replaced), cached across tests."""
+    env = gym.make(env_id, max_episode_steps=10**6, **kwargs)
     try:
-        run = rollout(env, bioloco_gym.hand_tuned(env), seconds, seed=seed)
+        policy = bioloco_gym.hand_tuned(env)
+        if values:
+            physical = {**policy.preset.values, **dict(values)}
+            policy.action = env.get_wrapper_attr("params").to_action(physical).astype(np.float32)
+        return rollout(env, policy, seconds, seed=seed, record=record)
     finally:
         env.close()
+
+
+def lilibot_run(seconds: float = 20.0, seed: int = 0, **kwargs) -> tuple[Rollout, GaitReport]:
+    run = preset_run("BioLoco/Lilibot-v0", seconds, seed, **kwargs)
     return run, run.gait(window_s=5.0)
 
 
@@ -32,15 +48,13 @@ def is_trot(report: GaitReport, tol: float = 0.12) -> bool:
     return bool(diagonal <= tol and lateral <= tol)
 
 
-@lru_cache(maxsize=32)
 def dacbot_run(seconds: float = 60.0, values: tuple[tuple[str, float], ...] = (), **kwargs) -> Rollout:
     """A ``BioLoco/DACBOT-v0`` rollout under its preset, with some parameter ``values`` replaced."""
-    env = gym.make("BioLoco/DACBOT-v0", max_episode_steps=10**6, **kwargs)
-    try:
-        policy = bioloco_gym.hand_tuned(env)
-        if values:
-            physical = {**policy.preset.values, **dict(values)}
-            policy.action = env.get_wrapper_attr("params").to_action(physical).astype(np.float32)
-        return rollout(env, policy, seconds, seed=0, record=("driving", "foot_slip", "foot_contact"))
-    finally:
-        env.close()
+    record = ("driving", "foot_slip", "foot_contact")
+    return preset_run("BioLoco/DACBOT-v0", seconds, values=values, record=record, **kwargs)
+
+
+def pneumatic_run(seconds: float = 20.0, **kwargs) -> tuple[Rollout, GaitReport]:
+    """A ``BioLoco/PneumaticQuadruped-v0`` rollout under its preset and its gait over the last 10 s."""
+    run = preset_run("BioLoco/PneumaticQuadruped-v0", seconds, record=("roll", "load_feedback"), **kwargs)
+    return run, run.gait(window_s=10.0)

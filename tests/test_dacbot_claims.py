@@ -17,24 +17,6 @@ BELT = 0.21
 NEIGHBOURHOOD = [(g, a) for g in (2.1, 2.2, 2.3) for a in (90.0, 95.0, 100.0)]
 
 
-def window(run: Rollout, t0: float, t1: float) -> GaitReport:
-    """Gait report of the contacts between t0 and t1 (s)."""
-    rows = slice(int(t0 / run.sample_dt), int(t1 / run.sample_dt))
-    part = Rollout(
-        contacts=run.contacts[rows],
-        sample_dt=run.sample_dt,
-        step_dt=run.step_dt,
-        x_velocity=run.x_velocity,
-        power=run.power,
-        cpg=run.cpg,
-        fallen=run.fallen,
-        unstable=run.unstable,
-        weight=run.weight,
-        debounce=run.debounce,
-    )
-    return part.gait(window_s=t1 - t0)
-
-
 def cpg_hz(run: Rollout, t: float) -> np.ndarray:
     """(2,) CPG frequencies (Hz) at time t."""
     return run.cpg[int(t / run.step_dt) - 1, :, 2]
@@ -52,7 +34,7 @@ def alternates(report: GaitReport, tol: float = 0.1) -> bool:
 def test_reflex_walks_alternating_on_the_belt_for_60_s():
     run = dacbot_run(60.0, controller="reflex")
     assert not run.fallen and run.duration == pytest.approx(60.0)
-    report = window(run, 40.0, 60.0)
+    report = run.gait_between(40.0, 60.0)
     assert alternates(report), report
     # Speed over the belt (ground speed plus belt speed), as the issue asks; with the support frame holding
     # the hips over the belt this is the belt speed by construction (model card, choice 1).
@@ -63,7 +45,7 @@ def test_reflex_walks_alternating_on_the_belt_for_60_s():
 def test_reflex_gait_holds_across_parameters(gain, aea):
     run = dacbot_run(60.0, values=(("motor_gain", gain), ("aea_threshold", aea)), controller="reflex")
     assert not run.fallen
-    assert alternates(window(run, 40.0, 60.0)), (gain, aea)
+    assert alternates(run.gait_between(40.0, 60.0)), (gain, aea)
 
 
 def stance_slip(run: Rollout, seconds: float = 20.0) -> float:
@@ -74,8 +56,8 @@ def stance_slip(run: Rollout, seconds: float = 20.0) -> float:
 
 def test_reflex_is_paralysed_after_sensor_failure():
     run = dacbot_run(60.0, controller="reflex", sensor_failure_time=30.0)
-    assert all(window(run, 10.0, 30.0).stepping)
-    assert not any(window(run, 40.0, 60.0).stepping)
+    assert all(run.gait_between(10.0, 30.0).stepping)
+    assert not any(run.gait_between(40.0, 60.0).stepping)
 
 
 def test_walking_legs_carry_the_body_over_the_belt_where_paralysed_ones_are_dragged():
@@ -94,7 +76,7 @@ def test_cpgs_start_in_phase_and_learn_the_stepping_rhythm_within_45_s():
     start = run.cpg[0]
     assert np.allclose(start[0, :2], start[1, :2])  # in phase
     assert np.allclose(start[:, 2], 0.8, atol=0.05)  # ~0.77 Hz in the paper
-    stepping = stepping_hz(window(run, 30.0, 60.0))
+    stepping = stepping_hz(run.gait_between(30.0, 60.0))
     learned = run.cpg[int(45.0 / run.step_dt) :, :, 2]
     assert np.all(np.abs(learned - stepping) <= 0.1 * stepping), (stepping, learned[[0, -1]])
     # The left and right CPGs end half a cycle apart, although nothing couples them.
@@ -106,7 +88,7 @@ def test_cpgs_start_in_phase_and_learn_the_stepping_rhythm_within_45_s():
 def test_without_learning_the_cpgs_keep_their_own_frequency():
     run = dacbot_run(60.0, values=(("learning_rate", 0.0),))
     assert np.allclose(cpg_hz(run, 60.0), 0.8, atol=0.01)
-    stepping = stepping_hz(window(run, 30.0, 60.0))
+    stepping = stepping_hz(run.gait_between(30.0, 60.0))
     assert np.all(np.abs(cpg_hz(run, 60.0) - stepping) > 0.1 * stepping)
 
 
@@ -116,7 +98,7 @@ def test_after_sensor_failure_the_cpgs_keep_it_walking_for_30_s():
     driving = run.infos["driving"]
     after = slice(int(112.0 / run.step_dt), None)
     assert np.all(driving[after] == "cpg") and np.all(driving[: int(110.0 / run.step_dt)] == "reflex")
-    report = window(run, 112.0, 145.0)
+    report = run.gait_between(112.0, 145.0)
     assert alternates(report), report
 
 
@@ -137,7 +119,7 @@ def test_faster_belt_raises_the_cpg_frequency_within_10_s():
 # ------------------------------------------------------------------------------------------- asymmetries
 def _both_legs_step_at_one_frequency(run: Rollout) -> None:
     assert not run.fallen and run.duration == pytest.approx(60.0)
-    report = window(run, 30.0, 60.0)
+    report = run.gait_between(30.0, 60.0)
     assert all(report.stepping), report
     # Per-leg stride frequency from each leg's own touchdowns.
     from bioloco_gym.analysis.gait import debounce, touchdowns

@@ -4,28 +4,15 @@
 stated; gait metrics from the foot switches over the last 10 s; the CPG cycle from the RG-F outputs.
 """
 
-from functools import lru_cache
-
-import gymnasium as gym
 import numpy as np
 import pytest
+from helpers import pneumatic_run
 
-import bioloco_gym
 from bioloco_gym.analysis.gait import GaitReport, circular_distance
-from bioloco_gym.bench.rollout import Rollout, rollout
+from bioloco_gym.bench.rollout import Rollout
 
 #: The CPG's own cycle at the preset drive (paper 0.47 s; tests/test_two_level_cpg.py measures the model).
 OWN_CYCLE_S = 0.471
-
-
-@lru_cache(maxsize=16)
-def pneumatic_run(seconds: float = 20.0, **kwargs) -> tuple[Rollout, GaitReport]:
-    env = gym.make("BioLoco/PneumaticQuadruped-v0", max_episode_steps=10**6, **kwargs)
-    try:
-        run = rollout(env, bioloco_gym.hand_tuned(env), seconds, seed=0, record=("roll", "load_feedback"))
-    finally:
-        env.close()
-    return run, run.gait(window_s=10.0)
 
 
 def cpg_cycle_s(run: Rollout) -> float:

@@ -73,9 +73,17 @@ class Rollout:
         """
         if window_s is None:
             window_s = min(self.gait_window_s, 0.5 * len(self.contacts) * self.sample_dt)
+        return self._report(self.contacts, window_s)
+
+    def gait_between(self, t0: float, t1: float) -> GaitReport:
+        """Gait report of the contacts between ``t0`` and ``t1`` (s) only."""
+        rows = slice(int(t0 / self.sample_dt), int(t1 / self.sample_dt))
+        return self._report(self.contacts[rows], None)
+
+    def _report(self, contacts: np.ndarray, window_s: float | None) -> GaitReport:
         fill_gap_s, min_stance_s = self.debounce
         return gait_report(
-            self.contacts, self.sample_dt, window_s=window_s, fill_gap_s=fill_gap_s, min_stance_s=min_stance_s
+            contacts, self.sample_dt, window_s=window_s, fill_gap_s=fill_gap_s, min_stance_s=min_stance_s
         )
 
 

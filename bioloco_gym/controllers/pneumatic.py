@@ -106,6 +106,9 @@ class PneumaticQuadrupedController(ControllerWrapper):
         self.cpg = TwoLevelParams()
         n = len(self.quadruped.leg_names)
         self._state: TwoLevelState = two_level_initial_state(n)
+        self._outputs = population_output(self._state.v, self.cpg.neuron)  # f(V) of the current state
+        # 1 ms exponential-Euler steps per control tick (2 per 2 ms tick).
+        self._cpg_steps = max(1, int(round(self.quadruped.tick_dt * 1000.0 / self.cpg.dt_ms)))
         self._shares = np.zeros(self.quadruped.nu)
         self._feedback = np.zeros(n)
         self._tick_in_step = 0
@@ -116,13 +119,14 @@ class PneumaticQuadrupedController(ControllerWrapper):
         # All four CPGs start in the same state (the paper: legs in phase while suspended); only the foot
         # switches' noise and the body can pull them apart.
         self._state = two_level_initial_state(len(self.quadruped.leg_names))
+        self._outputs = population_output(self._state.v, self.cpg.neuron)
         self._shares[:] = 0.0
         self._feedback[:] = 0.0
         self._tick_in_step = 0
 
     def leg_feedback(self, load_gain: float) -> np.ndarray:
         """(legs,) eq. A5 with the stance gate of the lab's code."""
-        f = self._rg_outputs()
+        f = self._outputs[:, _RG]
         stance = self.quadruped.foot_contact() & (f[:, 1] > f[:, 0])  # foot switch >= 5 N, extensor leads
         sigmoid = 1.0 / (1.0 + np.exp(-(self.quadruped.leg_load - LOAD_CENTRE_N) * load_gain))
         return np.where(stance, sigmoid, 0.0)
@@ -135,28 +139,24 @@ class PneumaticQuadrupedController(ControllerWrapper):
             self._network = (key, params, coupling_matrix(self.quadruped.leg_names, alpha, beta))
         return self._network[1], self._network[2]
 
-    def _rg_outputs(self) -> np.ndarray:
-        return population_output(self._state.v, self.cpg.neuron)[:, _RG]
-
     def control_tick(self, values: np.ndarray) -> np.ndarray:
         drive, gain, alpha, beta, load_gain = (float(v) for v in values)
         params, coupling = self._network_for(drive, gain if self.feedback else 0.0, alpha, beta)
         self._feedback = self.leg_feedback(float(load_gain))
-        steps = max(1, int(round(self.quadruped.tick_dt * 1000.0 / params.dt_ms)))
-        for _ in range(steps):
+        for _ in range(self._cpg_steps):
             self._state = two_level_step(self._state, params, feedback=self._feedback, coupling=coupling)
+        self._outputs = population_output(self._state.v, self.cpg.neuron)
         # The valve duty of a 50 ms window is set at its start from the motoneurons' f(V) (section 2.3.2).
         if self._tick_in_step == 0:
-            mn = population_output(self._state.v, self.cpg.neuron)[:, _MN]
-            self._shares = fill_share(mn, self.quadruped.muscle).ravel()
+            self._shares = fill_share(self._outputs[:, _MN], self.quadruped.muscle).ravel()
         self._tick_in_step = (self._tick_in_step + 1) % self.quadruped.clock.ticks_per_step
         return self._shares
 
     def controller_observation(self) -> np.ndarray:
-        return self._rg_outputs().ravel()
+        return self._outputs[:, _RG].ravel()
 
     def cpg_info(self) -> Any:
-        return self._rg_outputs()
+        return self._outputs[:, _RG].copy()
 
     def controller_info(self) -> dict[str, Any]:
         return {"load_feedback": self._feedback.copy()}

@@ -105,6 +105,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
         self._feet = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{s}_foot") for s in LEG_NAMES]
         self._velocity6 = np.zeros(6)
+        self._step_slip = np.zeros(len(LEG_NAMES))
         self.weight = 9.81 * float(model.body_subtreemass[self._torso])
         motor = VoltageMotor()
         self._motor_k = motor.voltage / motor.no_load_speed
@@ -168,9 +169,10 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         return bool(hip_height < 0.12 or abs(self.pitch) > math.radians(60))
 
     def reward_terms(self, x_velocity: float, energy: float, fallen: bool) -> dict[str, float]:
+        # finish_step builds info (and with it self._step_slip) before it weighs the reward.
         belt = self.treadmill.speed(self.data)
         down = self.foot_contact()
-        carried = belt - float(np.abs(self.foot_slip()[down]).mean()) if down.any() else 0.0
+        carried = belt - float(np.abs(self._step_slip[down]).mean()) if down.any() else 0.0
         return super().reward_terms(carried, energy, fallen)
 
     def foot_slip(self) -> np.ndarray:
@@ -186,8 +188,9 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         return slip
 
     def _extra_info(self) -> dict[str, Any]:
+        self._step_slip = self.foot_slip()
         return {
-            "foot_slip": self.foot_slip(),
+            "foot_slip": self._step_slip.copy(),
             "belt_speed": self.treadmill.speed(self.data),
             "joint_angles_deg": self.joint_angles_deg,
             "pitch": self.pitch,

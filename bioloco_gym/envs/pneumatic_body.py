@@ -101,7 +101,8 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
         def sensor_adr(name: str) -> int:
             return int(model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)])
 
-        joints = [f"{leg}_{j}" for leg in LEG_NAMES for j in (FORE_LEG if leg[1] == "F" else HIND_LEG).joints]
+        legs = [FORE_LEG if leg[1] == "F" else HIND_LEG for leg in LEG_NAMES]
+        joints = [f"{name}_{j}" for name, leg in zip(LEG_NAMES, legs, strict=True) for j in leg.joints]
         joint_ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in joints]
         self._qpos_idx = model.jnt_qposadr[joint_ids]
         self._qvel_idx = model.jnt_dofadr[joint_ids]
@@ -111,7 +112,6 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
             for m in MUSCLE_NAMES
         ]
         self._tendon_ids = np.array(tendons)
-        legs = [FORE_LEG if leg[1] == "F" else HIND_LEG for leg in LEG_NAMES]
         self._standing_length = np.concatenate([standing_lengths(leg) for leg in legs])
         self._rest_length = np.concatenate([muscle_rest_lengths(leg) for leg in legs])
         self._load_muscle = np.arange(len(LEG_NAMES)) * len(MUSCLE_NAMES) + MUSCLE_NAMES.index("biarticular_extensor")

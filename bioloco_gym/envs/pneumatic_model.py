@@ -149,8 +149,7 @@ def _leg_xml(name: str, leg: PneumaticLeg, x: float, y: float, z: float) -> str:
 
 def muscle_rest_lengths(leg: PneumaticLeg, standing_contraction: float = 0.15) -> tuple[float, ...]:
     """Relaxed length of each muscle: its standing length is 15 % contracted (both antagonists can pull)."""
-    standing = [0.25 if len(coefs) == 1 else 0.30 for _, coefs in muscle_table(leg)]
-    return tuple(length / (1.0 - standing_contraction) for length in standing)
+    return tuple(length / (1.0 - standing_contraction) for length in standing_lengths(leg))
 
 
 def standing_lengths(leg: PneumaticLeg) -> tuple[float, ...]:
