@@ -7,7 +7,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from helpers import dacbot_run  # noqa: E402
-from test_dacbot_claims import NEIGHBOURHOOD, cpg_hz, stepping_hz  # noqa: E402
+from test_dacbot_claims import NEIGHBOURHOOD, cpg_hz, leg_step_hz, stepping_hz  # noqa: E402
 
 from bioloco_gym.analysis.oscillators import oscillator_phases  # noqa: E402
 
@@ -54,7 +54,9 @@ def main():
         ("band left thigh", {"elastic_band": (39.4, 0.0)}),
         ("band right thigh", {"elastic_band": (0.0, 39.4)}),
     ):
-        print(f"{name}: {gait_line(dacbot_run(60.0, **kwargs), 30, 60)}")
+        run = dacbot_run(60.0, **kwargs)
+        steps = ", ".join(f"{hz:.3f}" for hz in leg_step_hz(run))
+        print(f"{name}: {gait_line(run, 30, 60)}; left, right steps {steps} Hz")
 
 
 if __name__ == "__main__":

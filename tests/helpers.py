@@ -50,7 +50,7 @@ def is_trot(report: GaitReport, tol: float = 0.12) -> bool:
 
 def dacbot_run(seconds: float = 60.0, values: tuple[tuple[str, float], ...] = (), **kwargs) -> Rollout:
     """A ``BioLoco/DACBOT-v0`` rollout under its preset, with some parameter ``values`` replaced."""
-    record = ("driving", "foot_slip", "foot_contact")
+    record = ("driving", "foot_slip", "foot_contact", "joint_angles_deg")
     return preset_run("BioLoco/DACBOT-v0", seconds, values=values, record=record, **kwargs)
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from bioloco_gym.analysis.energy import specific_resistance
-from bioloco_gym.analysis.gait import circular_distance, gait_report
+from bioloco_gym.analysis.gait import circular_distance, gait_report, leading_touchdowns, touchdowns
 from bioloco_gym.analysis.oscillators import oscillator_phases, phase_differences
 
 DT = 0.005
@@ -119,3 +119,21 @@ def test_plots_are_deterministic(tmp_path, suffix):
     a = gait_diagram(c, DT, ("LF", "RF", "LH", "RH"), tmp_path / f"a.{suffix}")
     b = gait_diagram(c, DT, ("LF", "RF", "LH", "RH"), tmp_path / f"b.{suffix}")
     assert a.read_bytes() == b.read_bytes() and a.stat().st_size > 1000
+
+
+def test_leading_touchdowns_drop_trailing_scuffs_and_keep_steps():
+    # A biped stepping once a second; the right foot also brushes the ground 0.3 s after its lift-off, while its
+    # leg is still behind the hip (forward for the first half of each stride, from touchdown on).
+    c = synthetic((0.0, 0.5), duty=0.5)
+    clean = touchdowns(c)
+    t = np.arange(len(c)) * DT
+    scuff = (np.mod(t - 0.5, PERIOD) >= 0.8) & (np.mod(t - 0.5, PERIOD) < 0.85)
+    c[scuff, 1] = True
+    forward = np.stack([np.mod(t - off, PERIOD) < 0.5 for off in (0.0, 0.5)], axis=1)
+    every = touchdowns(c)
+    steps = leading_touchdowns(c, forward)
+    assert len(every[1]) >= 2 * len(clean[1]) - 1  # each scuff counts as a touchdown
+    assert all(np.array_equal(s, e) for s, e in zip(steps, clean, strict=True))
+    assert np.median(np.diff(steps[1])) * DT == pytest.approx(PERIOD, abs=DT)
+    # A leg that never gets ahead of its hip takes no steps.
+    assert len(leading_touchdowns(c, np.zeros_like(forward))[0]) == 0

@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 from helpers import dacbot_run
 
-from bioloco_gym.analysis.gait import GaitReport
+from bioloco_gym.analysis.gait import GaitReport, debounce, leading_touchdowns
 from bioloco_gym.analysis.oscillators import oscillator_phases
 from bioloco_gym.bench.rollout import Rollout
+from bioloco_gym.envs.dacbot_body import HIP_ZERO_DEG
 
 BELT = 0.21
 #: A neighbourhood of reflex parameters around the preset (G 2.2, Theta_A 95 deg): claims must hold across it.
@@ -117,34 +118,29 @@ def test_faster_belt_raises_the_cpg_frequency_within_10_s():
 
 
 # ------------------------------------------------------------------------------------------- asymmetries
+def leg_step_hz(run: Rollout, t0: float = 30.0) -> list[float]:
+    """Each leg's stride frequency (Hz) after ``t0`` from its own steps.
+
+    Steps are touchdowns with the leg ahead of the hip (hip angle past vertical, from the encoder the robot has),
+    so that a trailing foot brushing the belt as it lifts off is not a second step (modelling notes, DACBOT).
+    """
+    rows = slice(int(t0 / run.sample_dt), None)
+    per_step = int(round(run.step_dt / run.sample_dt))
+    hips = np.asarray(run.infos["joint_angles_deg"])[:, 0::2]
+    forward = np.repeat(hips, per_step, axis=0)[: len(run.contacts)] > HIP_ZERO_DEG
+    steps = leading_touchdowns(debounce(run.contacts[rows], run.sample_dt, *run.debounce), forward[rows])
+    return [float(1.0 / (np.median(np.diff(e)) * run.sample_dt)) if len(e) > 1 else float("nan") for e in steps]
+
+
 def _both_legs_step_at_one_frequency(run: Rollout) -> None:
     assert not run.fallen and run.duration == pytest.approx(60.0)
     report = run.gait_between(30.0, 60.0)
     assert all(report.stepping), report
-    # Per-leg stride frequency from each leg's own touchdowns.
-    from bioloco_gym.analysis.gait import debounce, touchdowns
-
-    rows = slice(int(30.0 / run.sample_dt), None)
-    events = touchdowns(debounce(run.contacts[rows], run.sample_dt, *run.debounce))
-    hz = [1.0 / (np.median(np.diff(e)) * run.sample_dt) for e in events]
+    hz = leg_step_hz(run)
     assert abs(hz[0] - hz[1]) <= 0.05 * np.mean(hz), hz
 
 
-@pytest.mark.parametrize(
-    "side",
-    [
-        pytest.param(
-            "left",
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="known gap (README, DACBOT): with 197 g on the left shank the right foot scuffs the belt "
-                "once a stride from ~47 s on, so its contacts count two touchdowns a stride (left 0.41 Hz, "
-                "right twice that); the reflex keeps both legs stepping at one rhythm",
-            ),
-        ),
-        "right",
-    ],
-)
+@pytest.mark.parametrize("side", ["left", "right"])
 def test_walks_with_a_weighted_leg(side):
     mass = (0.197, 0.0) if side == "left" else (0.0, 0.197)
     _both_legs_step_at_one_frequency(dacbot_run(60.0, added_mass=mass))

@@ -98,6 +98,24 @@ def touchdowns(contacts: np.ndarray) -> list[np.ndarray]:
     return [np.flatnonzero(rising[:, leg]) + 1 for leg in range(c.shape[1])]
 
 
+def leading_touchdowns(contacts: np.ndarray, leg_forward: np.ndarray) -> list[np.ndarray]:
+    """Touchdowns at which the leg is ahead of the hip: steps, without the scuffs of a trailing foot.
+
+    A foot lifting off behind the body can brush the ground at the start of its swing; its switch then reports a
+    second touchdown per stride although the leg steps once. Counting only touchdowns with the leg forward (the
+    modelling notes' rule for DACBOT) keeps one per step.
+
+    Args:
+        contacts: (n, legs) debounced contact flags.
+        leg_forward: (n, legs) whether each leg is ahead of its hip (e.g. hip angle beyond vertical).
+
+    Returns:
+        Per leg, the row indices of its leading touchdowns.
+    """
+    forward = np.asarray(leg_forward, dtype=bool)
+    return [events[forward[events, leg]] for leg, events in enumerate(touchdowns(contacts))]
+
+
 def _circ_mean(x: np.ndarray) -> float:
     if len(x) == 0:
         return float("nan")
