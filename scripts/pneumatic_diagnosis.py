@@ -1,0 +1,83 @@
+"""Why the pneumatic quadruped does not pronk or pace: python scripts/pneumatic_diagnosis.py (about 10 s).
+
+Prints the numbers of the model card's "Diagnosis" (envs_assets/pneumatic_quadruped/README.md, Status): how much of
+the weight the feet carry, in which neural phase each foot is on the belt, the mean joint angles per neural phase, and
+the motoneuron outputs per phase of the neural model alone. Records every 2 ms control tick of a 20 s run without
+feedback on the 1.0 m/s belt (the paper's pronk condition) and uses its last 10 s.
+"""
+
+import gymnasium as gym
+import numpy as np
+
+import bioloco_gym
+from bioloco_gym.envs.base import body_of
+from bioloco_gym.neural.two_level_cpg import (
+    IDX,
+    NEURONS,
+    TwoLevelParams,
+    population_output,
+    two_level_initial_state,
+    two_level_step,
+)
+
+
+def record_ticks(seconds: float = 20.0) -> dict[str, np.ndarray]:
+    env = gym.make("BioLoco/PneumaticQuadruped-v0", max_episode_steps=10**6, feedback=False, belt_speed=1.0)
+    policy = bioloco_gym.hand_tuned(env)
+    env.reset(seed=0)
+    body = body_of(env)
+    controller = env.get_wrapper_attr("cpg_info")
+    rows: dict[str, list[np.ndarray]] = {"force": [], "rg": [], "joints": []}
+    tick = body.tick
+
+    def recorded(ctrl: np.ndarray) -> None:
+        tick(ctrl)
+        rows["force"].append(body.foot_force.copy())
+        rows["rg"].append(np.asarray(controller()).copy())  # (legs, 2): f(RG-F), f(RG-E)
+        rows["joints"].append(body.data.qpos[7:19].copy())
+
+    body.tick = recorded  # type: ignore[method-assign]  # an instance attribute, for this run only
+    for _ in range(int(seconds / body.dt)):
+        if env.step(policy.action)[2]:
+            break
+    env.close()
+    keep = int(10.0 / body.tick_dt)
+    out = {k: np.array(v)[-keep:] for k, v in rows.items()}
+    out["weight"] = np.array(body.weight)
+    return out
+
+
+def motoneurons_alone(drive: float = 1.9, steps: int = 3000) -> None:
+    params = TwoLevelParams(drive=drive)
+    state = two_level_initial_state(1)
+    outputs = []
+    for _ in range(steps):
+        state = two_level_step(state, params, feedback=np.zeros(1), coupling=np.zeros((1, 1)))
+        outputs.append(population_output(state.v, params.neuron)[0])
+    f = np.array(outputs)[steps // 3 :]
+    extensor = f[:, IDX["RG_E"]] > f[:, IDX["RG_F"]]
+    for name in NEURONS[6:12]:
+        i = IDX[name]
+        print(f"  {name}: f {f[extensor, i].mean():.2f} in RG-E, {f[~extensor, i].mean():.2f} in RG-F")
+
+
+def main() -> None:
+    run = record_ticks()
+    force, rg, joints = run["force"], run["rg"], run["joints"]
+    print(f"feet carry {force.sum(axis=1).mean():.1f} N of the {float(run['weight']):.1f} N weight (mean, last 10 s)")
+    for leg, name in enumerate(("LF", "RF", "LH", "RH")):
+        stance = force[:, leg] >= 5.0
+        extensor = rg[:, leg, 1] > rg[:, leg, 0]
+        in_extensor = (stance & extensor).sum() / max(stance.sum(), 1)
+        q = joints[:, 3 * leg : 3 * leg + 3]
+        q_extensor, q_flexor = np.round(q[extensor].mean(axis=0), 2), np.round(q[~extensor].mean(axis=0), 2)
+        print(
+            f"{name}: on the belt {stance.mean():.2f} of the time, {in_extensor:.2f} of it in the RG-E phase; "
+            f"joints (rad) in RG-E {q_extensor}, in RG-F {q_flexor}"
+        )
+    print("motoneurons of the neural model alone (d 1.9):")
+    motoneurons_alone()
+
+
+if __name__ == "__main__":
+    main()
