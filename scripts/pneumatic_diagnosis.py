@@ -6,19 +6,18 @@ the motoneuron outputs per phase of the neural model alone. Records every 2 ms c
 feedback on the 1.0 m/s belt (the paper's pronk condition) and uses its last 10 s.
 """
 
+import sys
+from pathlib import Path
+
 import gymnasium as gym
 import numpy as np
 
 import bioloco_gym
 from bioloco_gym.envs.base import body_of
-from bioloco_gym.neural.two_level_cpg import (
-    IDX,
-    NEURONS,
-    TwoLevelParams,
-    population_output,
-    two_level_initial_state,
-    two_level_step,
-)
+from bioloco_gym.neural.two_level_cpg import IDX, NEURONS
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from test_two_level_cpg import run as network_alone  # noqa: E402
 
 
 def record_ticks(seconds: float = 20.0) -> dict[str, np.ndarray]:
@@ -47,14 +46,8 @@ def record_ticks(seconds: float = 20.0) -> dict[str, np.ndarray]:
     return out
 
 
-def motoneurons_alone(drive: float = 1.9, steps: int = 3000) -> None:
-    params = TwoLevelParams(drive=drive)
-    state = two_level_initial_state(1)
-    outputs = []
-    for _ in range(steps):
-        state = two_level_step(state, params, feedback=np.zeros(1), coupling=np.zeros((1, 1)))
-        outputs.append(population_output(state.v, params.neuron)[0])
-    f = np.array(outputs)[steps // 3 :]
+def motoneurons_alone(drive: float = 1.9) -> None:
+    f = network_alone(drive)[:, 0]  # the tests' run of the neural model without a body, one leg
     extensor = f[:, IDX["RG_E"]] > f[:, IDX["RG_F"]]
     for name in NEURONS[6:12]:
         i = IDX[name]

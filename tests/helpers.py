@@ -11,6 +11,9 @@ import bioloco_gym
 from bioloco_gym.analysis.gait import GaitReport, circular_distance
 from bioloco_gym.bench.rollout import Rollout, rollout
 
+#: Pairs of leg indices.
+PAIRS = tuple[tuple[int, int], ...]
+
 
 @lru_cache(maxsize=128)
 def preset_run(
@@ -38,14 +41,28 @@ def lilibot_run(seconds: float = 20.0, seed: int = 0, **kwargs) -> tuple[Rollout
     return run, run.gait(window_s=5.0)
 
 
-def is_trot(report: GaitReport, tol: float = 0.12) -> bool:
-    """The issue's criterion: diagonals within tol cycles, lateral pairs 0.5 +- tol (legs LF, RF, LH, RH)."""
-    lf, rf, lh, rh = report.relative_phase
-    if np.isnan([lf, rf, lh, rh]).any():
+def phase_pattern(report: GaitReport, together: PAIRS, apart: PAIRS, tol: float) -> bool:
+    """Whether the leg pairs ``together`` touch down within tol cycles and those ``apart`` 0.5 +- tol apart."""
+    phases = report.relative_phase
+    if np.isnan(phases).any():
         return False
-    diagonal = max(circular_distance(lf, rh), circular_distance(rf, lh))
-    lateral = max(abs(circular_distance(lf, lh) - 0.5), abs(circular_distance(rf, rh) - 0.5))
-    return bool(diagonal <= tol and lateral <= tol)
+    same = max(circular_distance(phases[i], phases[j]) for i, j in together)
+    half = max(abs(circular_distance(phases[i], phases[j]) - 0.5) for i, j in apart)
+    return bool(same <= tol and half <= tol)
+
+
+# Leg indices in the order LF, RF, LH, RH.
+LF, RF, LH, RH = range(4)
+
+
+def is_trot(report: GaitReport, tol: float = 0.12) -> bool:
+    """The issue's criterion: diagonals within tol cycles, lateral pairs 0.5 +- tol."""
+    return phase_pattern(report, together=((LF, RH), (RF, LH)), apart=((LF, LH), (RF, RH)), tol=tol)
+
+
+def is_pace(report: GaitReport, tol: float = 0.12) -> bool:
+    """Ipsilateral pairs within tol cycles, left and right 0.5 +- tol apart."""
+    return phase_pattern(report, together=((LF, LH), (RF, RH)), apart=((LF, RF), (LH, RH)), tol=tol)
 
 
 def dacbot_run(seconds: float = 60.0, values: tuple[tuple[str, float], ...] = (), **kwargs) -> Rollout:

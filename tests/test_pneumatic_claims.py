@@ -6,7 +6,7 @@ stated; gait metrics from the foot switches over the last 10 s; the CPG cycle fr
 
 import numpy as np
 import pytest
-from helpers import pneumatic_run
+from helpers import is_pace, pneumatic_run
 
 from bioloco_gym.analysis.gait import GaitReport, circular_distance
 from bioloco_gym.bench.rollout import Rollout
@@ -25,16 +25,6 @@ def cpg_cycle_s(run: Rollout) -> float:
 def is_pronk(report: GaitReport, tol: float = 0.1) -> bool:
     phases = np.asarray(report.relative_phase)
     return bool(not np.isnan(phases).any() and all(circular_distance(p, 0.0) <= tol for p in phases))
-
-
-def is_pace(report: GaitReport, tol: float = 0.12) -> bool:
-    """Legs LF, RF, LH, RH: ipsilateral pairs within tol, left and right 0.5 +- tol apart."""
-    lf, rf, lh, rh = report.relative_phase
-    if np.isnan([lf, rf, lh, rh]).any():
-        return False
-    ipsilateral = max(circular_distance(lf, lh), circular_distance(rf, rh))
-    contralateral = max(abs(circular_distance(lf, rf) - 0.5), abs(circular_distance(lh, rh) - 0.5))
-    return bool(ipsilateral <= tol and contralateral <= tol)
 
 
 # ------------------------------------------------------------------------------------- without feedback
