@@ -1,9 +1,11 @@
 """Why the pneumatic quadruped does not pronk or pace: python scripts/pneumatic_diagnosis.py (about 10 s).
 
 Prints the numbers of the model card's "Diagnosis" (envs_assets/pneumatic_quadruped/README.md, Status): how much of
-the weight the feet carry, in which neural phase each foot is on the belt, the mean joint angles per neural phase, and
-the motoneuron outputs per phase of the neural model alone. Records every 2 ms control tick of a 20 s run without
-feedback on the 1.0 m/s belt (the paper's pronk condition) and uses its last 10 s.
+the weight the feet carry, in which neural phase each foot is on the belt, the mean joint angles per neural phase, the
+motoneuron outputs per phase of the neural model alone, the torso's bounce on its strings, how often the joints sit on
+their stops, and whether the leg-load estimate tracks the foot force. Records every 2 ms control tick of a 20 s run
+without feedback on the 1.0 m/s belt (the paper's pronk condition) and of one with feedback on the 0.75 m/s belt, and
+uses their last 10 s.
 """
 
 import sys
@@ -14,19 +16,20 @@ import numpy as np
 
 import bioloco_gym
 from bioloco_gym.envs.base import body_of
+from bioloco_gym.envs.pneumatic_model import FORE_LEG, HIND_LEG, PneumaticTorso
 from bioloco_gym.neural.two_level_cpg import IDX, NEURONS
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from test_two_level_cpg import run as network_alone  # noqa: E402
 
 
-def record_ticks(seconds: float = 20.0) -> dict[str, np.ndarray]:
-    env = gym.make("BioLoco/PneumaticQuadruped-v0", max_episode_steps=10**6, feedback=False, belt_speed=1.0)
+def record_ticks(seconds: float = 20.0, feedback: bool = False, belt_speed: float = 1.0) -> dict[str, np.ndarray]:
+    env = gym.make("BioLoco/PneumaticQuadruped-v0", max_episode_steps=10**6, feedback=feedback, belt_speed=belt_speed)
     policy = bioloco_gym.hand_tuned(env)
     env.reset(seed=0)
     body = body_of(env)
     controller = env.get_wrapper_attr("cpg_info")
-    rows: dict[str, list[np.ndarray]] = {"force": [], "rg": [], "joints": []}
+    rows: dict[str, list[np.ndarray]] = {"force": [], "rg": [], "joints": [], "height": [], "load": []}
     tick = body.tick
 
     def recorded(ctrl: np.ndarray) -> None:
@@ -34,6 +37,8 @@ def record_ticks(seconds: float = 20.0) -> dict[str, np.ndarray]:
         rows["force"].append(body.foot_force.copy())
         rows["rg"].append(np.asarray(controller()).copy())  # (legs, 2): f(RG-F), f(RG-E)
         rows["joints"].append(body.data.qpos[7:19].copy())
+        rows["height"].append(np.array(body.data.xpos[body._torso, 2]))
+        rows["load"].append(body.leg_load.copy())
 
     body.tick = recorded  # type: ignore[method-assign]  # an instance attribute, for this run only
     for _ in range(int(seconds / body.dt)):
@@ -43,6 +48,10 @@ def record_ticks(seconds: float = 20.0) -> dict[str, np.ndarray]:
     keep = int(10.0 / body.tick_dt)
     out = {k: np.array(v)[-keep:] for k, v in rows.items()}
     out["weight"] = np.array(body.weight)
+    out["joint_limit"] = np.array(FORE_LEG.joint_range)
+    # Heave frequency of the torso on its strings: two strings in parallel, the whole robot's mass.
+    string_stiffness = 2 * PneumaticTorso().string_stiffness
+    out["heave_hz"] = np.array(np.sqrt(string_stiffness * 9.81 / body.weight) / (2 * np.pi))
     return out
 
 
@@ -70,6 +79,28 @@ def main() -> None:
         )
     print("motoneurons of the neural model alone (d 1.9):")
     motoneurons_alone()
+    height = run["height"]
+    cycle_hz = 1.0 / 0.471
+    print(
+        f"torso centre between {height.min():.3f} and {height.max():.3f} m (standing {robot_standing_height():.3f} m); "
+        f"heave frequency on the strings {float(run['heave_hz']):.2f} Hz against the CPG's {cycle_hz:.2f} Hz"
+    )
+    at_stop = np.mean(np.abs(joints) > 0.95 * float(run["joint_limit"]))
+    print(
+        f"joints at a stop (within 5 % of +-{np.degrees(float(run['joint_limit'])):.0f} deg): "
+        f"{at_stop:.2f} of all samples"
+    )
+    fed = record_ticks(feedback=True, belt_speed=0.75)
+    correlation = [np.corrcoef(fed["load"][:, leg], fed["force"][:, leg])[0, 1] for leg in range(4)]
+    print(
+        f"with feedback (0.75 m/s): leg-load estimate {fed['load'].min():.0f}-{fed['load'].max():.0f} N, correlation "
+        f"with the foot force per leg {np.round(correlation, 2)}"
+    )
+
+
+def robot_standing_height() -> float:
+    """Torso centre in the standing posture (the model's starting height)."""
+    return max(FORE_LEG.height, HIND_LEG.height) + 0.02 + 0.5 * PneumaticTorso().size[2]
 
 
 if __name__ == "__main__":

@@ -6,9 +6,9 @@ stated; gait metrics from the foot switches over the last 10 s; the CPG cycle fr
 
 import numpy as np
 import pytest
-from helpers import is_pace, pneumatic_run
+from helpers import is_pace, pneumatic_run, preset_run
 
-from bioloco_gym.analysis.gait import GaitReport, circular_distance
+from bioloco_gym.analysis.gait import GaitReport, circular_distance, gait_report
 from bioloco_gym.bench.rollout import Rollout
 
 #: The CPG's own cycle at the preset drive (paper 0.47 s; tests/test_two_level_cpg.py measures the model).
@@ -65,30 +65,106 @@ def test_suspended_the_feedback_stays_silent_and_the_legs_stay_in_phase():
     assert np.ptp(run.cpg[:, :, 0], axis=1).max() < 1e-9
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known gap (README, pneumatic quadruped): with the weak network and feedback the gait is irregular "
-    "(relative phases RF, LH, RH 0.42, 0.64, 0.02 cycles after LF, spread up to 0.30) at a 0.463 s cycle, not a "
-    "pace at a lengthened cycle (paper 0.47 -> 0.58 s)",
-)
-def test_with_feedback_a_pace_emerges_with_a_longer_cycle_locked_to_the_roll():
-    run, report = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75)
-    assert not run.fallen
-    assert is_pace(report), report
-    without, _ = pneumatic_run(feedback=False, belt_speed=1.0)
-    assert report.period >= 1.1 * cpg_cycle_s(without)
+def roll_period_s(run: Rollout) -> float:
+    """Period of the strongest oscillation of the body roll over the last 10 s (FFT peak, DC excluded)."""
     roll = run.infos["roll"][-200:]
     spectrum = np.abs(np.fft.rfft(roll - roll.mean()))
     freq = np.fft.rfftfreq(len(roll), run.step_dt)
-    assert 1.0 / freq[1 + np.argmax(spectrum[1:])] == pytest.approx(report.period, rel=0.1)
+    return float(1.0 / freq[1 + np.argmax(spectrum[1:])])
+
+
+PACE_SEEDS = (0, 1, 2, 3)
+
+
+def neural_gait(run: Rollout) -> GaitReport:
+    """The CPGs' own 'gait': each leg's extensor phase (f(RG-E) > f(RG-F)) as its stance, over the last 10 s."""
+    return gait_report(run.cpg[:, :, 1] > run.cpg[:, :, 0], run.step_dt, window_s=10.0)
+
+
+@pytest.mark.parametrize("seed", PACE_SEEDS)
+def test_with_feedback_a_pace_emerges_and_holds_for_30_s(seed):
+    # The paper's pace (section 3.2): ipsilateral legs within 0.12 cycles, left and right 0.5 +- 0.12 apart.
+    run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75)
+    assert not run.fallen
+    assert is_pace(report), report
+    # The rhythm generators pace too: their extensor phases (RG-E above RG-F) read as a gait diagram.
+    assert is_pace(neural_gait(run)), neural_gait(run)
+    # Mechanism off, same belt: without the load feedback nothing moves the CPGs off their common phase.
+    _, without = pneumatic_run(seconds=30.0, seed=seed, feedback=False, belt_speed=0.75)
+    assert not is_pace(without), without
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (README, pneumatic quadruped): the mean footfall phases pace, but the hind feet, which "
+    "barely load the belt (duty 0.11-0.17), vary from stride to stride by 0.17 (seed 0) to 0.21 cycles (seeds 1-3), "
+    "over the 0.125 the gait label allows, so the benchmark labels the footfalls irregular; the CPGs themselves "
+    "pace with a spread of 0.03",
+)
+def test_the_pace_is_steady_stride_by_stride():
+    _, report = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75)
+    assert report.label == "pace", report
+
+
+#: Seed 1: the roll's strongest oscillation is a slow wobble, not the pace cycle (measured, README).
+ROLL_SEEDS = [
+    0,
+    pytest.param(
+        1,
+        marks=pytest.mark.xfail(
+            strict=True,
+            reason="known gap (README, pneumatic quadruped): in seed 1 "
+            "the roll's strongest oscillation is a 1.25 s wobble, not the 0.53 s pace cycle",
+        ),
+    ),
+    2,
+    3,
+]
+
+
+@pytest.mark.parametrize("seed", ROLL_SEEDS)
+def test_the_body_roll_oscillates_with_the_pace_cycle(seed):
+    run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75)
+    assert roll_period_s(run) == pytest.approx(report.period, rel=0.1)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (README, pneumatic quadruped): with feedback the footfall cycle is 0.483 s against the "
+    "CPG's own 0.471 s (+3 %; paper 0.47 -> 0.58 s, +23 %); the larger feedback gains that would lengthen "
+    "stance scatter the pace here (model card, 'Feedback gain')",
+)
+def test_with_feedback_the_cycle_lengthens_by_at_least_10_percent():
+    _, report = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75)
+    without, _ = pneumatic_run(feedback=False, belt_speed=1.0)
+    assert report.period >= 1.1 * cpg_cycle_s(without)
 
 
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (README, pneumatic quadruped): the strong network (alpha -0.1, beta +0.1) with feedback "
-    "paces steadily here (phases 0.47, 0.01, 0.50; 0.548 s cycle; no fall in 20 s), where the paper's robot "
+    "paces steadily here (phases 0.52, 0.05, 0.53; 0.564 s cycle; no fall in 20 s), where the paper's robot "
     "could not run",
 )
 def test_strong_coupling_does_not_hold_a_steady_pace():
     run, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong")
     assert run.fallen or not is_pace(report), report
+
+
+# ------------------------------------------------------------------------------------------ the load sensor
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (README, pneumatic quadruped): the two-joint extensor's tension (177-364 N) follows its "
+    "valve, not the leg's load: its correlation with the foot force is -0.27 to -0.18 per leg; the joints sit on "
+    "their stops a third of the time, and the stops take load the muscle does not feel. The feedback acts as a "
+    "stance gate only",
+)
+def test_the_leg_load_estimate_tracks_the_foot_force():
+    # Section 2.1: the leg load is estimated from the two-joint muscle; the pace mechanism needs it to rise on
+    # the legs the body leans onto. A sensor check, independent of the gait.
+    run = preset_run(
+        "BioLoco/PneumaticQuadruped-v0", 20.0, record=("leg_load", "foot_force"), feedback=True, belt_speed=0.75
+    )
+    load, force = run.infos["leg_load"][-200:], run.infos["foot_force"][-200:]
+    correlations = [np.corrcoef(load[:, leg], force[:, leg])[0, 1] for leg in range(4)]
+    assert min(correlations) > 0.5, correlations

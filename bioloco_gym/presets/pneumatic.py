@@ -5,16 +5,18 @@ from bioloco_gym.presets.base import Preset, register_preset
 _SOURCES = {
     "drive": "fill-in: the seed does not give d; 1.9 gives this model's RG cycle of 0.471 s, the paper's 0.47 s "
     "CPG cycle (section 3.1), measured with bioloco_gym.neural.two_level_cpg",
-    "feedback_gain": "fill-in: the seed does not give w; chosen by the sweep on the model card (README, pneumatic "
-    "quadruped)",
-    "load_gain": "fill-in: the seed does not give k_f; chosen with w by the same sweep",
+    "feedback_gain": "fill-in: the seed does not give w; 0.03 paced at the feet in 4 of 4 seeds in the sweep of w "
+    "0.02-2.0 on the model card (envs_assets/pneumatic_quadruped/README.md, 'Feedback gain'); the paper: too large a "
+    "gain fails, as w >= 0.07 does here",
+    "load_gain": "fill-in: the seed does not give k_f; with the muscle-tension load estimate (170-370 N) the sigmoid "
+    "centred at 5 N saturates for any k_f >= 0.01, so k_f has no effect in this model (model card)",
 }
 
 PNEUMATIC_WEAK = register_preset(
     Preset(
         name="pneumatic_fukuoka2022_weak",
         env_id="BioLoco/PneumaticQuadruped-v0",
-        values={"drive": 1.9, "feedback_gain": 0.3, "alpha": -0.02, "beta": 0.02, "load_gain": 0.05},
+        values={"drive": 1.9, "feedback_gain": 0.03, "alpha": -0.02, "beta": 0.02, "load_gain": 0.05},
         sources={**_SOURCES, "alpha": "seed 000 section 3: alpha = -0.02", "beta": "seed 000 section 3: beta = +0.02"},
     )
 )
@@ -22,7 +24,7 @@ PNEUMATIC_STRONG = register_preset(
     Preset(
         name="pneumatic_fukuoka2022_strong",
         env_id="BioLoco/PneumaticQuadruped-v0",
-        values={"drive": 1.9, "feedback_gain": 0.3, "alpha": -0.1, "beta": 0.1, "load_gain": 0.05},
+        values={"drive": 1.9, "feedback_gain": 0.03, "alpha": -0.1, "beta": 0.1, "load_gain": 0.05},
         sources={
             **_SOURCES,
             "alpha": "seed 000 section 3: the first, strong network, alpha = -0.1",
