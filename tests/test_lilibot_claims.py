@@ -47,6 +47,16 @@ def test_without_grf_feedback_cpgs_stay_in_phase_and_no_trot(leg_config):
     assert float(np.max(circular_distance(diffs, 0.0))) < 0.02  # the in-phase start is kept
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_keeps_trotting_with_the_paper_payload(seed):
+    # The issue's payload claim on the default env (all-elbow); the paper: "with a payload of approximately
+    # 1.25 kg, Lilibot can walk". Every orientation is the stricter test below.
+    run, report = lilibot_run(seed=seed, payload_kg=1.25)
+    assert not run.fallen
+    assert is_trot(report), report
+    assert run.distance > 0.3
+
+
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (README): with 1.25 kg on the trunk all four orientations keep walking without a fall; "
