@@ -62,6 +62,24 @@ def test_step_is_pure_and_batched():
     assert not np.allclose(new.v[0], new.v[1])
 
 
+def test_given_outputs_give_the_same_step():
+    # A controller passes f(V) it already has; the step must not depend on where f(V) came from.
+    params = TwoLevelParams(drive=1.9, feedback_gain=0.03)
+    coupling = np.array(
+        [[0.0, -0.02, 0.02, 0.0], [-0.02, 0.0, 0.0, 0.02], [0.02, 0.0, 0.0, -0.02], [0.0, 0.02, -0.02, 0.0]]
+    )
+    state = two_level_initial_state(4, extensor_first=np.array([False, True, True, False]))
+    for _ in range(300):
+        state = two_level_step(state, params, feedback=np.array([0.0, 1.0, 0.5, 0.0]), coupling=coupling)
+    plain = two_level_step(state, params, feedback=np.ones(4), coupling=coupling)
+    given = two_level_step(
+        state, params, feedback=np.ones(4), coupling=coupling, outputs=population_output(state.v, params.neuron)
+    )
+    np.testing.assert_array_equal(plain.v, given.v)
+    np.testing.assert_array_equal(plain.h, given.h)
+    assert not np.array_equal(plain.v, state.v)
+
+
 def _gated_feedback_run(gain, ms=10000):
     """Leg load fed back while the extensor leads (stance), as the robot's stance-gated load signal."""
     params = TwoLevelParams(drive=1.4, feedback_gain=gain)

@@ -143,8 +143,12 @@ class PneumaticQuadrupedController(ControllerWrapper):
         drive, gain, alpha, beta, load_gain = (float(v) for v in values)
         params, coupling = self._network_for(drive, gain if self.feedback else 0.0, alpha, beta)
         self._feedback = self.leg_feedback(float(load_gain))
+        outputs: np.ndarray | None = self._outputs  # f(V) of the current state, known from the last tick
         for _ in range(self._cpg_steps):
-            self._state = two_level_step(self._state, params, feedback=self._feedback, coupling=coupling)
+            self._state = two_level_step(
+                self._state, params, feedback=self._feedback, coupling=coupling, outputs=outputs
+            )
+            outputs = None
         self._outputs = population_output(self._state.v, self.cpg.neuron)
         # The valve duty of a 50 ms window is set at its start from the motoneurons' f(V) (section 2.3.2).
         if self._tick_in_step == 0:

@@ -158,6 +158,10 @@ _TYPE1 = np.arange(len(NEURONS)) < N_TYPE1
 _IS_RG = np.isin(np.arange(len(NEURONS)), [IDX["RG_F"], IDX["RG_E"]])
 _IS_MN = np.array([n.startswith("Mn") for n in NEURONS])
 _IS_TRANSITION = np.isin(np.arange(len(NEURONS)), [IDX["PF_Td"], IDX["PF_Lo"]])
+_RG_F = IDX["RG_F"]
+#: RG-F and RG-E, the first two neurons: a slice, so that coupling reads and writes views, not copies.
+_RG = slice(IDX["RG_F"], IDX["RG_E"] + 1)
+assert (IDX["RG_F"], IDX["RG_E"]) == (0, 1)
 
 
 @dataclass(frozen=True)
@@ -170,6 +174,7 @@ class _Constants:
     g_k: np.ndarray
     e_leak: np.ndarray
     tau_h_max: np.ndarray
+    leak_current_drive: np.ndarray  # g_L E_L, the leak's share of the numerator of V_inf
 
 
 @lru_cache(maxsize=8)
@@ -182,13 +187,23 @@ def _constants(p: NeuronParams) -> _Constants:
         g_k=p.g_k * _TYPE1,
         e_leak=np.where(_TYPE1, p.e_leak, p.e_leak_inter),
         tau_h_max=np.select([_IS_RG, _IS_TRANSITION], [p.tau_h_rg, TRANSITION_TAU_H], p.tau_h_other),
+        leak_current_drive=p.g_leak * np.where(_TYPE1, p.e_leak, p.e_leak_inter),
     )
 
 
 def population_output(v: np.ndarray, p: NeuronParams) -> np.ndarray:
     """f(V) of eq. A4 for every neuron (motoneurons with their own V_1/2 and k)."""
     c = _constants(p)
-    return np.where(v >= p.v_th, 1.0 / (1.0 + np.exp(-(v - c.v_half) / c.k)), 0.0)
+    # 1 / (1 + exp(-(v - V_1/2) / k)), zero below V_th, evaluated in one buffer: on arrays this small NumPy's
+    # per-call cost, not the arithmetic, is the price, and each temporary is a call.
+    f = np.subtract(v, c.v_half)
+    np.negative(f, out=f)
+    f /= c.k
+    np.exp(f, out=f)
+    f += 1.0
+    np.divide(1.0, f, out=f)
+    f *= v >= p.v_th  # f >= 0, so this equals np.where(v >= V_th, f, 0) bit for bit
+    return f
 
 
 @dataclass(frozen=True)
@@ -219,6 +234,7 @@ def two_level_step(
     *,
     feedback: np.ndarray | float = 0.0,
     coupling: np.ndarray | None = None,
+    outputs: np.ndarray | None = None,
 ) -> TwoLevelState:
     """One exponential-Euler step of a batch of legs.
 
@@ -228,30 +244,71 @@ def two_level_step(
         feedback: (legs,) leg-load feedback of eq. A5, inhibiting RG-F with gain w.
         coupling: Optional (legs, legs) inter-leg weights between RG neurons of the same kind (w_kj: from
             leg k to leg j); negative = inhibitory (the paper's alpha), positive = excitatory (beta).
+        outputs: f(V) of ``state`` if the caller has it already (it saves computing it again).
+
+    The arithmetic runs in place on a few buffers (each NumPy call on arrays this small costs more than its
+    arithmetic); the order of operations is that of the equations, so results do not depend on the buffering.
     """
     p = params.neuron
-    v, h = state.v, state.h
-    f = population_output(v, p)
-    exc = f @ _A + _C * params.drive
-    inh = f @ _B
-    inh[..., IDX["RG_F"]] += params.feedback_gain * np.asarray(feedback)
-    if coupling is not None:
-        rg = [IDX["RG_F"], IDX["RG_E"]]  # RG-F couples to RG-F, RG-E to RG-E
-        exc[..., rg] += np.maximum(coupling, 0.0).T @ f[..., rg]
-        inh[..., rg] += np.maximum(-coupling, 0.0).T @ f[..., rg]
-
     const = _constants(p)
-    m_nap = 1.0 / (1.0 + np.exp(-(v + 47.1) / 3.1))
-    m_k = 1.0 / (1.0 + np.exp(-(v + 44.5) / 5.0))
-    g_na = const.g_nap * m_nap * h
-    g_k = const.g_k * m_k**4
-    e_leak = const.e_leak
-    g_e, g_i = p.g_syn_e * exc, p.g_syn_i * inh
-    g_total = g_na + g_k + p.g_leak + g_e + g_i
-    v_inf = (g_na * p.e_na + g_k * p.e_k + p.g_leak * e_leak + g_e * p.e_syn_e + g_i * p.e_syn_i) / g_total
-    v_new = v_inf + (v - v_inf) * np.exp(-params.dt_ms * g_total / p.c)
+    v, h = state.v, state.h
+    f = population_output(v, p) if outputs is None else outputs
+    exc = f @ _A
+    exc += _C * params.drive
+    inh = f @ _B
+    inh[..., _RG_F] += params.feedback_gain * np.asarray(feedback)
+    if coupling is not None:
+        f_rg = f[..., _RG]  # RG-F couples to RG-F, RG-E to RG-E
+        exc[..., _RG] += np.maximum(coupling, 0.0).T @ f_rg
+        inh[..., _RG] += np.maximum(-coupling, 0.0).T @ f_rg
 
-    h_inf = 1.0 / (1.0 + np.exp((v + 51.0) / 4.0))
-    tau_h = const.tau_h_max / np.cosh((v + 51.0) / 8.0)
-    h_new = h_inf + (h - h_inf) * np.exp(-params.dt_ms / tau_h)
-    return TwoLevelState(v=v_new, h=np.where(_TYPE1, h_new, 0.0))
+    m_nap = _logistic_into(np.add(v, 47.1), 3.1)  # 1 / (1 + exp(-(v + 47.1) / 3.1))
+    m_k = _logistic_into(np.add(v, 44.5), 5.0)
+    g_na = const.g_nap * m_nap
+    g_na *= h
+    g_k = m_k**4
+    np.multiply(const.g_k, g_k, out=g_k)
+    g_e = np.multiply(p.g_syn_e, exc, out=exc)
+    g_i = np.multiply(p.g_syn_i, inh, out=inh)
+    g_total = g_na + g_k
+    g_total += p.g_leak
+    g_total += g_e
+    g_total += g_i
+    # V relaxes towards the conductance-weighted mean of the reversal potentials over the step.
+    v_inf = g_na * p.e_na
+    v_inf += g_k * p.e_k
+    v_inf += const.leak_current_drive
+    v_inf += g_e * p.e_syn_e
+    v_inf += g_i * p.e_syn_i
+    v_inf /= g_total
+    decay = np.multiply(-params.dt_ms, g_total, out=g_total)
+    decay /= p.c
+    np.exp(decay, out=decay)
+    v_new = v - v_inf
+    v_new *= decay
+    v_new += v_inf
+
+    shifted = v + 51.0
+    h_inf = shifted / 4.0  # 1 / (1 + exp((v + 51) / 4))
+    np.exp(h_inf, out=h_inf)
+    h_inf += 1.0
+    np.divide(1.0, h_inf, out=h_inf)
+    tau_h = np.divide(shifted, 8.0, out=shifted)  # tau_h,max / cosh((v + 51) / 8)
+    np.cosh(tau_h, out=tau_h)
+    np.divide(const.tau_h_max, tau_h, out=tau_h)
+    h_decay = np.divide(-params.dt_ms, tau_h, out=tau_h)
+    np.exp(h_decay, out=h_decay)
+    h_new = h - h_inf
+    h_new *= h_decay
+    h_new += h_inf
+    h_new *= _TYPE1  # interneurons have no NaP current: h stays 0 (h_new >= 0, so this is np.where exactly)
+    return TwoLevelState(v=v_new, h=h_new)
+
+
+def _logistic_into(x: np.ndarray, scale: float) -> np.ndarray:
+    """1 / (1 + exp(-x / scale)), computed in ``x``'s buffer."""
+    np.negative(x, out=x)
+    x /= scale
+    np.exp(x, out=x)
+    x += 1.0
+    return np.divide(1.0, x, out=x)
