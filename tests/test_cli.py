@@ -33,6 +33,10 @@ def test_bench_gaits_quick_writes_report_and_separates_feedback(tmp_path):
     assert {r["env_id"] for r in results} == set(bioloco_gym.CONTROLLER_ENVS)
     for r in (r for r in results if r["env_id"] == "BioLoco/Lilibot-v0"):
         assert (r["label"] == "trot") == r["condition"].endswith("feedback_on"), r
+        assert len(r["phase_spread"]) == len(r["relative_phase"]) == 4
+    # The report shows each condition's phase pattern: a Lilibot trot reads about 0.5 for the first diagonal leg.
+    row = next(line for line in (tmp_path / "report.md").read_text().splitlines() if "all_elbow/feedback_on" in line)
+    assert abs(float(row.split("|")[5].split()[0]) - 0.5) < 0.12, row
     assert len(list(tmp_path.glob("*_phases.png"))) == len(results)
     assert len(list(tmp_path.glob("*_cpg.png"))) == len(results)
 

@@ -81,6 +81,9 @@ def run_task(task: Task) -> dict[str, Any]:
         "period": clean(report.period),
         "duty_factor": [clean(x) for x in report.duty_factor],
         "relative_phase": [clean(round(x, 4)) if isinstance(x, float) else x for x in report.relative_phase],
+        # Stride-to-stride circular spread of each leg's phase: a mean phase pattern with a large spread is a
+        # pattern the strides do not hold (the label then reads "irregular").
+        "phase_spread": [clean(round(x, 4)) if isinstance(x, float) else x for x in report.phase_spread],
         "converged_at": report.converged_at,
         "speed": clean(mean_speed(run.x_velocity)),
         # The speed the reward credits: the same as "speed" except on a frame-held robot (DACBOT), where it is the
@@ -177,6 +180,7 @@ def _write_csv(path: Path, results: list[dict[str, Any]]) -> None:
         "fallen",
         "duty_factor",
         "relative_phase",
+        "phase_spread",
     ]
     with path.open("w", newline="") as f:
         writer = csv.writer(f)
@@ -202,9 +206,10 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
         "(the body's `gait_window_s`: 5 s for Lilibot, 20 s for DACBOT's 2.2 s stride; convergence over the "
         "whole run). Paper values in brackets where the paper gives one.",
         "",
-        "| env | condition | seed | gait [paper] | period (s) | duty factors | converged at (s) [paper] "
-        "| speed (m/s) | walking speed (m/s) | specific resistance [paper] | fell |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| env | condition | seed | gait [paper] | phases after the first leg (largest stride spread) | period (s) "
+        "| duty factors | converged at (s) [paper] | speed (m/s) | walking speed (m/s) | specific resistance [paper] "
+        "| fell |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in sorted(results, key=lambda r: (r["env_id"], r["condition"], r["seed"])):
 
@@ -212,8 +217,11 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
             return f" [{_fmt(p[key])}]" if key in p else ""
 
         duty = " ".join(_fmt(x) for x in r["duty_factor"])
+        phases = " ".join(_fmt(x) for x in r["relative_phase"][1:])
+        spreads = [x for x in r["phase_spread"][1:] if x is not None]
+        spread = f" ({_fmt(abs(max(spreads)))})" if spreads else ""  # abs: a spread of -0.0 from rounding
         lines.append(
-            f"| {r['env_id']} | {r['condition']} | {r['seed']} | {r['label']}{paper('label')} "
+            f"| {r['env_id']} | {r['condition']} | {r['seed']} | {r['label']}{paper('label')} | {phases}{spread} "
             f"| {_fmt(r['period'])} | {duty} | {_fmt(r['converged_at'], 1)}{paper('converged_at')} "
             f"| {_fmt(r['speed'], 3)} | {_fmt(r['walking_speed'], 3)} "
             f"| {_fmt(r['specific_resistance'])}{paper('specific_resistance')} "
