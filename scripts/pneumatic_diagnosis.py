@@ -16,10 +16,11 @@ import numpy as np
 
 import bioloco_gym
 from bioloco_gym.envs.base import body_of
-from bioloco_gym.envs.pneumatic_model import FORE_LEG, HIND_LEG, PneumaticTorso
+from bioloco_gym.envs.pneumatic_model import FORE_LEG, PneumaticTorso, standing_torso_height
 from bioloco_gym.neural.two_level_cpg import IDX, NEURONS
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from test_pneumatic_claims import OWN_CYCLE_S  # noqa: E402
 from test_two_level_cpg import run as network_alone  # noqa: E402
 
 
@@ -80,9 +81,9 @@ def main() -> None:
     print("motoneurons of the neural model alone (d 1.9):")
     motoneurons_alone()
     height = run["height"]
-    cycle_hz = 1.0 / 0.471
+    cycle_hz = 1.0 / OWN_CYCLE_S
     print(
-        f"torso centre between {height.min():.3f} and {height.max():.3f} m (standing {robot_standing_height():.3f} m); "
+        f"torso centre between {height.min():.3f} and {height.max():.3f} m (standing {standing_torso_height():.3f} m); "
         f"heave frequency on the strings {float(run['heave_hz']):.2f} Hz against the CPG's {cycle_hz:.2f} Hz"
     )
     at_stop = np.mean(np.abs(joints) > 0.95 * float(run["joint_limit"]))
@@ -96,11 +97,6 @@ def main() -> None:
         f"with feedback (0.75 m/s): leg-load estimate {fed['load'].min():.0f}-{fed['load'].max():.0f} N, correlation "
         f"with the foot force per leg {np.round(correlation, 2)}"
     )
-
-
-def robot_standing_height() -> float:
-    """Torso centre in the standing posture (the model's starting height)."""
-    return max(FORE_LEG.height, HIND_LEG.height) + 0.02 + 0.5 * PneumaticTorso().size[2]
 
 
 if __name__ == "__main__":

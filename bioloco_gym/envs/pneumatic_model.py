@@ -22,6 +22,8 @@ from dataclasses import dataclass
 from bioloco_gym.envs.mjcf import mjcf_header
 
 LEG_NAMES: tuple[str, ...] = ("LF", "RF", "LH", "RH")
+#: Radius of the spherical feet (m).
+FOOT_RADIUS = 0.02
 #: Muscles of a leg, in motoneuron order Mn1..Mn6 (controllers.md 1.4).
 MUSCLE_NAMES: tuple[str, ...] = (
     "prox_flexor",
@@ -138,7 +140,7 @@ def _leg_xml(name: str, leg: PneumaticLeg, x: float, y: float, z: float) -> str:
         px, pz = ex, ez
         indent += "  "
     parts.append(
-        f'{indent}<geom name="{name}_foot" class="foot" type="sphere" size="0.02" pos="{px:.5f} 0 {pz:.5f}" mass="0.02"/>\n'
+        f'{indent}<geom name="{name}_foot" class="foot" type="sphere" size="{FOOT_RADIUS}" pos="{px:.5f} 0 {pz:.5f}" mass="0.02"/>\n'
         f'{indent}<site name="{name}_foot_site" type="sphere" pos="{px:.5f} 0 {pz:.5f}" size="0.024" rgba="0 0 0 0"/>'
     )
     for _ in leg.joints:
@@ -155,6 +157,13 @@ def muscle_rest_lengths(leg: PneumaticLeg, standing_contraction: float = 0.15) -
 def standing_lengths(leg: PneumaticLeg) -> tuple[float, ...]:
     """Muscle length in the standing posture (the tendon's reference; tendon length adds sum(coef q))."""
     return tuple(0.25 if len(coefs) == 1 else 0.30 for _, coefs in muscle_table(leg))
+
+
+def standing_torso_height(
+    fore: PneumaticLeg = FORE_LEG, hind: PneumaticLeg = HIND_LEG, torso: PneumaticTorso | None = None
+) -> float:
+    """Height of the torso centre in the standing posture: the taller leg, the 20 mm foot radius, half the torso."""
+    return max(fore.height, hind.height) + FOOT_RADIUS + 0.5 * (torso or PneumaticTorso()).size[2]
 
 
 def robot_xml(
@@ -174,8 +183,7 @@ def robot_xml(
     """
     torso = torso or PneumaticTorso()
     lx, ly, lz = (0.5 * v for v in torso.size)
-    stand = max(fore.height, hind.height) + 0.02  # foot radius
-    z0 = stand + lz  # torso centre in the standing posture
+    z0 = standing_torso_height(fore, hind, torso)
     legs_xml, tendons, actuators, sensors = [], [], [], []
     for name in LEG_NAMES:
         leg = fore if name[1] == "F" else hind

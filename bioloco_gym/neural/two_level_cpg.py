@@ -172,9 +172,8 @@ class _Constants:
     k: np.ndarray
     g_nap: np.ndarray
     g_k: np.ndarray
-    e_leak: np.ndarray
     tau_h_max: np.ndarray
-    leak_current_drive: np.ndarray  # g_L E_L, the leak's share of the numerator of V_inf
+    leak_current_drive: np.ndarray  # g_L E_L (E_L per neuron type), the leak's share of the numerator of V_inf
 
 
 @lru_cache(maxsize=8)
@@ -185,7 +184,6 @@ def _constants(p: NeuronParams) -> _Constants:
         k=np.where(_IS_MN, p.k_mn, p.k),
         g_nap=g_nap * _TYPE1,
         g_k=p.g_k * _TYPE1,
-        e_leak=np.where(_TYPE1, p.e_leak, p.e_leak_inter),
         tau_h_max=np.select([_IS_RG, _IS_TRANSITION], [p.tau_h_rg, TRANSITION_TAU_H], p.tau_h_other),
         leak_current_drive=p.g_leak * np.where(_TYPE1, p.e_leak, p.e_leak_inter),
     )
