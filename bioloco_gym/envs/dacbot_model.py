@@ -146,7 +146,7 @@ def robot_xml(
         if band > 0:
             # Slack length = the thigh-site distance at the rear hip stop: the band only pulls when stretched.
             tendons.append(
-                f'    <spatial name="{side}_band" stiffness="{band}" springlength="0 {_band_rest_length(leg, h)}"'
+                f'    <spatial name="{side}_band" stiffness="{band}" springlength="0 {_band_rest_length(leg, d)}"'
                 f' rgba="0.9 0.2 0.2 1" width="0.002">\n      <site site="band_anchor"/>\n'
                 f'      <site site="{side}_band_thigh"/>\n    </spatial>'
             )
@@ -187,14 +187,16 @@ def robot_xml(
 """
 
 
-def _band_rest_length(leg: BipedLeg, torso_height: float) -> float:
-    """Distance anchor-to-thigh site with the hip at its rear stop (the band's slack length)."""
+def _band_rest_length(leg: BipedLeg, torso_depth: float) -> float:
+    """Distance anchor-to-thigh site with the hip at its rear stop (the band's slack length).
+
+    The anchor sits on the torso's back edge level with the hips, half the torso depth behind them.
+    """
     import math
 
-    d = BipedTorso().size[1]
     r = 0.6 * leg.thigh
     q = leg.hip_range[0]
     # Thigh site relative to the hip: (r sin q, -r cos q); anchor relative to the hip: (-d/2, 0).
-    dx = r * math.sin(q) + 0.5 * d
+    dx = r * math.sin(q) + 0.5 * torso_depth
     dz = -r * math.cos(q)
     return round(math.hypot(dx, dz), 5)
