@@ -72,3 +72,38 @@ def test_reflex_is_paralysed_without_sensor_changes():
     state, u1 = _settle(reflex_initial_state(np.array([85.0, 85.0])), [85, 178, 85, 178], [0, 0], ticks=40)
     state, u2 = _settle(state, [85, 178, 85, 178], [0, 0], ticks=5)
     np.testing.assert_allclose(u1, u2, atol=1e-9)
+
+
+# ----------------------------------------------------------------------------------- body design hook
+def test_a_design_variant_changes_the_model_and_a_bad_one_raises():
+    from dataclasses import replace
+
+    from bioloco_gym.envs.base import body_of
+    from bioloco_gym.envs.dacbot_model import BipedTorso, DacbotDesign, VoltageMotor
+
+    fast_knee = DacbotDesign(knee_motor=replace(VoltageMotor(), no_load_speed=12.0))
+    lifted = DacbotDesign(torso=BipedTorso(support_z_lift=0.02))
+    default, knee, frame = (body_of(gym.make("BioLoco/DACBOTBody-v0", design=d)) for d in (None, fast_knee, lifted))
+    # Motor gains: MuJoCo's dcmotor stores K/R and K^2/R per actuator; only the knees (1, 3) change.
+    changed = ~np.isclose(knee.model.actuator_gainprm[:4, 0], default.model.actuator_gainprm[:4, 0])
+    np.testing.assert_array_equal(changed, [False, True, False, True])
+    z = frame.model.jnt_qposadr[frame.model.joint("root_z").id]
+    assert frame.model.qpos_spring[z] == pytest.approx(0.02) and default.model.qpos_spring[z] == 0.0
+    with pytest.raises(ValueError, match="DacbotDesign"):
+        gym.make("BioLoco/DACBOTBody-v0", design={"knee_motor": 12.0})
+
+
+def test_info_carries_the_foot_reach_and_the_networks_stance_leg():
+    env = gym.make("BioLoco/DACBOT-v0", controller="reflex")
+    _, info = env.reset(seed=0)
+    # Standing on straight legs: both ankles under their hips; the network starts with the left leg in stance.
+    np.testing.assert_allclose(info["foot_reach"], 0.0, atol=1e-3)
+    np.testing.assert_array_equal(info["reflex_stance"], [1.0, 0.0])
+    reach, stance = [], []
+    for _ in range(100):  # 5 s of reflex stepping
+        _, _, _, _, info = env.step(env.action_space.sample() * 0.0)
+        reach.append(info["foot_reach"])
+        stance.append(info["reflex_stance"])
+    reach, stance = np.array(reach), np.array(stance)
+    assert np.ptp(reach[:, 0] - reach[:, 1]) > 0.1  # the legs scissor by more than 10 cm
+    assert np.all(stance.sum(axis=1) == 1.0) and len(np.unique(stance[:, 0])) == 2  # one stance leg; it changes

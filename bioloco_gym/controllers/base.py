@@ -132,6 +132,7 @@ class ControllerWrapper(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarr
         obs, info = self.env.reset(seed=seed, options=options)
         self.reset_controller(self.body.np_random)
         info["cpg"] = self.cpg_info()
+        info.update(self.controller_info())  # the same controller keys as every step's info
         return self._observe(obs), info
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:

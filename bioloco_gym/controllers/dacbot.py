@@ -23,7 +23,9 @@ name                range         unit   meaning
 
 Observation (18): the body's 12 values followed by the AFDC outputs H0, H1 of the left and right CPG and their
 frequencies (Hz). ``info["cpg"]``: (2, 3), per leg H0, H1 and the frequency in Hz; ``info["driving"]``:
-``"reflex"`` or ``"cpg"``.
+``"reflex"`` or ``"cpg"``; ``info["reflex_stance"]``: (2,) the reflex network's ground-contact neurons G_L, G_R
+(1 = the leg it treats as the stance leg; the roles change when the swing leg touches down past its AEA with the
+knee extended, controllers.md 3.3).
 
 Arguments (besides the body's): ``controller`` (``"adaptive"``, ``"reflex"``), ``sensor_failure_time`` (s or
 None: from then on the contacts read off and the joint angles freeze, as in the paper), ``feedback`` (False: the
@@ -125,7 +127,7 @@ class DACBOTController(ControllerWrapper):
         return np.concatenate([self._cpg.outputs[:, :2].ravel(), hz])
 
     def controller_info(self) -> dict[str, Any]:
-        return {"driving": self._driving}
+        return {"driving": self._driving, "reflex_stance": self._state.stance.copy()}
 
     def cpg_info(self) -> Any:
         """(2, 3): per leg the AFDC outputs H0, H1 and its frequency in Hz."""

@@ -29,7 +29,11 @@ Power (``info["power"]``): electrical power of the four DC motors, sum of max(0,
 
 Arguments: ``belt_speed`` (m/s, or a list of (time_s, speed) keyframes), ``added_mass`` ((left, right) kg on
 the lower legs), ``elastic_band`` ((left, right) N/m on the upper legs), ``contact_threshold_n`` (foot switch),
-``target_speed``, ``render_mode``.
+``design`` (a :class:`~bioloco_gym.envs.dacbot_model.DacbotDesign`: legs, frame and motors for a study of the body;
+default the model card's), ``target_speed``, ``render_mode``.
+
+Analysis entries of ``info`` (ground truth, not sensors): ``foot_slip`` (each foot's speed over the belt, m/s) and
+``foot_reach`` (each foot's fore-aft position relative to its hip, m).
 
 Version history: v0, first release.
 """
@@ -44,7 +48,7 @@ import mujoco
 import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
-from bioloco_gym.envs.dacbot_model import LEG_NAMES, VoltageMotor, robot_xml
+from bioloco_gym.envs.dacbot_model import LEG_NAMES, DacbotDesign, robot_xml
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
 
 #: Paper convention offsets: hip 90 deg = vertical; knee 180 deg = straight.
@@ -69,15 +73,19 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         added_mass: Sequence[float] = (0.0, 0.0),
         elastic_band: Sequence[float] = (0.0, 0.0),
         contact_threshold_n: float = 1.0,
+        design: DacbotDesign | None = None,
         target_speed: float | None = None,
         render_mode: str | None = None,
     ) -> None:
         if contact_threshold_n <= 0:
             raise ValueError(f"contact_threshold_n must be > 0, got {contact_threshold_n}")
+        if design is not None and not isinstance(design, DacbotDesign):
+            raise ValueError(f"design must be a bioloco_gym.envs.dacbot_model.DacbotDesign or None, got {design!r}")
+        self.design = design or DacbotDesign()
         self.belt = BeltSchedule(belt_speed)
         self.added_mass = tuple(float(m) for m in added_mass)
         self.elastic_band = tuple(float(k) for k in elastic_band)
-        xml = robot_xml(added_mass=self.added_mass, elastic_band=self.elastic_band)  # type: ignore[arg-type]
+        xml = robot_xml(added_mass=self.added_mass, elastic_band=self.elastic_band, design=self.design)  # type: ignore[arg-type]
         model = load_scene("dacbot", "treadmill", xml)
         super().__init__(
             model=model,
@@ -104,12 +112,14 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         self._contact_force = np.zeros(len(LEG_NAMES))
         self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
         self._feet = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{s}_foot") for s in LEG_NAMES]
+        self._thighs = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{s}_thigh") for s in LEG_NAMES]
         self._velocity6 = np.zeros(6)
         self._step_slip = np.zeros(len(LEG_NAMES))
         self.weight = 9.81 * float(model.body_subtreemass[self._torso])
-        motor = VoltageMotor()
-        self._motor_k = motor.voltage / motor.no_load_speed
-        self._motor_r = self._motor_k * motor.voltage / motor.stall_torque
+        # Per actuator (L_hip, L_knee, R_hip, R_knee), for the electrical power.
+        motors = (self.design.hip_motor, self.design.knee_motor) * len(LEG_NAMES)
+        self._motor_k = np.array([m.torque_constant for m in motors])
+        self._motor_r = np.array([m.resistance for m in motors])
         self.observation_space = self.observation_box(12)
 
     # ------------------------------------------------------------------------------------ sensing
@@ -187,10 +197,18 @@ class DACBOTBodyEnv(MujocoBodyEnv):
             slip[i] = self._velocity6[3] - belt
         return slip
 
+    def foot_reach(self) -> np.ndarray:
+        """Fore-aft position of each foot relative to its hip (m, L, R; positive = in front): for analysis only.
+
+        Where a swing foot lands and how far the belt carries it tell how much of a stance the belt drives.
+        """
+        return self.data.xpos[self._feet, 0] - self.data.xpos[self._thighs, 0]
+
     def _extra_info(self) -> dict[str, Any]:
         self._step_slip = self.foot_slip()
         return {
             "foot_slip": self._step_slip.copy(),
+            "foot_reach": self.foot_reach(),
             "belt_speed": self.treadmill.speed(self.data),
             "joint_angles_deg": self.joint_angles_deg,
             "pitch": self.pitch,

@@ -58,6 +58,8 @@ class BipedTorso:
         support_x_damping: Their damping, N·s/m.
         support_z_stiffness: Rubber dampers up-down, N/m, relaxed at the standing height (0: z is free).
         support_z_damping: Their damping, N·s/m.
+        support_z_lift: Height (m) above the standing height at which the up-down dampers are relaxed; above 0 the
+            frame carries part of the weight of a robot standing on straight legs (default 0: the legs carry it).
     """
 
     size: tuple[float, float, float] = (0.10, 0.07, 0.06)
@@ -68,6 +70,7 @@ class BipedTorso:
     support_x_damping: float = 2.0
     support_z_stiffness: float = 100.0
     support_z_damping: float = 1.0
+    support_z_lift: float = 0.0
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -89,14 +92,42 @@ class VoltageMotor:
     no_load_speed: float = 6.0
     armature: float = 0.0005
 
+    @property
+    def torque_constant(self) -> float:
+        """K of tau = K/R (U - K omega), N·m/A (= V·s/rad): voltage over free speed."""
+        return self.voltage / self.no_load_speed
+
+    @property
+    def resistance(self) -> float:
+        """R of the winding, ohm: K times voltage over stall torque."""
+        return self.torque_constant * self.voltage / self.stall_torque
+
+
+@dataclass(frozen=True, kw_only=True)
+class DacbotDesign:
+    """Everything about DACBOT's body the paper leaves open, in one value (model card choices 1-4).
+
+    The env's ``design`` keyword takes one, so that a study of the body (a faster knee, a frame that carries
+    more weight) is a documented variant of the model rather than an edited file.
+
+    Attributes:
+        leg: Leg description shared by both legs.
+        torso: Torso and support frame.
+        hip_motor: The two hip motors.
+        knee_motor: The two knee motors.
+    """
+
+    leg: BipedLeg = BipedLeg()
+    torso: BipedTorso = BipedTorso()
+    hip_motor: VoltageMotor = VoltageMotor()
+    knee_motor: VoltageMotor = VoltageMotor()
+
 
 def robot_xml(
     *,
     added_mass: tuple[float, float] = (0.0, 0.0),
     elastic_band: tuple[float, float] = (0.0, 0.0),
-    leg: BipedLeg | None = None,
-    torso: BipedTorso | None = None,
-    motor: VoltageMotor | None = None,
+    design: DacbotDesign | None = None,
 ) -> str:
     """The robot-only MJCF (torso, legs, motors, sensors; no treadmill).
 
@@ -104,16 +135,13 @@ def robot_xml(
         added_mass: Extra mass (kg) on the (left, right) lower leg (paper: 197 g on one leg).
         elastic_band: Stiffness (N/m) of a rubber band from the torso's back to the (left, right) upper leg,
             slack at the hip's rear stop and stretched by a forward swing (paper: 39.4 N/m on one leg).
-        leg: Leg description shared by both legs.
-        torso: Torso description.
-        motor: Motor description shared by all four motors.
+        design: Legs, torso, frame and motors (default: the model card's).
 
     Raises:
         ValueError: on negative masses or stiffnesses.
     """
-    leg = leg or BipedLeg()
-    torso = torso or BipedTorso()
-    motor = motor or VoltageMotor()
+    design = design or DacbotDesign()
+    leg, torso = design.leg, design.torso
     if min(added_mass) < 0 or min(elastic_band) < 0 or len(added_mass) != 2 or len(elastic_band) != 2:
         raise ValueError("added_mass and elastic_band are (left, right) pairs of non-negative numbers")
     w, d, h = torso.size
@@ -128,11 +156,11 @@ def robot_xml(
         )
         legs.append(f"""
       <body name="{side}_thigh" pos="0 {y} {-0.5 * h}">
-        <joint name="{side}_hip" axis="0 -1 0" range="{leg.hip_range[0]} {leg.hip_range[1]}" armature="{motor.armature}"/>
+        <joint name="{side}_hip" axis="0 -1 0" range="{leg.hip_range[0]} {leg.hip_range[1]}" armature="{design.hip_motor.armature}"/>
         <geom class="link" type="capsule" size="0.008" fromto="0 0 0 0 0 {-leg.thigh}" mass="{leg.thigh_mass}"/>
         <site name="{side}_band_thigh" pos="0 0 {-0.6 * leg.thigh}" size="0.004"/>
         <body name="{side}_shank" pos="0 0 {-leg.thigh}">
-          <joint name="{side}_knee" axis="0 -1 0" range="{leg.knee_range[0]} {leg.knee_range[1]}" armature="{motor.armature}"/>
+          <joint name="{side}_knee" axis="0 -1 0" range="{leg.knee_range[0]} {leg.knee_range[1]}" armature="{design.knee_motor.armature}"/>
           <geom class="link" type="capsule" size="0.007" fromto="0 0 0 0 0 {-leg.shank}" mass="{0.7 * leg.shank_mass}"/>{extra}
           <body name="{side}_foot" pos="0 0 {-leg.shank}">
             <joint name="{side}_ankle" axis="0 -1 0" range="-0.5 0.5" stiffness="{leg.ankle_stiffness}" damping="{leg.ankle_damping}"/>
@@ -154,7 +182,7 @@ def robot_xml(
         f'    <dcmotor name="{side}_{joint}" joint="{side}_{joint}" input="voltage"'
         f' nominal="{motor.voltage} {motor.stall_torque} {motor.no_load_speed}" ctrlrange="{-motor.voltage} {motor.voltage}"/>'
         for side in LEG_NAMES
-        for joint in ("hip", "knee")
+        for joint, motor in (("hip", design.hip_motor), ("knee", design.knee_motor))
     )
     sensors = "\n".join(f'    <touch name="{side}_contact" site="{side}_foot_site"/>' for side in LEG_NAMES)
     tendon_block = f"\n  <tendon>\n{chr(10).join(tendons)}\n  </tendon>" if tendons else ""
@@ -165,7 +193,7 @@ def robot_xml(
       <joint name="root_x" type="slide" axis="1 0 0" stiffness="{torso.support_x_stiffness}"
              damping="{torso.support_x_damping}"/>
       <joint name="root_z" type="slide" axis="0 0 1" stiffness="{torso.support_z_stiffness}"
-             damping="{torso.support_z_damping}"/>
+             damping="{torso.support_z_damping}" springref="{torso.support_z_lift}"/>
       <joint name="root_pitch" type="hinge" axis="0 -1 0" stiffness="{torso.support_pitch_stiffness}"
              damping="{torso.support_pitch_damping}"/>
       <geom name="torso" type="box" size="{0.5 * d} {0.5 * w} {0.5 * h}" mass="{torso.mass}" contype="2" conaffinity="1"

@@ -14,7 +14,7 @@
       <joint name="root_x" type="slide" axis="1 0 0" stiffness="200.0"
              damping="2.0"/>
       <joint name="root_z" type="slide" axis="0 0 1" stiffness="100.0"
-             damping="1.0"/>
+             damping="1.0" springref="0.0"/>
       <joint name="root_pitch" type="hinge" axis="0 -1 0" stiffness="20.0"
              damping="0.4"/>
       <geom name="torso" type="box" size="0.035 0.05 0.03" mass="0.37" contype="2" conaffinity="1"

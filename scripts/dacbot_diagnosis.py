@@ -1,0 +1,111 @@
+"""Why DACBOT's cadence does not rise with the belt: python scripts/dacbot_diagnosis.py (about two minutes).
+
+Prints, for the reflex controller alone (the rhythm the CPGs learn):
+
+1. the stride geometry on the 0.21 and 0.37 m/s belts: where the swing foot lands relative to its hip and with
+   what knee angle, how far the belt carries the planted foot, and how long the knee takes to pass 170 degrees
+   (the network's role switch, controllers.md 3.3);
+2. the cadence at belt 0.21 / 0.29 / 0.37 m/s for body variants the model card lists as tried: a support frame
+   that carries more of the weight, and faster or slower motors.
+
+All runs are seed 0; the env has no random element. Numbers go on the model card (envs_assets/dacbot/README.md).
+"""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from helpers import preset_run  # noqa: E402
+
+from bioloco_gym.bench.rollout import Rollout  # noqa: E402
+from bioloco_gym.envs.dacbot_body import HIP_ZERO_DEG, KNEE_ZERO_DEG  # noqa: E402
+from bioloco_gym.envs.dacbot_model import BipedTorso, DacbotDesign, VoltageMotor  # noqa: E402
+
+BELTS = (0.21, 0.29, 0.37)
+#: The switch threshold of the network (controllers.md 3.3): a leg becomes the stance leg past this knee angle.
+SWITCH_KNEE_DEG = 170.0
+
+
+def reflex_run(seconds: float, belt: float, design: DacbotDesign | None = None) -> Rollout:
+    record = ("foot_reach", "foot_slip", "foot_contact", "joint_angles_deg", "reflex_stance")
+    return preset_run("BioLoco/DACBOT-v0", seconds, record=record, controller="reflex", belt_speed=belt, design=design)
+
+
+def stride_geometry(run: Rollout, t0: float = 20.0) -> dict[str, float]:
+    """Medians over the left leg's stances after ``t0`` (env steps of 50 ms; positions in cm, times in s)."""
+    start = int(t0 / run.step_dt)
+    contact = np.asarray(run.infos["foot_contact"])[start:, 0]
+    reach = 100.0 * np.asarray(run.infos["foot_reach"])[start:, 0]
+    angles = np.asarray(run.infos["joint_angles_deg"])[start:]
+    hip, knee = angles[:, 0], angles[:, 1]
+    stance = np.asarray(run.infos["reflex_stance"])[start:, 0] > 0.5
+    # A step is a touchdown with the leg ahead of the hip (the hip encoder past vertical), as in the tests: the
+    # trailing foot brushing the belt at lift-off is not one. Its stance runs until the switch is off 0.15 s.
+    downs = np.flatnonzero(contact[1:] & ~contact[:-1] & (hip[1:] > HIP_ZERO_DEG)) + 1
+    rows = []
+    for a, b in zip(downs[:-1], downs[1:], strict=True):
+        off = np.convolve(~contact[a:b], np.ones(3), "full")[2 : 2 + b - a] >= 3
+        lift = np.flatnonzero(off)
+        end = a + (lift[0] if len(lift) else b - a)
+        straight = np.flatnonzero(knee[a:end] > SWITCH_KNEE_DEG)
+        switch = np.flatnonzero(stance[a:end])
+        rows.append(
+            (
+                knee[a],
+                reach[a],
+                reach[a:end].min(),
+                straight[0] * run.step_dt if len(straight) else np.nan,
+                switch[0] * run.step_dt if len(switch) else np.nan,
+            )
+        )
+    knee_td, reach_td, reach_back, to_straight, to_switch = np.nanmedian(np.array(rows), axis=0)
+    return {
+        "knee_td": knee_td,
+        "reach_td": reach_td,
+        "reach_back": reach_back,
+        "to_straight": to_straight,
+        "to_switch": to_switch,
+    }
+
+
+def cadence(design: DacbotDesign | None) -> str:
+    hz = []
+    for belt in BELTS:
+        report = reflex_run(50.0, belt, design).gait_between(30.0, 50.0)
+        hz.append(f"{1.0 / report.period:.3f}" if report.stepping else "none")
+    return " / ".join(hz)
+
+
+def main() -> None:
+    print(f"hip = {HIP_ZERO_DEG:.0f} deg vertical, knee {KNEE_ZERO_DEG:.0f} deg straight; left leg, 20-40 s")
+    for belt in (0.21, 0.37):
+        g = stride_geometry(reflex_run(40.0, belt))
+        print(
+            f"belt {belt} m/s: touchdown at knee {g['knee_td']:.0f} deg, foot {g['reach_td']:+.1f} cm from the hip; "
+            f"carried back to {g['reach_back']:+.1f} cm; after touchdown the knee passes {SWITCH_KNEE_DEG:.0f} deg in "
+            f"{g['to_straight']:.2f} s, the network switches roles in {g['to_switch']:.2f} s (filtered angles)"
+        )
+    print(f"cadence (Hz) at belt {' / '.join(map(str, BELTS))} m/s:")
+    print(f"  model card body: {cadence(None)}")
+    for lift in (0.01, 0.02, 0.03):
+        lifted = DacbotDesign(torso=BipedTorso(support_z_lift=lift))
+        print(f"  frame relaxed {100 * lift:.0f} cm above standing: {cadence(lifted)}")
+    motor = VoltageMotor()
+    variants = {
+        "knees 9 rad/s": DacbotDesign(knee_motor=replace(motor, no_load_speed=9.0)),
+        "knees 12 rad/s": DacbotDesign(knee_motor=replace(motor, no_load_speed=12.0)),
+        "hips 4 rad/s, knees 9 rad/s": DacbotDesign(
+            hip_motor=replace(motor, no_load_speed=4.0), knee_motor=replace(motor, no_load_speed=9.0)
+        ),
+    }
+    for name, design in variants.items():
+        print(f"  {name}: {cadence(design)}")
+
+
+if __name__ == "__main__":
+    main()
