@@ -11,6 +11,7 @@ from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import bioloco_gym
 from bioloco_gym.controllers.base import ControllerWrapper
+from bioloco_gym.envs.base import body_of
 from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
 
 ALL_IDS = sorted({**CONTROLLER_ENVS, **BODY_ENVS})
@@ -154,6 +155,9 @@ def test_bad_kwargs_raise_value_error(kwargs, needle):
         ("BioLoco/PneumaticQuadruped-v0", {"coupling": "medium"}, "weak"),
         ("BioLoco/PneumaticQuadruped-v0", {"belt_speed": [(0.0, 1.0), (0.0, 0.5)]}, "increasing"),
         ("BioLoco/PneumaticQuadruped-v0", {"grf_noise_n": -1.0}, "grf_noise_n"),
+        ("BioLoco/DACBOT-v0", {"terrain": "flat"}, "treadmill"),
+        ("BioLoco/PneumaticQuadruped-v0", {"terrain": "slope"}, "treadmill"),
+        ("BioLoco/DACBOTBody-v0", {"terrain": "tilt_plane"}, "treadmill"),
     ],
 )
 def test_bad_kwargs_of_the_other_robots_raise_value_error(env_id, kwargs, needle):
@@ -166,6 +170,17 @@ def test_coupling_kwarg_chooses_the_papers_network_for_hand_tuned():
     strong = bioloco_gym.hand_tuned(gym.make("BioLoco/PneumaticQuadruped-v0", coupling="strong"))
     assert (weak.preset.values["alpha"], weak.preset.values["beta"]) == (-0.02, 0.02)
     assert (strong.preset.values["alpha"], strong.preset.values["beta"]) == (-0.1, 0.1)
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
+def test_every_env_takes_the_common_terrain_keyword(env_id):
+    # ARCHITECTURE.md section 3: ``terrain`` names a scene for every robot; the default scene is the first one.
+    body = body_of(gym.make(env_id))
+    assert body.terrains
+    for terrain in body.terrains:
+        assert type(body_of(gym.make(env_id, terrain=terrain))) is type(body)
+    with pytest.raises(ValueError, match=body.terrains[0]):
+        gym.make(env_id, terrain="lava")
 
 
 @pytest.mark.parametrize("env_id", ALL_IDS)

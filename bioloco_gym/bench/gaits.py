@@ -16,6 +16,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from bioloco_gym.validation import require_choice
+
 BACKENDS = ("process", "ray")
 
 
@@ -136,8 +138,7 @@ def bench_gaits(
     from bioloco_gym.bench.conditions import conditions_for
     from bioloco_gym.registration import CONTROLLER_ENVS
 
-    if backend not in BACKENDS:
-        raise ValueError(f"backend must be one of {list(BACKENDS)}, got {backend!r}")
+    require_choice("backend", backend, BACKENDS)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     env_ids = list(env_ids) if env_ids else list(CONTROLLER_ENVS)

@@ -47,6 +47,7 @@ from bioloco_gym.envs.dacbot_body import DACBOTBodyEnv
 from bioloco_gym.neural.afdc import AFDCParams, AFDCState, afdc_initial_state, afdc_step
 from bioloco_gym.neural.reflex import ReflexParams, ReflexState, reflex_initial_state, reflex_step
 from bioloco_gym.neural.stage_mapping import SelectionState, select, stage_voltages, stages
+from bioloco_gym.validation import require_choice
 
 CONTROLLERS = ("adaptive", "reflex")
 
@@ -69,8 +70,7 @@ class DACBOTController(ControllerWrapper):
         sensor_failure_time: float | None = None,
         feedback: bool = True,
     ) -> None:
-        if controller not in CONTROLLERS:
-            raise ValueError(f"controller must be one of {list(CONTROLLERS)}, got {controller!r}")
+        require_choice("controller", controller, CONTROLLERS)
         if not isinstance(env.unwrapped, DACBOTBodyEnv):
             raise TypeError("DACBOTController wraps a DACBOTBodyEnv")
         self.dacbot: DACBOTBodyEnv = env.unwrapped

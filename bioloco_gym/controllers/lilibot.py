@@ -51,6 +51,7 @@ from bioloco_gym.controllers.base import ControllerWrapper, ParamSpec, make_stac
 from bioloco_gym.envs.lilibot_body import LilibotBodyEnv
 from bioloco_gym.neural.so2 import SO2Params, so2_initial_outputs, so2_step
 from bioloco_gym.neural.vestibular import VestibularParams, vestibular_step
+from bioloco_gym.validation import require_choice
 
 CPG_INITS = ("in_phase", "random")
 GRF_SOURCES = ("foot_sensor", "knee_current")
@@ -77,10 +78,8 @@ class LilibotController(ControllerWrapper):
         grf_source: str = "foot_sensor",
         grf_filter: float = 0.6,
     ) -> None:
-        if cpg_init not in CPG_INITS:
-            raise ValueError(f"cpg_init must be one of {list(CPG_INITS)}, got {cpg_init!r}")
-        if grf_source not in GRF_SOURCES:
-            raise ValueError(f"grf_source must be one of {list(GRF_SOURCES)}, got {grf_source!r}")
+        require_choice("cpg_init", cpg_init, CPG_INITS)
+        require_choice("grf_source", grf_source, GRF_SOURCES)
         if not 0.0 < grf_filter <= 1.0:
             raise ValueError(f"grf_filter must lie in (0, 1], got {grf_filter}")
         if not isinstance(env.unwrapped, LilibotBodyEnv):

@@ -54,6 +54,7 @@ from bioloco_gym.neural.two_level_cpg import (
     two_level_initial_state,
     two_level_step,
 )
+from bioloco_gym.validation import require_choice
 
 COUPLINGS = ("weak", "strong")
 #: Centre of the load sigmoid of eq. A5 (N): feedback = 1 / (1 + exp(-(load_leg - 5) k_f)).
@@ -94,8 +95,7 @@ class PneumaticQuadrupedController(ControllerWrapper):
         feedback: bool = True,
         coupling: str = "weak",
     ) -> None:
-        if coupling not in COUPLINGS:
-            raise ValueError(f"coupling must be one of {list(COUPLINGS)}, got {coupling!r}")
+        require_choice("coupling", coupling, COUPLINGS)
         if not isinstance(env.unwrapped, PneumaticQuadrupedBodyEnv):
             raise TypeError("PneumaticQuadrupedController wraps a PneumaticQuadrupedBodyEnv")
         self.quadruped: PneumaticQuadrupedBodyEnv = env.unwrapped

@@ -67,6 +67,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     weight: float
     #: Leg names in the order of ``info["foot_contact"]``.
     leg_names: tuple[str, ...] = ()
+    #: Scene names the ``terrain`` keyword takes (``envs_assets/<robot>/scene_<name>.xml``), default first.
+    terrains: ClassVar[tuple[str, ...]] = ()
     #: Debounce of the foot contact switches for gait analysis: (longest swing gap filled, shortest stance
     #: kept), seconds. A robot whose feet bounce at touchdown sets longer ones (see its env card).
     contact_debounce: ClassVar[tuple[float, float]] = (0.06, 0.04)

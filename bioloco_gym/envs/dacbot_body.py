@@ -27,7 +27,8 @@ update rate) = one env step.
 
 Power (``info["power"]``): electrical power of the four DC motors, sum of max(0, i^2 R + tau omega).
 
-Arguments: ``belt_speed`` (m/s, or a list of (time_s, speed) keyframes), ``added_mass`` ((left, right) kg on
+Arguments: ``terrain`` (``"treadmill"``, the only scene), ``belt_speed`` (m/s, or a list of (time_s, speed)
+keyframes), ``added_mass`` ((left, right) kg on
 the lower legs), ``elastic_band`` ((left, right) N/m on the upper legs), ``contact_threshold_n`` (foot switch),
 ``design`` (a :class:`~bioloco_gym.envs.dacbot_model.DacbotDesign`: legs, frame and motors for a study of the body;
 default the model card's), ``target_speed``, ``render_mode``.
@@ -50,16 +51,22 @@ import numpy as np
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
 from bioloco_gym.envs.dacbot_model import LEG_NAMES, DacbotDesign, robot_xml
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
+from bioloco_gym.validation import require_choice
 
 #: Paper convention offsets: hip 90 deg = vertical; knee 180 deg = straight.
 HIP_ZERO_DEG = 90.0
 KNEE_ZERO_DEG = 180.0
 
 
+#: Scenes (``envs_assets/dacbot/scene_<name>.xml``): the paper's treadmill only.
+TERRAINS = ("treadmill",)
+
+
 class DACBOTBodyEnv(MujocoBodyEnv):
     """DACBOT body env; see the module docstring (env card)."""
 
     leg_names: tuple[str, ...] = LEG_NAMES
+    terrains = TERRAINS
     drives_scene = True  # the treadmill belt is driven every sample
     # A foot bounces off the belt for up to ~0.1 s at touchdown and the swing toe brushes it: at a 2.2 s stride
     # a stance shorter than 0.25 s (11 % of the cycle) is a scuff, and gaps up to 0.15 s are one stance.
@@ -69,6 +76,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
     def __init__(
         self,
         *,
+        terrain: str = "treadmill",
         belt_speed: BeltSpeed = 0.21,
         added_mass: Sequence[float] = (0.0, 0.0),
         elastic_band: Sequence[float] = (0.0, 0.0),
@@ -77,6 +85,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         target_speed: float | None = None,
         render_mode: str | None = None,
     ) -> None:
+        require_choice("terrain", terrain, TERRAINS)
         if contact_threshold_n <= 0:
             raise ValueError(f"contact_threshold_n must be > 0, got {contact_threshold_n}")
         if design is not None and not isinstance(design, DacbotDesign):
@@ -86,7 +95,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         self.added_mass = tuple(float(m) for m in added_mass)
         self.elastic_band = tuple(float(k) for k in elastic_band)
         xml = robot_xml(added_mass=self.added_mass, elastic_band=self.elastic_band, design=self.design)  # type: ignore[arg-type]
-        model = load_scene("dacbot", "treadmill", xml)
+        model = load_scene("dacbot", terrain, xml)
         super().__init__(
             model=model,
             clock=Clock(substeps_per_sample=5, samples_per_tick=10, ticks_per_step=1),

@@ -56,6 +56,7 @@ import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, roll_pitch
 from bioloco_gym.envs.lilibot_model import LEG_NAMES, ServoModel, knee_directions, robot_xml
+from bioloco_gym.validation import require_choice
 
 #: Supply voltage (V), motor torque constant (N·m/A) and standby current (A) of an XM430-W350.
 SUPPLY_VOLTAGE = ServoModel.supply_voltage
@@ -86,6 +87,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
     """Lilibot body env; see the module docstring (env card)."""
 
     leg_names: tuple[str, ...] = LEG_NAMES
+    terrains = TERRAINS
 
     def __init__(
         self,
@@ -98,8 +100,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         target_speed: float | None = None,
         render_mode: str | None = None,
     ) -> None:
-        if terrain not in TERRAINS:
-            raise ValueError(f"terrain must be one of {list(TERRAINS)}, got {terrain!r}")
+        require_choice("terrain", terrain, TERRAINS)
         if grf_noise_n < 0:
             raise ValueError(f"grf_noise_n must be >= 0, got {grf_noise_n}")
         self.leg_config = leg_config

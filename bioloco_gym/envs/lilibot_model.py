@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from bioloco_gym.envs.mjcf import mjcf_header
+from bioloco_gym.validation import require_choice
 
 KneeDirection = Literal["back", "forward"]
 
@@ -145,8 +146,7 @@ def knee_directions(leg_config: str) -> dict[str, KneeDirection]:
     Raises:
         ValueError: if ``leg_config`` is not one of :data:`LEG_CONFIGS`.
     """
-    if leg_config not in LEG_CONFIGS:
-        raise ValueError(f"leg_config must be one of {sorted(LEG_CONFIGS)}, got {leg_config!r}")
+    require_choice("leg_config", leg_config, sorted(LEG_CONFIGS))
     front, hind = LEG_CONFIGS[leg_config]
     return {name: (front if name.endswith("F") else hind) for name in LEG_NAMES}
 

@@ -33,8 +33,9 @@ centre below 0.2 m or tilted over 45 degrees; unstable physics. Clocks: physics 
 switches sampled every 2 ms; control tick 2 ms (the paper's sampling time); env step 25 ticks = 50 ms (one valve
 window).
 
-Arguments: ``belt_speed`` (m/s or keyframes; 1.0 = the paper's pronk), ``suspended`` (strings shortened by 15 cm
-so the feet cannot touch), ``grf_noise_n``, ``target_speed``, ``render_mode``.
+Arguments: ``terrain`` (``"treadmill"``, the only scene), ``belt_speed`` (m/s or keyframes; 1.0 = the paper's
+pronk), ``suspended`` (strings shortened by 15 cm so the feet cannot touch), ``grf_noise_n``, ``target_speed``,
+``render_mode``.
 
 Version history: v0, first release.
 """
@@ -59,6 +60,7 @@ from bioloco_gym.envs.pneumatic_model import (
 )
 from bioloco_gym.envs.pneumatics import MuscleParams, mckibben_force, pressure_step, valve_open
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
+from bioloco_gym.validation import require_choice
 
 #: Volume of one muscle (m^3): 30 mm diameter x 0.25 m, for the pneumatic power.
 MUSCLE_VOLUME = 0.15e-3
@@ -66,27 +68,34 @@ MUSCLE_VOLUME = 0.15e-3
 STANCE_FORCE_N = 5.0
 
 
+#: Scenes (``envs_assets/pneumatic_quadruped/scene_<name>.xml``): the paper's treadmill only.
+TERRAINS = ("treadmill",)
+
+
 class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
     """Pneumatic quadruped body env; see the module docstring (env card)."""
 
     leg_names: tuple[str, ...] = LEG_NAMES
+    terrains = TERRAINS
     drives_scene = True  # the treadmill belt
 
     def __init__(
         self,
         *,
+        terrain: str = "treadmill",
         belt_speed: BeltSpeed = 1.0,
         suspended: bool = False,
         grf_noise_n: float = 1.0,
         target_speed: float | None = None,
         render_mode: str | None = None,
     ) -> None:
+        require_choice("terrain", terrain, TERRAINS)
         if grf_noise_n < 0:
             raise ValueError(f"grf_noise_n must be >= 0, got {grf_noise_n}")
         self.belt = BeltSchedule(belt_speed)
         self.suspended = bool(suspended)
         self.grf_noise_n = float(grf_noise_n)
-        model = load_scene("pneumatic_quadruped", "treadmill", robot_xml(suspended=self.suspended))
+        model = load_scene("pneumatic_quadruped", terrain, robot_xml(suspended=self.suspended))
         n_muscles = len(LEG_NAMES) * len(MUSCLE_NAMES)
         super().__init__(
             model=model,

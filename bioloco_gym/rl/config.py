@@ -10,6 +10,7 @@ from typing import Any
 import yaml
 
 from bioloco_gym.assets import agents_dir
+from bioloco_gym.validation import require_choice
 
 ALGOS = ("ppo", "sac")
 #: Zoo keys that configure the run rather than the algorithm's constructor.
@@ -61,8 +62,7 @@ def load_config(algo: str, env_id: str, conf_dir: str | Path | None = None) -> R
     Raises:
         ValueError: on an unknown algorithm or an env id without an entry (the message lists the choices).
     """
-    if algo not in ALGOS:
-        raise ValueError(f"algo must be one of {list(ALGOS)}, got {algo!r}")
+    require_choice("algo", algo, ALGOS)
     folder = Path(conf_dir) if conf_dir else agents_dir()
     hyper = yaml.safe_load((folder / f"{algo}.yml").read_text())
     if env_id not in hyper:
