@@ -5,10 +5,12 @@ the weight the feet carry, in which neural phase each foot is on the belt, the m
 motoneuron outputs per phase of the neural model alone, the torso's bounce on its strings, how often the joints sit on
 their stops, and whether the leg-load estimate tracks the foot force. Records every 2 ms control tick of a 20 s run
 without feedback on the 1.0 m/s belt (the paper's pronk condition) and of one with feedback on the 0.75 m/s belt, and
-uses their last 10 s.
+uses their last 10 s. Then (about a minute) the body variant the fifth session tried: softer joint stops
+(``PneumaticDesign`` through the env's ``design`` keyword), judged by the tests' pace and pronk criteria.
 """
 
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import gymnasium as gym
@@ -16,11 +18,18 @@ import numpy as np
 
 import bioloco_gym
 from bioloco_gym.envs.base import body_of
-from bioloco_gym.envs.pneumatic_model import FORE_LEG, PneumaticTorso, standing_torso_height
+from bioloco_gym.envs.pneumatic_model import (
+    FORE_LEG,
+    HIND_LEG,
+    PneumaticDesign,
+    PneumaticTorso,
+    standing_torso_height,
+)
 from bioloco_gym.neural.two_level_cpg import IDX, NEURONS
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from test_pneumatic_claims import OWN_CYCLE_S  # noqa: E402
+from helpers import is_pace, pneumatic_run  # noqa: E402
+from test_pneumatic_claims import OWN_CYCLE_S, PACE_SEEDS, is_pronk  # noqa: E402
 from test_two_level_cpg import run as network_alone  # noqa: E402
 
 
@@ -97,6 +106,20 @@ def main() -> None:
         f"with feedback (0.75 m/s): leg-load estimate {fed['load'].min():.0f}-{fed['load'].max():.0f} N, correlation "
         f"with the foot force per leg {np.round(correlation, 2)}"
     )
+    print("softer joint stops (joint-limit time constant; model card default 0.02 s, a hard stop):")
+    for stop in (0.02, 0.05, 0.1, 0.2):
+        design = PneumaticDesign(
+            fore=replace(FORE_LEG, stop_time_constant=stop), hind=replace(HIND_LEG, stop_time_constant=stop)
+        )
+        _, pronk = pneumatic_run(seconds=20.0, feedback=False, belt_speed=1.0, design=design)
+        paces = 0
+        for seed in PACE_SEEDS:
+            paced, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design)
+            paces += is_pace(report) and not paced.fallen
+        print(
+            f"  {stop} s: no feedback, feet after LF {np.round(pronk.relative_phase, 2)} (pronk {is_pronk(pronk)}), "
+            f"duty {np.round(pronk.duty_factor, 2)}; with feedback {paces} of {len(PACE_SEEDS)} seeds pace"
+        )
 
 
 if __name__ == "__main__":

@@ -45,3 +45,25 @@ def test_duty_cycled_pressure_settles_near_share_times_supply():
 def test_bad_parameters_raise():
     with pytest.raises(ValueError):
         MuscleParams(max_contraction=1.5)
+
+
+def test_a_design_variant_changes_the_model_and_a_bad_one_raises():
+    from dataclasses import replace
+
+    import gymnasium as gym
+
+    import bioloco_gym  # noqa: F401
+    from bioloco_gym.envs.base import body_of
+    from bioloco_gym.envs.pneumatic_model import FORE_LEG, PneumaticDesign
+
+    soft_fore = PneumaticDesign(fore=replace(FORE_LEG, stop_time_constant=0.1), muscle=MuscleParams(fill_tau_s=0.02))
+    default = body_of(gym.make("BioLoco/PneumaticQuadrupedBody-v0"))
+    variant = body_of(gym.make("BioLoco/PneumaticQuadrupedBody-v0", design=soft_fore))
+    stops = {
+        name: variant.model.joint(f"{name}").solref[0] for name in ("LF_scapula", "RF_elbow", "LH_hip", "RH_ankle")
+    }
+    assert stops == {"LF_scapula": 0.1, "RF_elbow": 0.1, "LH_hip": 0.02, "RH_ankle": 0.02}
+    assert default.model.joint("LF_scapula").solref[0] == 0.02
+    assert variant.muscle.fill_tau_s == 0.02 and default.muscle.fill_tau_s == 0.04
+    with pytest.raises(ValueError, match="PneumaticDesign"):
+        gym.make("BioLoco/PneumaticQuadrupedBody-v0", design="soft")

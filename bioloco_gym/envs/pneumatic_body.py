@@ -34,8 +34,9 @@ switches sampled every 2 ms; control tick 2 ms (the paper's sampling time); env 
 window).
 
 Arguments: ``terrain`` (``"treadmill"``, the only scene), ``belt_speed`` (m/s or keyframes; 1.0 = the paper's
-pronk), ``suspended`` (strings shortened by 15 cm so the feet cannot touch), ``grf_noise_n``, ``target_speed``,
-``render_mode``.
+pronk), ``suspended`` (strings shortened by 15 cm so the feet cannot touch), ``grf_noise_n``, ``design`` (a
+:class:`~bioloco_gym.envs.pneumatic_model.PneumaticDesign`: legs, joint stops, torso, strings and muscles for a study of
+the body; default the model card's), ``target_speed``, ``render_mode``.
 
 Version history: v0, first release.
 """
@@ -50,15 +51,14 @@ import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, roll_pitch
 from bioloco_gym.envs.pneumatic_model import (
-    FORE_LEG,
-    HIND_LEG,
     LEG_NAMES,
     MUSCLE_NAMES,
+    PneumaticDesign,
     muscle_rest_lengths,
     robot_xml,
     standing_lengths,
 )
-from bioloco_gym.envs.pneumatics import MuscleParams, mckibben_force, pressure_step, valve_open
+from bioloco_gym.envs.pneumatics import mckibben_force, pressure_step, valve_open
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
 from bioloco_gym.validation import require_choice
 
@@ -86,16 +86,26 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
         belt_speed: BeltSpeed = 1.0,
         suspended: bool = False,
         grf_noise_n: float = 1.0,
+        design: PneumaticDesign | None = None,
         target_speed: float | None = None,
         render_mode: str | None = None,
     ) -> None:
         require_choice("terrain", terrain, TERRAINS)
+        if design is not None and not isinstance(design, PneumaticDesign):
+            raise ValueError(
+                f"design must be a bioloco_gym.envs.pneumatic_model.PneumaticDesign or None, got {design!r}"
+            )
+        self.design = design or PneumaticDesign()
         if grf_noise_n < 0:
             raise ValueError(f"grf_noise_n must be >= 0, got {grf_noise_n}")
         self.belt = BeltSchedule(belt_speed)
         self.suspended = bool(suspended)
         self.grf_noise_n = float(grf_noise_n)
-        model = load_scene("pneumatic_quadruped", terrain, robot_xml(suspended=self.suspended))
+        model = load_scene(
+            "pneumatic_quadruped",
+            terrain,
+            robot_xml(fore=self.design.fore, hind=self.design.hind, torso=self.design.torso, suspended=self.suspended),
+        )
         n_muscles = len(LEG_NAMES) * len(MUSCLE_NAMES)
         super().__init__(
             model=model,
@@ -105,12 +115,12 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
             robot_actuators=n_muscles,
         )
         self.treadmill = Treadmill(model, self.belt)
-        self.muscle = MuscleParams()
+        self.muscle = self.design.muscle
 
         def sensor_adr(name: str) -> int:
             return int(model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)])
 
-        legs = [FORE_LEG if leg[1] == "F" else HIND_LEG for leg in LEG_NAMES]
+        legs = [self.design.fore if leg[1] == "F" else self.design.hind for leg in LEG_NAMES]
         joints = [f"{name}_{j}" for name, leg in zip(LEG_NAMES, legs, strict=True) for j in leg.joints]
         joint_ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in joints]
         self._qpos_idx = model.jnt_qposadr[joint_ids]

@@ -20,6 +20,7 @@ import math
 from dataclasses import dataclass
 
 from bioloco_gym.envs.mjcf import mjcf_header
+from bioloco_gym.envs.pneumatics import MuscleParams
 
 LEG_NAMES: tuple[str, ...] = ("LF", "RF", "LH", "RH")
 #: Radius of the spherical feet (m).
@@ -47,6 +48,8 @@ class PneumaticLeg:
         joint_range: Range of every joint about standing (+-30 deg, the prototype's range).
         damping: Joint damping, N·m·s/rad (muscle and joint viscosity).
         moment_arm: Moment arm of every muscle about every joint it crosses.
+        stop_time_constant: Time constant (s) of MuJoCo's joint-limit constraint, i.e. how hard the joint stops
+            are: 0.02 (MuJoCo's default) is a hard stop, larger values a rubber stopper (model card, tried).
     """
 
     joints: tuple[str, str, str]
@@ -56,6 +59,7 @@ class PneumaticLeg:
     joint_range: float = math.radians(30.0)
     damping: float = 0.5
     moment_arm: float = 0.012
+    stop_time_constant: float = 0.02
 
     @property
     def height(self) -> float:
@@ -103,6 +107,26 @@ class PneumaticTorso:
     string_height: float = 0.6
 
 
+@dataclass(frozen=True, kw_only=True)
+class PneumaticDesign:
+    """Everything about the quadruped's body the paper leaves open, in one value (model card choices 1-9).
+
+    The env's ``design`` keyword takes one, so that a study of the body (softer stops, longer hind legs, other
+    strings or pressure dynamics) is a documented variant of the model rather than an edited file.
+
+    Attributes:
+        fore: Fore-leg description.
+        hind: Hind-leg description.
+        torso: Torso and suspension strings.
+        muscle: McKibben muscles and valves.
+    """
+
+    fore: PneumaticLeg = FORE_LEG
+    hind: PneumaticLeg = HIND_LEG
+    torso: PneumaticTorso = PneumaticTorso()
+    muscle: MuscleParams = MuscleParams()
+
+
 def muscle_table(leg: PneumaticLeg) -> list[tuple[str, dict[int, float]]]:
     """(muscle name, {joint index: tendon coefficient}) in Mn order; +r lengthens with extension (a flexor).
 
@@ -134,7 +158,7 @@ def _leg_xml(name: str, leg: PneumaticLeg, x: float, y: float, z: float) -> str:
         parts.append(
             f'{indent}<body name="{name}_{joint}_link" pos="{pos}">\n'
             f'{indent}  <joint name="{name}_{joint}" axis="0 {signs[i]} 0" range="{lo:.4f} {hi:.4f}" '
-            f'damping="{leg.damping}" armature="0.001"/>\n'
+            f'damping="{leg.damping}" armature="0.001" solreflimit="{leg.stop_time_constant} 1"/>\n'
             f'{indent}  <geom class="link" type="capsule" size="0.012" fromto="0 0 0 {ex:.5f} 0 {ez:.5f}" mass="{mass}"/>'
         )
         px, pz = ex, ez
