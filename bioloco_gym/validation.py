@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 from collections.abc import Iterable
+from typing import TypeVar
+
+T = TypeVar("T")
 
 
 def require_choice(name: str, value: object, choices: Iterable[str]) -> None:
@@ -16,3 +19,18 @@ def require_choice(name: str, value: object, choices: Iterable[str]) -> None:
     valid = list(choices)
     if value not in valid:
         raise ValueError(f"{name} must be one of {valid}, got {value!r}")
+
+
+def instance_or_default(name: str, value: object, cls: type[T]) -> T:
+    """``value`` if it is a ``cls``, a default ``cls()`` for None; otherwise a ``ValueError`` naming the class.
+
+    Args:
+        name: The argument's name, as the user typed it.
+        value: What the user passed.
+        cls: The expected class (a frozen dataclass whose defaults are the model card's, e.g. a robot design).
+    """
+    if value is None:
+        return cls()
+    if not isinstance(value, cls):
+        raise ValueError(f"{name} must be a {cls.__module__}.{cls.__qualname__} or None, got {value!r}")
+    return value

@@ -184,6 +184,20 @@ def test_every_env_takes_the_common_terrain_keyword(env_id):
 
 
 @pytest.mark.parametrize("env_id", ALL_IDS)
+def test_every_env_takes_a_design_value_of_its_own_robot(env_id):
+    # The body's free modelling choices are one frozen dataclass; its default is the shipped model.
+    import dataclasses
+
+    body = body_of(gym.make(env_id))
+    design = type(body.design)
+    assert dataclasses.is_dataclass(design) and design.__dataclass_params__.frozen
+    same = body_of(gym.make(env_id, design=design()))
+    assert same.model.nbody == body.model.nbody and np.array_equal(same.model.body_mass, body.model.body_mass)
+    with pytest.raises(ValueError, match=design.__name__):
+        gym.make(env_id, design={"mass": 1.0})
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
 def test_unknown_keyword_is_a_value_error_listing_valid_ones(env_id):
     with pytest.raises(ValueError, match="render_mode"):
         gym.make(env_id, no_such_option=1)

@@ -75,7 +75,7 @@ def test_reflex_is_paralysed_without_sensor_changes():
 
 
 # ----------------------------------------------------------------------------------- body design hook
-def test_a_design_variant_changes_the_model_and_a_bad_one_raises():
+def test_a_design_variant_changes_the_model():
     from dataclasses import replace
 
     from bioloco_gym.envs.base import body_of
@@ -89,8 +89,6 @@ def test_a_design_variant_changes_the_model_and_a_bad_one_raises():
     np.testing.assert_array_equal(changed, [False, True, False, True])
     z = frame.model.jnt_qposadr[frame.model.joint("root_z").id]
     assert frame.model.qpos_spring[z] == pytest.approx(0.02) and default.model.qpos_spring[z] == 0.0
-    with pytest.raises(ValueError, match="DacbotDesign"):
-        gym.make("BioLoco/DACBOTBody-v0", design={"knee_motor": 12.0})
 
 
 def test_info_carries_the_foot_reach_and_the_networks_stance_leg():

@@ -47,7 +47,7 @@ def test_bad_parameters_raise():
         MuscleParams(max_contraction=1.5)
 
 
-def test_a_design_variant_changes_the_model_and_a_bad_one_raises():
+def test_a_design_variant_changes_the_model():
     from dataclasses import replace
 
     import gymnasium as gym
@@ -65,5 +65,3 @@ def test_a_design_variant_changes_the_model_and_a_bad_one_raises():
     assert stops == {"LF_scapula": 0.1, "RF_elbow": 0.1, "LH_hip": 0.02, "RH_ankle": 0.02}
     assert default.model.joint("LF_scapula").solref[0] == 0.02
     assert variant.muscle.fill_tau_s == 0.02 and default.muscle.fill_tau_s == 0.04
-    with pytest.raises(ValueError, match="PneumaticDesign"):
-        gym.make("BioLoco/PneumaticQuadrupedBody-v0", design="soft")

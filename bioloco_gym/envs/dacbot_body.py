@@ -51,7 +51,7 @@ import numpy as np
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
 from bioloco_gym.envs.dacbot_model import LEG_NAMES, DacbotDesign, robot_xml
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
-from bioloco_gym.validation import require_choice
+from bioloco_gym.validation import instance_or_default, require_choice
 
 #: Paper convention offsets: hip 90 deg = vertical; knee 180 deg = straight.
 HIP_ZERO_DEG = 90.0
@@ -88,9 +88,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         require_choice("terrain", terrain, TERRAINS)
         if contact_threshold_n <= 0:
             raise ValueError(f"contact_threshold_n must be > 0, got {contact_threshold_n}")
-        if design is not None and not isinstance(design, DacbotDesign):
-            raise ValueError(f"design must be a bioloco_gym.envs.dacbot_model.DacbotDesign or None, got {design!r}")
-        self.design = design or DacbotDesign()
+        self.design = instance_or_default("design", design, DacbotDesign)
         self.belt = BeltSchedule(belt_speed)
         self.added_mass = tuple(float(m) for m in added_mass)
         self.elastic_band = tuple(float(k) for k in elastic_band)

@@ -41,7 +41,9 @@ the paper's E = I V t (eq. 5) with V = 12 V, K_t = 1.78 N·m/A, I_0 = 0.04 A (XM
 
 Arguments: ``leg_config`` (``all_elbow``, ``all_knee``, ``outward``, ``inward``), ``terrain`` (``flat``,
 ``tilt_plane``), ``tilt_schedule`` (keyframes ``(t, pitch_deg, roll_deg)``), ``payload_kg`` (0-1.25),
-``grf_noise_n`` (N, standard deviation), ``target_speed`` (m/s or None), ``render_mode``.
+``grf_noise_n`` (N, standard deviation), ``design`` (a :class:`~bioloco_gym.envs.lilibot_model.LilibotDesign`:
+legs, trunk and servos for a study of the body; default the model card's), ``target_speed`` (m/s or None),
+``render_mode``.
 
 Version history: v0, first release.
 """
@@ -55,11 +57,10 @@ import mujoco
 import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, roll_pitch
-from bioloco_gym.envs.lilibot_model import LEG_NAMES, ServoModel, knee_directions, robot_xml
-from bioloco_gym.validation import require_choice
+from bioloco_gym.envs.lilibot_model import LEG_NAMES, LilibotDesign, knee_directions, robot_xml
+from bioloco_gym.validation import instance_or_default, require_choice
 
-#: Supply voltage (V), motor torque constant (N·m/A) and standby current (A) of an XM430-W350.
-SUPPLY_VOLTAGE = ServoModel.supply_voltage
+#: Motor torque constant (N·m/A) and standby current (A) of an XM430-W350 (the supply voltage is the servo's).
 TORQUE_CONSTANT = 1.78
 STANDBY_CURRENT = 0.04
 
@@ -97,9 +98,11 @@ class LilibotBodyEnv(MujocoBodyEnv):
         tilt_schedule: Sequence[Sequence[float]] | None = None,
         payload_kg: float = 0.0,
         grf_noise_n: float = 0.3,
+        design: LilibotDesign | None = None,
         target_speed: float | None = None,
         render_mode: str | None = None,
     ) -> None:
+        self.design = instance_or_default("design", design, LilibotDesign)
         require_choice("terrain", terrain, TERRAINS)
         if grf_noise_n < 0:
             raise ValueError(f"grf_noise_n must be >= 0, got {grf_noise_n}")
@@ -113,7 +116,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
             raise ValueError("tilt_schedule must be rows (time_s, pitch_deg, roll_deg) with rising times")
         self.tilt_schedule = schedule
         self.drives_scene = terrain == "tilt_plane"
-        model = load_scene("lilibot", terrain, robot_xml(leg_config, payload_kg=payload_kg))
+        model = load_scene("lilibot", terrain, robot_xml(leg_config, payload_kg=payload_kg, design=self.design))
         super().__init__(
             model=model,
             clock=Clock(substeps_per_sample=2, samples_per_tick=5, ticks_per_step=2),
@@ -204,7 +207,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
 
     def _power_from_samples(self, forces: np.ndarray, velocities: np.ndarray) -> np.ndarray:
         current = np.abs(forces).sum(axis=1) / TORQUE_CONSTANT + STANDBY_CURRENT * forces.shape[1]
-        return SUPPLY_VOLTAGE * current
+        return self.design.servo.supply_voltage * current
 
     def _observation(self) -> np.ndarray:
         roll, pitch = self.inclination

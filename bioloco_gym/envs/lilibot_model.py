@@ -132,6 +132,25 @@ class ServoModel:
     damping: float = 0.02
 
 
+@dataclass(frozen=True, kw_only=True)
+class LilibotDesign:
+    """Everything about Lilibot's body the paper leaves open, in one value (model card choices).
+
+    The env's ``design`` keyword takes one, so that a study of the body (stiffer servos, another trunk mass
+    distribution) is a documented variant of the model rather than an edited file. The leg orientation and the
+    payload are the paper's own conditions and stay keywords of their own (``leg_config``, ``payload_kg``).
+
+    Attributes:
+        leg: Leg description shared by all four legs.
+        trunk: Trunk description.
+        servo: Servo description shared by all twelve joints.
+    """
+
+    leg: LegGeometry = LegGeometry()
+    trunk: TrunkGeometry = TrunkGeometry()
+    servo: ServoModel = ServoModel()
+
+
 #: Joint ranges (rad, relative to standing) for hip 1, hip 2 and knee.
 JOINT_RANGES: dict[str, tuple[float, float]] = {
     "hip1": (-0.6, 0.6),
@@ -196,25 +215,20 @@ def robot_xml(
     leg_config: str = "all_elbow",
     *,
     payload_kg: float = 0.0,
-    leg: LegGeometry | None = None,
-    trunk: TrunkGeometry | None = None,
-    servo: ServoModel | None = None,
+    design: LilibotDesign | None = None,
 ) -> str:
     """The robot-only MJCF (no floor, no lights) for one leg orientation.
 
     Args:
         leg_config: One of :data:`LEG_CONFIGS`.
         payload_kg: Mass of a box strapped on the trunk (paper: up to 1.25 kg); 0 adds nothing.
-        leg: Leg description shared by all four legs.
-        trunk: Trunk description.
-        servo: Servo description shared by all twelve joints.
+        design: Legs, trunk and servos (default: the model card's).
 
     Raises:
         ValueError: on an unknown ``leg_config`` or a payload outside [0, 1.25] kg.
     """
-    leg = leg or LegGeometry()
-    trunk = trunk or TrunkGeometry()
-    servo = servo or ServoModel()
+    design = design or LilibotDesign()
+    leg, trunk, servo = design.leg, design.trunk, design.servo
     if not 0.0 <= payload_kg <= 1.25:
         raise ValueError(f"payload_kg must lie in [0, 1.25] (paper's payload), got {payload_kg}")
     knees = knee_directions(leg_config)

@@ -60,7 +60,7 @@ from bioloco_gym.envs.pneumatic_model import (
 )
 from bioloco_gym.envs.pneumatics import mckibben_force, pressure_step, valve_open
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
-from bioloco_gym.validation import require_choice
+from bioloco_gym.validation import instance_or_default, require_choice
 
 #: Volume of one muscle (m^3): 30 mm diameter x 0.25 m, for the pneumatic power.
 MUSCLE_VOLUME = 0.15e-3
@@ -91,11 +91,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
         render_mode: str | None = None,
     ) -> None:
         require_choice("terrain", terrain, TERRAINS)
-        if design is not None and not isinstance(design, PneumaticDesign):
-            raise ValueError(
-                f"design must be a bioloco_gym.envs.pneumatic_model.PneumaticDesign or None, got {design!r}"
-            )
-        self.design = design or PneumaticDesign()
+        self.design = instance_or_default("design", design, PneumaticDesign)
         if grf_noise_n < 0:
             raise ValueError(f"grf_noise_n must be >= 0, got {grf_noise_n}")
         self.belt = BeltSchedule(belt_speed)
