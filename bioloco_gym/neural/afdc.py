@@ -85,16 +85,18 @@ def afdc_step(state: AFDCState, params: AFDCParams, signal: np.ndarray, *, mu: f
     h0, h1, h2 = state.outputs[..., 0], state.outputs[..., 1], state.outputs[..., 2]
     w02, w20, w2f = state.weights[..., 0], state.weights[..., 1], state.weights[..., 2]
     c, s = params.alpha * np.cos(state.phi), params.alpha * np.sin(state.phi)
-    outputs = np.tanh(np.stack([c * h0 + s * h1 + w02 * h2, -s * h0 + c * h1, w20 * h0 + w2f * signal], axis=-1))
+    # Filled column by column instead of np.stack, whose Python-level dispatch costs more than the arithmetic on
+    # the two oscillators a robot has (the same for the weights and for the clip below).
+    activity = np.empty(state.outputs.shape)
+    activity[..., 0] = c * h0 + s * h1 + w02 * h2
+    activity[..., 1] = -s * h0 + c * h1
+    activity[..., 2] = w20 * h0 + w2f * signal
+    outputs = np.tanh(activity)
     n0, n1, n2 = outputs[..., 0], outputs[..., 1], outputs[..., 2]
     phi = state.phi + mu * w02 * n2 * s * n1
     hebb = params.a * n0 * n2
-    weights = np.stack(
-        [
-            w02 - hebb - params.b * (w02 - params.w02_0),
-            w20 - hebb - params.b * (w20 - params.w20_0),
-            w2f + params.a * signal * n2 - params.b * (w2f - params.w2f_0),
-        ],
-        axis=-1,
-    )
-    return AFDCState(outputs, np.clip(phi, 1e-4, np.pi - 1e-4), weights)
+    weights = np.empty(state.weights.shape)
+    weights[..., 0] = w02 - hebb - params.b * (w02 - params.w02_0)
+    weights[..., 1] = w20 - hebb - params.b * (w20 - params.w20_0)
+    weights[..., 2] = w2f + params.a * signal * n2 - params.b * (w2f - params.w2f_0)
+    return AFDCState(outputs, np.minimum(np.maximum(phi, 1e-4), np.pi - 1e-4), weights)

@@ -13,12 +13,14 @@ with T = exp(-1) per tick (tau = 1 tick), alpha_N = 1, theta_N = 5. Angles are i
 vertical and larger = forward; knee 180 = straight. U > 0 drives a hip forward and a knee into extension.
 
 Name mapping: ``extensor_gain`` = G of eq. 3 for the hips (the knees use ``knee_gain``); ``aea_threshold`` =
-Theta_A. Batch axis: none (one robot); the joint axis is vectorised.
+Theta_A. Batch axis: none (one robot); the joint axis is vectorised, and the two legs' ground-contact and AEA
+logic runs in scalar arithmetic (two values each, cheaper than array calls).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -65,6 +67,17 @@ class ReflexParams:
         if not 0.0 <= self.retention < 1.0:
             raise ValueError("retention must lie in [0, 1)")
 
+    # Cached: constant per parameter set, and the per-tick step would otherwise rebuild them every tick.
+    @cached_property
+    def joint_min(self) -> np.ndarray:
+        """(4,) theta_min of every joint's stretch receptors, in :data:`JOINTS` order."""
+        return np.where(_HIP, self.hip_range[0], self.knee_range[0])
+
+    @cached_property
+    def joint_max(self) -> np.ndarray:
+        """(4,) theta_max of every joint's stretch receptors, in :data:`JOINTS` order."""
+        return np.where(_HIP, self.hip_range[1], self.knee_range[1])
+
 
 @dataclass(frozen=True)
 class ReflexState:
@@ -89,7 +102,8 @@ def reflex_initial_state(hip_angles: np.ndarray) -> ReflexState:
 
 
 def _sigmoid(x: np.ndarray) -> np.ndarray:
-    return 1.0 / (1.0 + np.exp(-np.clip(x, -50.0, 50.0)))
+    # np.minimum(np.maximum()) is np.clip without its Python-level dispatch (arrays of 2-8 values here).
+    return 1.0 / (1.0 + np.exp(-np.minimum(np.maximum(x, -50.0), 50.0)))
 
 
 def reflex_step(
@@ -116,46 +130,62 @@ def reflex_step(
     """
     g_hip = params.hip_gain if hip_gain is None else hip_gain
     theta_a = params.aea_threshold if aea_threshold is None else aea_threshold
-    hip = angles[[0, 2]]
-    knee = angles[[1, 3]]
 
     # Stretch receptors of every joint: ES is silent beyond the joint's maximum, FS below its minimum.
-    lo = np.where(_HIP, params.hip_range[0], params.knee_range[0])
-    hi = np.where(_HIP, params.hip_range[1], params.knee_range[1])
-    es = _sigmoid(params.sensor_slope * (hi - angles))
-    fs = _sigmoid(params.sensor_slope * (angles - lo))
+    stretch = np.empty(8)
+    np.subtract(params.joint_max, angles, out=stretch[:4])
+    np.subtract(angles, params.joint_min, out=stretch[4:])
+    receptors = _sigmoid(params.sensor_slope * stretch)
+    es, fs = receptors[:4], receptors[4:]
 
-    # AEA receptors: a sigmoid of the hip angle; a swing leg's receptor latches once it fires.
-    raw_aea = _sigmoid(params.aea_slope * (hip - theta_a))
-    swinging = state.stance < 0.5
-    forward = hip > state.last_hip
-    latched = swinging & ((state.aea > params.aea_latch) | (raw_aea > params.aea_latch) | ((hip > theta_a) & forward))
-    aea = np.where(latched, 1.0, raw_aea)
-
+    # The two legs' AEA receptors and ground-contact neurons, in scalar arithmetic (two values each).
+    hip = angles[0::2]
+    raw_aea = _sigmoid(params.aea_slope * (hip - theta_a)).tolist()
+    hips, knees = hip.tolist(), angles[1::2].tolist()
+    stance, last_hip, last_aea = state.stance.tolist(), state.last_hip.tolist(), state.aea.tolist()
+    swinging = [g < 0.5 for g in stance]
+    aea = []
+    for leg in (0, 1):
+        # A swing leg's receptor latches once it fires (or once the hip passes Theta_A moving forward).
+        forward = hips[leg] > last_hip[leg]
+        latched = swinging[leg] and (
+            last_aea[leg] > params.aea_latch or raw_aea[leg] > params.aea_latch or (hips[leg] > theta_a and forward)
+        )
+        aea.append(1.0 if latched else raw_aea[leg])
     # Ground contact: the swing leg takes over stance when it has reached its AEA, its knee is extended and its
     # foot touches the ground.
-    stance = state.stance.copy()
-    for leg, other in ((0, 1), (1, 0)):
-        if swinging[leg] and aea[leg] > 0.5 and knee[leg] > params.stance_knee and contact[leg] > 0.5:
-            stance[leg], stance[other] = 1.0, 0.0
-    aea = np.where(stance > 0.5, raw_aea, aea)
-
+    for leg in (0, 1):
+        if swinging[leg] and aea[leg] > 0.5 and knees[leg] > params.stance_knee and contact[leg] > 0.5:
+            stance = [1.0, 0.0] if leg == 0 else [0.0, 1.0]
+    aea = [raw_aea[leg] if stance[leg] > 0.5 else aea[leg] for leg in (0, 1)]
     gl, gr = stance
+    a_l, a_r = aea
+
     # Interneuron inputs (EI, FI) per joint: the stance leg's hip flexes (backwards) and its knee extends; the
     # swing leg's hip extends (forwards) and its knee flexes until the AEA receptor extends it (controllers.md 3.3).
-    ei_in = 10.0 * np.array([gr, gl, gl, gr]) + np.array([0.0, 10.0 * aea[0], 0.0, 10.0 * aea[1]])
-    fi_in = 10.0 * np.array([gl, gr, gr, gl]) - np.array([0.0, 20.0 * aea[0], 0.0, 20.0 * aea[1]])
+    inputs = np.array(
+        [
+            [10.0 * gr, 10.0 * gl],
+            [10.0 * gl + 10.0 * a_l, 10.0 * gr - 20.0 * a_l],
+            [10.0 * gl, 10.0 * gr],
+            [10.0 * gr + 10.0 * a_r, 10.0 * gl - 20.0 * a_r],
+        ]
+    )
 
     T = params.retention
     y = state.neurons
-    inter = T * y[:, :2] + (1.0 - T) * np.stack([ei_in, fi_in], axis=1)
-    r_ei, r_fi = _sigmoid(inter[:, 0] - params.threshold), _sigmoid(inter[:, 1] - params.threshold)
-    em_in = 10.0 * es + 0.1 * r_ei - 10.0 * r_fi
-    fm_in = 10.0 * fs + 0.1 * r_fi - 10.0 * r_ei
-    motor = T * y[:, 2:] + (1.0 - T) * np.stack([em_in, fm_in], axis=1)
-    r_em, r_fm = _sigmoid(motor[:, 0] - params.threshold), _sigmoid(motor[:, 1] - params.threshold)
+    neurons = np.empty((4, 4))
+    inter, motor = neurons[:, :2], neurons[:, 2:]
+    np.add(T * y[:, :2], (1.0 - T) * inputs, out=inter)
+    r_inter = _sigmoid(inter - params.threshold)
+    r_ei, r_fi = r_inter[:, 0], r_inter[:, 1]
+    motor_in = np.empty((4, 2))
+    motor_in[:, 0] = 10.0 * es + 0.1 * r_ei - 10.0 * r_fi
+    motor_in[:, 1] = 10.0 * fs + 0.1 * r_fi - 10.0 * r_ei
+    np.add(T * y[:, 2:], (1.0 - T) * motor_in, out=motor)
+    r_motor = _sigmoid(motor - params.threshold)
 
-    gains = np.where(_HIP, g_hip, params.knee_gain * g_hip / params.hip_gain)
-    voltage = gains * (r_em - r_fm)
-    new_state = ReflexState(np.concatenate([inter, motor], axis=1), stance, aea, hip.copy())
+    knee_gain = params.knee_gain * g_hip / params.hip_gain
+    voltage = np.array([g_hip, knee_gain, g_hip, knee_gain]) * (r_motor[:, 0] - r_motor[:, 1])
+    new_state = ReflexState(neurons, np.array(stance), np.array(aea), hip.copy())
     return new_state, voltage
