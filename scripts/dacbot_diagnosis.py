@@ -14,6 +14,7 @@ All runs are seed 0; the env has no random element. Numbers go on the model card
 from __future__ import annotations
 
 import sys
+import warnings
 from dataclasses import replace
 from pathlib import Path
 
@@ -63,7 +64,11 @@ def stride_geometry(run: Rollout, t0: float = 20.0) -> dict[str, float]:
                 switch[0] * run.step_dt if len(switch) else np.nan,
             )
         )
-    knee_td, reach_td, reach_back, to_straight, to_switch = np.nanmedian(np.array(rows), axis=0)
+    if not rows:  # no step with the leg ahead of the hip
+        rows.append((np.nan,) * 5)
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # a column with no switch at all is NaN
+        knee_td, reach_td, reach_back, to_straight, to_switch = np.nanmedian(np.array(rows), axis=0)
     return {
         "knee_td": knee_td,
         "reach_td": reach_td,
