@@ -87,6 +87,10 @@ def test_a_design_variant_changes_the_model():
     # Motor gains: MuJoCo's dcmotor stores K/R and K^2/R per actuator; only the knees (1, 3) change.
     changed = ~np.isclose(knee.model.actuator_gainprm[:4, 0], default.model.actuator_gainprm[:4, 0])
     np.testing.assert_array_equal(changed, [False, True, False, True])
+    with pytest.raises(ValueError, match="stall torque"):
+        VoltageMotor(stall_torque=0.0)
+    with pytest.raises(ValueError, match="frame springs"):
+        BipedTorso(support_z_stiffness=-1.0)
     z = frame.model.jnt_qposadr[frame.model.joint("root_z").id]
     assert frame.model.qpos_spring[z] == pytest.approx(0.02) and default.model.qpos_spring[z] == 0.0
 

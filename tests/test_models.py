@@ -1,12 +1,16 @@
 """Every robot folder is complete and every scene compiles and runs without MuJoCo warnings."""
 
+from dataclasses import replace
+
 import mujoco
 import numpy as np
 import pytest
 
 from bioloco_gym.assets import asset_path
 from bioloco_gym.envs.base import load_scene
-from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, robot_xml
+from bioloco_gym.envs.dacbot_model import BipedTorso, VoltageMotor
+from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, ServoModel, TrunkGeometry, robot_xml
+from bioloco_gym.envs.pneumatic_model import HIND_LEG, PneumaticTorso
 
 
 def test_checked_in_lilibot_xml_is_the_generator_output():
@@ -87,3 +91,20 @@ def test_pneumatic_quadruped_matches_the_paper_and_runs_without_warnings(suspend
     mujoco.mj_step(model, data, nstep=1000)
     assert np.isfinite(data.qpos).all()
     assert sum(data.warning[w].number for w in range(len(data.warning))) == 0
+
+
+@pytest.mark.parametrize(
+    "build",
+    [
+        lambda: ServoModel(torque_limit=0.0),
+        lambda: TrunkGeometry(mass=-1.0),
+        lambda: VoltageMotor(no_load_speed=0.0),
+        lambda: BipedTorso(support_x_damping=-0.1),
+        lambda: PneumaticTorso(string_stiffness=0.0),
+        lambda: replace(HIND_LEG, joint_range=2.0),
+    ],
+)
+def test_design_parts_refuse_unphysical_values(build):
+    # A design is user input (the envs' design keyword): a bad value fails at construction, with a message.
+    with pytest.raises(ValueError):
+        build()

@@ -72,6 +72,12 @@ class BipedTorso:
     support_z_damping: float = 1.0
     support_z_lift: float = 0.0
 
+    def __post_init__(self) -> None:
+        springs = (self.support_pitch_stiffness, self.support_x_stiffness, self.support_z_stiffness)
+        dampers = (self.support_pitch_damping, self.support_x_damping, self.support_z_damping)
+        if min(springs + dampers) < 0 or self.mass <= 0 or min(self.size) <= 0:
+            raise ValueError("the torso needs a positive mass and size and non-negative frame springs and dampers")
+
 
 @dataclass(frozen=True, kw_only=True)
 class VoltageMotor:
@@ -91,6 +97,10 @@ class VoltageMotor:
     stall_torque: float = 0.7
     no_load_speed: float = 6.0
     armature: float = 0.0005
+
+    def __post_init__(self) -> None:
+        if min(self.voltage, self.stall_torque, self.no_load_speed) <= 0 or self.armature < 0:
+            raise ValueError("a motor needs positive voltage, stall torque and no-load speed, and armature >= 0")
 
     @property
     def torque_constant(self) -> float:

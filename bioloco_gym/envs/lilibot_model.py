@@ -100,6 +100,10 @@ class TrunkGeometry:
     hip_y: float = 0.0875
     com_offset_x: float = -0.022
 
+    def __post_init__(self) -> None:
+        if self.mass <= 0 or min(self.size) <= 0:
+            raise ValueError("the trunk needs a positive mass and size")
+
 
 @dataclass(frozen=True, kw_only=True)
 class ServoModel:
@@ -130,6 +134,12 @@ class ServoModel:
     supply_voltage: float = 12.0
     armature: float = 0.002
     damping: float = 0.02
+
+    def __post_init__(self) -> None:
+        if min(self.kp, self.hip1_kp, self.torque_limit, self.no_load_speed, self.supply_voltage) <= 0:
+            raise ValueError("servo gains, torque limit, no-load speed and supply voltage must be positive")
+        if min(self.kv, self.armature, self.damping) < 0:
+            raise ValueError("servo damping and armature must be >= 0")
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -61,6 +61,12 @@ class PneumaticLeg:
     moment_arm: float = 0.012
     stop_time_constant: float = 0.02
 
+    def __post_init__(self) -> None:
+        if min(*self.lengths, *self.masses, self.moment_arm, self.stop_time_constant) <= 0 or self.damping < 0:
+            raise ValueError("leg lengths, masses, moment arm and stop time constant must be positive, damping >= 0")
+        if not 0.0 < self.joint_range < math.pi / 2:
+            raise ValueError(f"joint_range must lie in (0, pi/2) rad, got {self.joint_range}")
+
     @property
     def height(self) -> float:
         """Vertical extent of the standing leg, joint to foot centre."""
@@ -105,6 +111,12 @@ class PneumaticTorso:
     string_stiffness: float = 500.0
     string_sag: float = 0.05
     string_height: float = 0.6
+
+    def __post_init__(self) -> None:
+        if self.mass <= 0 or min(self.size) <= 0 or self.string_stiffness <= 0 or self.string_height <= 0:
+            raise ValueError("the torso needs a positive mass, size, string stiffness and string height")
+        if self.string_sag < 0:
+            raise ValueError(f"string_sag must be >= 0, got {self.string_sag}")
 
 
 @dataclass(frozen=True, kw_only=True)
