@@ -6,7 +6,7 @@ Prints, for the reflex controller alone (the rhythm the CPGs learn):
    what knee angle, how far the belt carries the planted foot, and how long the knee takes to pass 170 degrees
    (the network's role switch, controllers.md 3.3);
 2. the cadence at belt 0.21 / 0.29 / 0.37 m/s for body variants the model card lists as tried: a support frame
-   that carries more of the weight, and faster or slower motors.
+   that carries more of the weight, faster or slower motors, and a frame stiff in z.
 
 All runs are seed 0; the env has no random element. Numbers go on the model card (envs_assets/dacbot/README.md).
 """
@@ -110,6 +110,13 @@ def main() -> None:
     }
     for name, design in variants.items():
         print(f"  {name}: {cadence(design)}")
+    # A frame stiff in z, relaxed a little below standing: the swing foot lands in front with the knee straight.
+    stiff = DacbotDesign(torso=BipedTorso(support_z_stiffness=1000.0, support_z_lift=-0.007))
+    g = stride_geometry(reflex_run(40.0, 0.21, stiff))
+    print(
+        f"  frame 1000 N/m in z, relaxed 0.7 cm below standing: {cadence(stiff)} (on 0.21 m/s: touchdown at knee "
+        f"{g['knee_td']:.0f} deg, {g['reach_td']:+.1f} cm from the hip, roles switched {g['to_switch']:.2f} s later)"
+    )
 
 
 if __name__ == "__main__":
