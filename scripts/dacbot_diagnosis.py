@@ -23,6 +23,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from helpers import preset_run  # noqa: E402
 
+from bioloco_gym.analysis.gait import debounce, leading_touchdowns  # noqa: E402
 from bioloco_gym.bench.rollout import Rollout  # noqa: E402
 from bioloco_gym.envs.dacbot_body import HIP_ZERO_DEG, KNEE_ZERO_DEG  # noqa: E402
 from bioloco_gym.envs.dacbot_model import BipedTorso, DacbotDesign, VoltageMotor  # noqa: E402
@@ -38,35 +39,39 @@ def reflex_run(seconds: float, belt: float, design: DacbotDesign | None = None) 
 
 
 def stride_geometry(run: Rollout, t0: float = 20.0) -> dict[str, float]:
-    """Medians over the left leg's stances after ``t0`` (env steps of 50 ms; positions in cm, times in s)."""
-    start = int(t0 / run.step_dt)
-    contact = np.asarray(run.infos["foot_contact"])[start:, 0]
-    reach = 100.0 * np.asarray(run.infos["foot_reach"])[start:, 0]
-    angles = np.asarray(run.infos["joint_angles_deg"])[start:]
-    hip, knee = angles[:, 0], angles[:, 1]
-    stance = np.asarray(run.infos["reflex_stance"])[start:, 0] > 0.5
-    # A step is a touchdown with the leg ahead of the hip (the hip encoder past vertical), as in the tests: the
-    # trailing foot brushing the belt at lift-off is not one. Its stance runs until the switch is off 0.15 s.
-    downs = np.flatnonzero(contact[1:] & ~contact[:-1] & (hip[1:] > HIP_ZERO_DEG)) + 1
+    """Medians over the left leg's steps after ``t0`` (positions in cm, times in s, at the 50 ms env step).
+
+    Steps are found as in the tests (``leg_step_hz``): touchdowns of the debounced foot switch with the leg ahead of
+    the hip (hip encoder past vertical), so the trailing foot brushing the belt at lift-off is not one.
+    """
+    per_step = int(round(run.step_dt / run.sample_dt))
+    first = int(t0 / run.sample_dt)
+    angles = np.asarray(run.infos["joint_angles_deg"])
+    knee = angles[:, 1]
+    reach = 100.0 * np.asarray(run.infos["foot_reach"])[:, 0]
+    stance = np.asarray(run.infos["reflex_stance"])[:, 0] > 0.5
+    contact = debounce(run.contacts[first:], run.sample_dt, *run.debounce)
+    forward = np.repeat(angles[:, 0::2], per_step, axis=0)[first : first + len(contact)] > HIP_ZERO_DEG
+    downs = leading_touchdowns(contact, forward)[0]
     rows = []
     for a, b in zip(downs[:-1], downs[1:], strict=True):
-        off = np.convolve(~contact[a:b], np.ones(3), "full")[2 : 2 + b - a] >= 3
-        lift = np.flatnonzero(off)
-        end = a + (lift[0] if len(lift) else b - a)
-        straight = np.flatnonzero(knee[a:end] > SWITCH_KNEE_DEG)
-        switch = np.flatnonzero(stance[a:end])
+        lift = np.flatnonzero(~contact[a:b, 0])
+        # Env-step rows of the touchdown and of the lift-off (samples -> steps).
+        td, end = (first + a) // per_step, (first + a + (lift[0] if len(lift) else b - a)) // per_step
+        straight = np.flatnonzero(knee[td:end] > SWITCH_KNEE_DEG)
+        switch = np.flatnonzero(stance[td:end])
         rows.append(
             (
-                knee[a],
-                reach[a],
-                reach[a:end].min(),
+                knee[td],
+                reach[td],
+                reach[td:end].min() if end > td else np.nan,
                 straight[0] * run.step_dt if len(straight) else np.nan,
                 switch[0] * run.step_dt if len(switch) else np.nan,
             )
         )
     if not rows:  # no step with the leg ahead of the hip
         rows.append((np.nan,) * 5)
-    with np.errstate(all="ignore"), warnings.catch_warnings():
+    with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # a column with no switch at all is NaN
         knee_td, reach_td, reach_back, to_straight, to_switch = np.nanmedian(np.array(rows), axis=0)
     return {

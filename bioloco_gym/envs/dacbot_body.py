@@ -118,8 +118,9 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         self.configure_sampling(model.sensor_adr[touch], 0.0)
         self._contact_force = np.zeros(len(LEG_NAMES))
         self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
-        self._feet = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{s}_foot") for s in LEG_NAMES]
-        self._thighs = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{s}_thigh") for s in LEG_NAMES]
+        # Index arrays, not lists: the per-step foot_reach indexes with them, and a list is converted every call.
+        self._feet = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{s}_foot") for s in LEG_NAMES])
+        self._thighs = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{s}_thigh") for s in LEG_NAMES])
         self._velocity6 = np.zeros(6)
         self._step_slip = np.zeros(len(LEG_NAMES))
         self.weight = 9.81 * float(model.body_subtreemass[self._torso])
@@ -199,7 +200,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         """
         belt = -self.treadmill.speed(self.data)  # belt velocity along +x
         slip = np.empty(len(self._feet))
-        for i, foot in enumerate(self._feet):
+        for i, foot in enumerate(self._feet.tolist()):
             mujoco.mj_objectVelocity(self.model, self.data, mujoco.mjtObj.mjOBJ_BODY, foot, self._velocity6, 0)
             slip[i] = self._velocity6[3] - belt
         return slip
