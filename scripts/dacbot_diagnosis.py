@@ -6,7 +6,8 @@ Prints, for the reflex controller alone (the rhythm the CPGs learn):
    what knee angle, how far the belt carries the planted foot, and how long the knee takes to pass 170 degrees
    (the network's role switch, controllers.md 3.3);
 2. the cadence at belt 0.21 / 0.29 / 0.37 m/s for body variants the model card lists as tried: a support frame
-   that carries more of the weight, faster or slower motors, and a frame stiff in z.
+   that carries more of the weight, faster or slower motors, a frame stiff in z, softer or stiffer frame springs
+   in pitch and fore-aft; and for the controller's sensor preprocessing (eq. 1) with less lag or none.
 
 All runs are seed 0; the env has no random element. Numbers go on the model card (envs_assets/dacbot/README.md).
 """
@@ -33,9 +34,11 @@ BELTS = (0.21, 0.29, 0.37)
 SWITCH_KNEE_DEG = 170.0
 
 
-def reflex_run(seconds: float, belt: float, design: DacbotDesign | None = None) -> Rollout:
+def reflex_run(seconds: float, belt: float, design: DacbotDesign | None = None, **kwargs: float) -> Rollout:
     record = ("foot_reach", "foot_slip", "foot_contact", "joint_angles_deg", "reflex_stance")
-    return preset_run("BioLoco/DACBOT-v0", seconds, record=record, controller="reflex", belt_speed=belt, design=design)
+    return preset_run(
+        "BioLoco/DACBOT-v0", seconds, record=record, controller="reflex", belt_speed=belt, design=design, **kwargs
+    )
 
 
 def stride_geometry(run: Rollout, t0: float = 20.0) -> dict[str, float]:
@@ -83,10 +86,10 @@ def stride_geometry(run: Rollout, t0: float = 20.0) -> dict[str, float]:
     }
 
 
-def cadence(design: DacbotDesign | None) -> str:
+def cadence(design: DacbotDesign | None, **kwargs: float) -> str:
     hz = []
     for belt in BELTS:
-        report = reflex_run(50.0, belt, design).gait_between(30.0, 50.0)
+        report = reflex_run(50.0, belt, design, **kwargs).gait_between(30.0, 50.0)
         hz.append(f"{1.0 / report.period:.3f}" if report.stepping else "none")
     return " / ".join(hz)
 
@@ -122,6 +125,16 @@ def main() -> None:
         f"  frame 1000 N/m in z, relaxed 0.7 cm below standing: {cadence(stiff)} (on 0.21 m/s: touchdown at knee "
         f"{g['knee_td']:.0f} deg, {g['reach_td']:+.1f} cm from the hip, roles switched {g['to_switch']:.2f} s later)"
     )
+    torso = BipedTorso()
+    for pitch in (1.0, 3.0, 10.0):
+        springy = DacbotDesign(torso=replace(torso, support_pitch_stiffness=pitch))
+        print(f"  frame {pitch:.0f} N·m/rad in pitch: {cadence(springy)}")
+    for fore_aft in (20.0, 1000.0):
+        soft = DacbotDesign(torso=replace(torso, support_x_stiffness=fore_aft))
+        print(f"  frame {fore_aft:.0f} N/m fore-aft: {cadence(soft)}")
+    # The controller's preprocessing (eq. 1, w_r 0.8 in the paper: a 0.22 s lag at 20 Hz) with less lag or none.
+    for w_r in (0.55, 0.3, 0.0):
+        print(f"  sensor filter w_r {w_r}: {cadence(None, sensor_filter=w_r)}")
 
 
 if __name__ == "__main__":

@@ -151,6 +151,7 @@ def test_bad_kwargs_raise_value_error(kwargs, needle):
         ("BioLoco/DACBOT-v0", {"controller": "cpg_only"}, "adaptive"),
         ("BioLoco/DACBOT-v0", {"belt_speed": -0.2}, "belt speeds"),
         ("BioLoco/DACBOT-v0", {"sensor_failure_time": -1.0}, "sensor_failure_time"),
+        ("BioLoco/DACBOT-v0", {"sensor_filter": 1.0}, "sensor_filter"),
         ("BioLoco/DACBOT-v0", {"added_mass": (-0.1, 0.0)}, "added_mass"),
         ("BioLoco/PneumaticQuadruped-v0", {"coupling": "medium"}, "weak"),
         ("BioLoco/PneumaticQuadruped-v0", {"belt_speed": [(0.0, 1.0), (0.0, 0.5)]}, "increasing"),

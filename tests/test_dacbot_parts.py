@@ -3,6 +3,7 @@
 import gymnasium as gym
 import numpy as np
 import pytest
+from helpers import dacbot_run
 
 import bioloco_gym  # noqa: F401
 from bioloco_gym.controllers.sensors import LowPass, SensorFailure
@@ -109,3 +110,16 @@ def test_info_carries_the_foot_reach_and_the_networks_stance_leg():
     reach, stance = np.array(reach), np.array(stance)
     assert np.ptp(reach[:, 0] - reach[:, 1]) > 0.1  # the legs scissor by more than 10 cm
     assert np.all(stance.sum(axis=1) == 1.0) and len(np.unique(stance[:, 0])) == 2  # one stance leg; it changes
+
+
+def test_sensor_filter_is_eq_1_and_its_lag_lengthens_the_step():
+    # The paper's w_r = 0.8 gives w_i = 0.2 exactly; raw sensors (w_r = 0) switch the legs' roles sooner.
+    env = gym.make("BioLoco/DACBOT-v0")
+    assert (env.get_wrapper_attr("angle_filter").recurrent, env.get_wrapper_attr("angle_filter").input_weight) == (
+        0.8,
+        0.2,
+    )
+    paper = dacbot_run(50.0, controller="reflex").gait_between(30.0, 50.0)
+    raw = dacbot_run(50.0, controller="reflex", sensor_filter=0.0).gait_between(30.0, 50.0)
+    assert all(paper.stepping) and all(raw.stepping)
+    assert raw.period < 0.9 * paper.period  # measured 1.95 s against 2.30 s

@@ -29,7 +29,9 @@ knee extended, controllers.md 3.3).
 
 Arguments (besides the body's): ``controller`` (``"adaptive"``, ``"reflex"``), ``sensor_failure_time`` (s or
 None: from then on the contacts read off and the joint angles freeze, as in the paper), ``feedback`` (False: the
-controller reads no sensors at all, as after a failure at t = 0).
+controller reads no sensors at all, as after a failure at t = 0), ``sensor_filter`` (the recurrent weight w_r of
+the preprocessing neuron, eq. 1, with input weight 1 - w_r; paper 0.8, i.e. a 0.22 s lag at 20 Hz; 0 = raw
+sensors; for studies of the filter's lag, see the model card).
 
 Version history: v0, first release.
 """
@@ -69,16 +71,22 @@ class DACBOTController(ControllerWrapper):
         controller: str = "adaptive",
         sensor_failure_time: float | None = None,
         feedback: bool = True,
+        sensor_filter: float = 0.8,
     ) -> None:
         require_choice("controller", controller, CONTROLLERS)
+        if not 0.0 <= sensor_filter < 1.0:
+            raise ValueError(f"sensor_filter (w_r of eq. 1) must lie in [0, 1), got {sensor_filter}")
         if not isinstance(env.unwrapped, DACBOTBodyEnv):
             raise TypeError("DACBOTController wraps a DACBOTBodyEnv")
         self.dacbot: DACBOTBodyEnv = env.unwrapped
         self.controller = controller
         self.feedback = bool(feedback)
         self.failure = SensorFailure(0.0 if not feedback else sensor_failure_time)
-        self.angle_filter = LowPass()
-        self.contact_filter = LowPass()
+        self.sensor_filter = float(sensor_filter)
+        # Rounded so that the paper's w_r = 0.8 gives its w_i = 0.2 exactly (1 - 0.8 is 0.19999999999999996).
+        input_weight = round(1.0 - self.sensor_filter, 12)
+        self.angle_filter = LowPass(self.sensor_filter, input_weight)
+        self.contact_filter = LowPass(self.sensor_filter, input_weight)
         self.reflex = ReflexParams()
         self.afdc = AFDCParams()
         self._state: ReflexState = reflex_initial_state(np.full(2, 90.0))
@@ -87,7 +95,13 @@ class DACBOTController(ControllerWrapper):
         self._selection = SelectionState()
         self._last_h1 = self._cpg.outputs[:, 1].copy()
         self._driving = "reflex"
-        super().__init__(env, controller=controller, sensor_failure_time=sensor_failure_time, feedback=feedback)
+        super().__init__(
+            env,
+            controller=controller,
+            sensor_failure_time=sensor_failure_time,
+            feedback=feedback,
+            sensor_filter=sensor_filter,
+        )
 
     def reset_controller(self, rng: np.random.Generator) -> None:
         self.failure.reset()
