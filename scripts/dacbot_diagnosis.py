@@ -7,7 +7,8 @@ Prints, for the reflex controller alone (the rhythm the CPGs learn):
    (the network's role switch, controllers.md 3.3);
 2. the cadence at belt 0.21 / 0.29 / 0.37 m/s for body variants the model card lists as tried: a support frame
    that carries more of the weight, faster or slower motors, a frame stiff in z, softer or stiffer frame springs
-   in pitch and fore-aft; and for the controller's sensor preprocessing (eq. 1) with less lag or none.
+   in pitch and fore-aft; for the controller's sensor preprocessing (eq. 1) with less lag or none; and for a
+   role switch that asks less of the landing knee than the lab's 170 degrees.
 
 All runs are seed 0; the env has no random element. Numbers go on the model card (envs_assets/dacbot/README.md).
 """
@@ -22,12 +23,15 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+import gymnasium as gym  # noqa: E402
 from helpers import preset_run  # noqa: E402
 
+import bioloco_gym  # noqa: E402
 from bioloco_gym.analysis.gait import debounce, leading_touchdowns  # noqa: E402
-from bioloco_gym.bench.rollout import Rollout  # noqa: E402
+from bioloco_gym.bench.rollout import Rollout, rollout  # noqa: E402
 from bioloco_gym.envs.dacbot_body import HIP_ZERO_DEG, KNEE_ZERO_DEG  # noqa: E402
 from bioloco_gym.envs.dacbot_model import BipedTorso, DacbotDesign, VoltageMotor  # noqa: E402
+from bioloco_gym.neural.reflex import ReflexParams  # noqa: E402
 
 BELTS = (0.21, 0.29, 0.37)
 #: The switch threshold of the network (controllers.md 3.3): a leg becomes the stance leg past this knee angle.
@@ -86,6 +90,18 @@ def stride_geometry(run: Rollout, t0: float = 20.0) -> dict[str, float]:
     }
 
 
+def switch_knee_cadence(stance_knee: float) -> str:
+    """Cadence with the network's role switch at another knee angle (a variant of the network, not a keyword)."""
+    hz = []
+    for belt in BELTS:
+        env = gym.make("BioLoco/DACBOT-v0", controller="reflex", belt_speed=belt, max_episode_steps=10**6)
+        env.set_wrapper_attr("reflex", ReflexParams(stance_knee=stance_knee))
+        report = rollout(env, bioloco_gym.hand_tuned(env), 50.0, seed=0).gait_between(30.0, 50.0)
+        env.close()
+        hz.append(f"{1.0 / report.period:.3f}" if report.stepping else "none")
+    return " / ".join(hz)
+
+
 def cadence(design: DacbotDesign | None, **kwargs: float) -> str:
     hz = []
     for belt in BELTS:
@@ -135,6 +151,8 @@ def main() -> None:
     # The controller's preprocessing (eq. 1, w_r 0.8 in the paper: a 0.22 s lag at 20 Hz) with less lag or none.
     for w_r in (0.55, 0.3, 0.0):
         print(f"  sensor filter w_r {w_r}: {cadence(None, sensor_filter=w_r)}")
+    for knee in (150.0, 130.0, 100.0):
+        print(f"  roles switch once the landing knee passes {knee:.0f} deg (lab: 170): {switch_knee_cadence(knee)}")
 
 
 if __name__ == "__main__":
