@@ -83,6 +83,7 @@ def test_bench_speed_tiny_writes_valid_json(tmp_path):
 
     assert {r["env_id"] for r in results} == {*CONTROLLER_ENVS, *BODY_ENVS}
     assert all(r["ratio"] > 0 and set(r["vector"]) == {"1", "2"} for r in results)
+    assert all(r["physics_us_per_env_step"] > 0 and np.isfinite(r["rest_us_per_env_step"]) for r in results)
 
 
 def test_render_cli_writes_one_second_video(tmp_path):

@@ -108,6 +108,10 @@ def env_speed(
         raw_rates.append(_median_rate(run_raw, steps, 1))
     env_rate, raw_rate = statistics.median(env_rates), statistics.median(raw_rates)
     controller_us = _controller_cost_us(env, run_env, steps)
+    # Where an env step's time goes: the physics (at the bare loop's rate), the neural controller's ticks, and the
+    # rest (the body's tick loop and sampling, observation, reward and info, the wrapper stack).
+    step_us = 1e6 / env_rate
+    physics_us = 1e6 / raw_rate  # raw_rate counts env steps' worth of substeps per second
     result: dict[str, Any] = {
         "env_id": env_id,
         "physics_substeps_per_env_step": substeps,
@@ -116,6 +120,9 @@ def env_speed(
         "raw_mj_step_per_s": raw_rate * substeps,
         "ratio": statistics.median(e / r for e, r in zip(env_rates, raw_rates, strict=True)),
         "controller_us_per_env_step": controller_us,
+        "step_us": step_us,
+        "physics_us_per_env_step": physics_us,
+        "rest_us_per_env_step": step_us - physics_us - (controller_us or 0.0),
         "vector": {},
     }
     env.close()
@@ -143,7 +150,7 @@ def bench_speed(
     results = [env_speed(e, **kwargs) for e in env_ids]
     header = (
         f"{'env':32s} {'env steps/s':>12s} {'physics/s':>11s} {'raw mj_step/s':>14s} {'ratio':>6s} "
-        f"{'ctrl us/step':>12s}  vec (env steps/s)"
+        f"{'ctrl us/step':>12s} {'physics us':>10s} {'rest us':>9s}  vec (env steps/s)"
     )
     print(header)
     for r in results:
@@ -152,7 +159,8 @@ def bench_speed(
         ctrl = "-" if cost is None else f"{cost:.0f}"
         print(
             f"{r['env_id']:32s} {r['env_steps_per_s']:12.0f} {r['env_physics_steps_per_s']:11.0f} "
-            f"{r['raw_mj_step_per_s']:14.0f} {r['ratio']:6.2f} {ctrl:>12s}  {vec}"
+            f"{r['raw_mj_step_per_s']:14.0f} {r['ratio']:6.2f} {ctrl:>12s} {r['physics_us_per_env_step']:10.0f} "
+            f"{r['rest_us_per_env_step']:9.0f}  {vec}"
         )
     if out is not None:
         Path(out).parent.mkdir(parents=True, exist_ok=True)
