@@ -71,6 +71,19 @@ def dacbot_run(seconds: float = 60.0, values: tuple[tuple[str, float], ...] = ()
     return preset_run("BioLoco/DACBOT-v0", seconds, values=values, record=record, **kwargs)
 
 
+#: The paper's belt change (section 3.1.2): 0.21 m/s, then 0.37 m/s from 62 s (after a 2 s ramp).
+BELT_CHANGE = ((0.0, 0.21), (60.0, 0.21), (62.0, 0.37))
+
+
+def belt_change_response(run: Rollout) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per CPG, for a run on :data:`BELT_CHANGE`: its frequency (Hz) just before the change, its mean from 10 s after
+    the change on (72 s to the end), and that window's peak-to-peak spread over its mean (how well it settled)."""
+    slow = run.cpg[int(60.0 / run.step_dt) - 1, :, 2]
+    settled = run.cpg[int(72.0 / run.step_dt) :, :, 2]
+    mean = settled.mean(axis=0)
+    return slow, mean, np.ptp(settled, axis=0) / mean
+
+
 def pneumatic_run(seconds: float = 20.0, **kwargs) -> tuple[Rollout, GaitReport]:
     """A ``BioLoco/PneumaticQuadruped-v0`` rollout under its preset and its gait over the last 10 s."""
     run = preset_run("BioLoco/PneumaticQuadruped-v0", seconds, record=("roll", "load_feedback"), **kwargs)

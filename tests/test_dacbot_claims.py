@@ -6,12 +6,13 @@ switches (``info["foot_contact_samples"]``) with DACBOT's contact debounce, CPG 
 
 import numpy as np
 import pytest
-from helpers import dacbot_run
+from helpers import BELT_CHANGE, belt_change_response, dacbot_run
 
 from bioloco_gym.analysis.gait import GaitReport, debounce, leading_touchdowns
 from bioloco_gym.analysis.oscillators import oscillator_phases
 from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.envs.dacbot_body import HIP_ZERO_DEG
+from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN
 
 BELT = 0.21
 #: A neighbourhood of reflex parameters around the preset (G 2.2, Theta_A 95 deg): claims must hold across it.
@@ -107,14 +108,21 @@ def test_after_sensor_failure_the_cpgs_keep_it_walking_for_30_s():
     strict=True,
     reason="known gap (README, DACBOT): on the 0.37 m/s belt the reflex steps more slowly (0.435 -> 0.417 Hz) "
     "and the CPGs follow it down (0.44 -> 0.42 Hz, settled within 10 s); in the paper the cadence rises, 0.45 -> "
-    "0.53 Hz. Here the stance hip is swept by its motor to the rear stop, not carried by the belt",
+    "0.53 Hz. Here the stance hip is swept by its motor to the rear stop, not carried by the belt; only a minority "
+    "of bodies (26 of 200 in scripts/dacbot_body_search.py) let the cadence rise, e.g. BELT_ADAPTIVE_DESIGN (below)",
 )
 def test_faster_belt_raises_the_cpg_frequency_within_10_s():
-    run = dacbot_run(100.0, belt_speed=((0.0, BELT), (60.0, BELT), (62.0, 0.37)))
-    slow = cpg_hz(run, 60.0)
-    settled = run.cpg[int(72.0 / run.step_dt) :, :, 2]
-    assert np.all(settled.mean(axis=0) > 1.05 * slow)
-    assert np.all(np.ptp(settled, axis=0) < 0.02 * settled.mean(axis=0))
+    slow, settled, spread = belt_change_response(dacbot_run(100.0, belt_speed=BELT_CHANGE))
+    assert np.all(settled > 1.05 * slow)
+    assert np.all(spread < 0.02)
+
+
+def test_in_the_belt_adaptive_body_the_cpgs_speed_up_with_the_belt():
+    # The same network and preset in the searched body of the model card (weak, slow hips; a frame that carries part
+    # of the weight): there the reflex cadence follows the belt and the CPGs learn it (measured x1.15, spread 1.9 %,
+    # which sits at the 2 % bound above, so only the rise is asserted; model card, "Belt speed and the body").
+    slow, settled, _ = belt_change_response(dacbot_run(100.0, belt_speed=BELT_CHANGE, design=BELT_ADAPTIVE_DESIGN))
+    assert np.all(settled > 1.1 * slow)
 
 
 # ------------------------------------------------------------------------------------------- asymmetries

@@ -133,6 +133,20 @@ class DacbotDesign:
     knee_motor: VoltageMotor = VoltageMotor()
 
 
+#: A body in which the reflex gait's cadence follows the belt (model card, "Belt speed and the body"): hip motors
+#: slower and weaker than the knee motors, a frame that carries part of the weight (relaxed 1.5 cm above the
+#: standing height) and is soft in pitch. Found by the random body search of ``scripts/dacbot_body_search.py``,
+#: not measured on the robot; the default design stays the model card's (choices 1-4) because in the search the
+#: cadence rises in only a minority of bodies and this one is a searched point.
+BELT_ADAPTIVE_DESIGN = DacbotDesign(
+    torso=BipedTorso(
+        support_x_stiffness=400.0, support_z_stiffness=130.0, support_z_lift=0.015, support_pitch_stiffness=5.0
+    ),
+    hip_motor=VoltageMotor(no_load_speed=4.0, stall_torque=0.45),
+    knee_motor=VoltageMotor(no_load_speed=11.0, stall_torque=1.0),
+)
+
+
 def robot_xml(
     *,
     added_mass: tuple[float, float] = (0.0, 0.0),

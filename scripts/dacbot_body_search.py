@@ -1,0 +1,131 @@
+"""Which DACBOT bodies let the reflex cadence follow the belt: python scripts/dacbot_body_search.py (~6 minutes).
+
+The paper gives DACBOT's size and mass but not its motors or how much of its weight the support frame carries, and
+with the model card's body the cadence does not rise with the belt (``scripts/dacbot_diagnosis.py``). This script
+asks how common a rising cadence is among plausible bodies, with the network and the preset unchanged:
+
+1. a random search (seed 0) over the free body parameters of :class:`~bioloco_gym.envs.dacbot_model.DacbotDesign`:
+   hip and knee motors (free speed, stall torque, each pair drawn on its own), the frame's fore-aft, up-down and
+   pitch springs and how far above the standing height its up-down spring is relaxed (how much weight it carries);
+   for each body the reflex's stride frequency on the 0.21 and the 0.37 m/s belt (50 s runs, gait over 30-50 s),
+   and the share of the bodies that walk alternating on both belts whose cadence rises by more than 5 %, by frame lift;
+2. the searched body :data:`~bioloco_gym.envs.dacbot_model.BELT_ADAPTIVE_DESIGN` under the adaptive controller on
+   the paper's belt change (the run of ``test_faster_belt_raises_the_cpg_frequency_within_10_s``), and the same for
+   bodies within +-10 % of it in every parameter: how often the CPG frequency rises by 5 % and settles within 2 %.
+
+Numbers go on the model card (envs_assets/dacbot/README.md, "Belt speed and the body").
+"""
+
+from __future__ import annotations
+
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from dacbot_diagnosis import reflex_run  # noqa: E402
+from helpers import BELT_CHANGE, belt_change_response, dacbot_run  # noqa: E402
+
+from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN, DacbotDesign  # noqa: E402
+
+#: Search ranges: (low, high, log-uniform) per parameter.
+RANGES: dict[str, tuple[float, float, bool]] = {
+    "hip_speed": (2.5, 8.0, False),
+    "hip_torque": (0.25, 1.0, False),
+    "knee_speed": (3.0, 12.0, False),
+    "knee_torque": (0.3, 1.2, False),
+    "frame_x": (50.0, 1000.0, True),
+    "frame_z": (50.0, 400.0, True),
+    "frame_lift": (0.0, 0.03, False),
+    "frame_pitch": (1.0, 30.0, True),
+}
+LIFT_BANDS = ((0.0, 0.005), (0.005, 0.01), (0.01, 0.02), (0.02, 0.03))
+
+
+def design_from(p: dict[str, float]) -> DacbotDesign:
+    """A body with the given search parameters, everything else the model card's."""
+    base = DacbotDesign()
+    torso = replace(
+        base.torso,
+        support_x_stiffness=p["frame_x"],
+        support_z_stiffness=p["frame_z"],
+        support_z_lift=p["frame_lift"],
+        support_pitch_stiffness=p["frame_pitch"],
+    )
+    hip = replace(base.hip_motor, no_load_speed=p["hip_speed"], stall_torque=p["hip_torque"])
+    knee = replace(base.knee_motor, no_load_speed=p["knee_speed"], stall_torque=p["knee_torque"])
+    return replace(base, torso=torso, hip_motor=hip, knee_motor=knee)
+
+
+def parameters_of(design: DacbotDesign) -> dict[str, float]:
+    """The search parameters of a body (inverse of :func:`design_from`)."""
+    t, h, k = design.torso, design.hip_motor, design.knee_motor
+    return {
+        "hip_speed": h.no_load_speed,
+        "hip_torque": h.stall_torque,
+        "knee_speed": k.no_load_speed,
+        "knee_torque": k.stall_torque,
+        "frame_x": t.support_x_stiffness,
+        "frame_z": t.support_z_stiffness,
+        "frame_lift": t.support_z_lift,
+        "frame_pitch": t.support_pitch_stiffness,
+    }
+
+
+def reflex_cadence(p: dict[str, float]) -> tuple[float, float]:
+    """Stride frequency (Hz) of the reflex on the 0.21 and 0.37 m/s belts; NaN where it falls or does not alternate."""
+    hz = []
+    for belt in (0.21, 0.37):
+        run = reflex_run(50.0, belt, design_from(p))
+        report = run.gait_between(30.0, 50.0)
+        walks = all(report.stepping) and not run.fallen and report.label == "alternating"
+        hz.append(1.0 / report.period if walks else float("nan"))
+    return hz[0], hz[1]
+
+
+def belt_change(p: dict[str, float]) -> tuple[float, float, float]:
+    """Under the adaptive controller on :data:`BELT_CHANGE`: the smaller CPG rise (ratio), the larger spread, and
+    the faster CPG's frequency before the change (Hz; near 2 Hz where the CPGs locked onto a harmonic of the gait)."""
+    slow, settled, spread = belt_change_response(dacbot_run(100.0, belt_speed=BELT_CHANGE, design=design_from(p)))
+    return float(np.min(settled / slow)), float(np.max(spread)), float(np.max(slow))
+
+
+def main(samples: int = 200) -> None:
+    rng = np.random.default_rng(0)
+    bodies = []
+    for _ in range(samples):
+        body = {}
+        for name, (lo, hi, log) in RANGES.items():
+            body[name] = float(10 ** rng.uniform(np.log10(lo), np.log10(hi)) if log else rng.uniform(lo, hi))
+        bodies.append(body)
+    with ProcessPoolExecutor(2) as pool:
+        cadences = list(pool.map(reflex_cadence, bodies))
+        walking = [(b, c) for b, c in zip(bodies, cadences, strict=True) if not np.isnan(c).any()]
+        rising = [(b, c) for b, c in walking if c[1] > 1.05 * c[0]]
+        print(f"{samples} random bodies: {len(walking)} alternate on both belts, {len(rising)} of them rise > 5 %")
+        for lo, hi in LIFT_BANDS:
+            band = [c for b, c in walking if lo <= b["frame_lift"] < hi]
+            up = sum(c[1] > 1.05 * c[0] for c in band)
+            print(f"  frame lift {100 * lo:.1f}-{100 * hi:.1f} cm: {up} of {len(band)} rise")
+
+        searched = parameters_of(BELT_ADAPTIVE_DESIGN)
+        near = [{k: v * float(rng.uniform(0.9, 1.1)) for k, v in searched.items()} for _ in range(20)]
+        own, *others = pool.map(belt_change, [searched, *near])
+    reports = [reflex_run(50.0, belt, BELT_ADAPTIVE_DESIGN).gait_between(30.0, 50.0) for belt in (0.21, 0.29, 0.37)]
+    hz = " / ".join(f"{1.0 / r.period:.3f}" for r in reports)
+    print(f"BELT_ADAPTIVE_DESIGN: reflex {hz} Hz on the 0.21 / 0.29 / 0.37 m/s belts ({reports[0].label})")
+    print(f"  adaptive controller, belt 0.21 -> 0.37 m/s: CPG x{own[0]:.3f}, spread {100 * own[1]:.1f} %")
+    learned = [r for r in others if r[2] < 1.0]  # the CPGs learned the stride, not a harmonic of it
+    print(
+        f"  20 bodies within +-10 %: the CPGs learn the stride in {len(learned)}; of these the CPG rises > 5 % in "
+        f"{sum(r[0] > 1.05 for r in learned)} (median x{np.median([r[0] for r in learned]):.2f}) and also settles "
+        f"within 2 % in {sum(r[0] > 1.05 and r[1] < 0.02 for r in learned)}"
+    )
+
+
+if __name__ == "__main__":
+    main()
