@@ -27,3 +27,19 @@ def test_dacbot_reference_run_keeps_walking_and_slips_less_than_hand_tuned():
     )
     assert learned["fall_rate"] == 0.0 and learned["label"] == "alternating"
     assert learned["walking_speed"] >= 1.2 * hand["walking_speed"]
+
+
+def test_pneumatic_reference_run_keeps_the_speed_on_less_air():
+    # agents/ppo_pneumatic (100 k steps): the reward's power term is the only one it can move on the belt, where the
+    # strings hold the torso's speed; measured cost of transport 75 against 113 over 4 seeds (card).
+    env = gym.make("BioLoco/PneumaticQuadruped-v0", belt_speed=0.75)
+    seeds = (0,)
+
+    def evaluated(name: str) -> dict:
+        runs = evaluate_policy("BioLoco/PneumaticQuadruped-v0", policy_for(env, name), seeds=seeds, belt_speed=0.75)
+        return summarise(runs)
+
+    hand, learned = evaluated("hand-tuned"), evaluated("ppo_pneumatic")
+    assert learned["fall_rate"] == 0.0
+    assert learned["speed"] >= 0.95 * hand["speed"]
+    assert learned["cost_of_transport"] <= 0.85 * hand["cost_of_transport"]
