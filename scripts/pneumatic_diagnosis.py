@@ -28,8 +28,8 @@ from bioloco_gym.envs.pneumatic_model import (
 from bioloco_gym.neural.two_level_cpg import IDX, NEURONS
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from helpers import is_pace, pneumatic_run  # noqa: E402
-from test_pneumatic_claims import OWN_CYCLE_S, PACE_SEEDS, is_pronk  # noqa: E402
+from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
+from test_pneumatic_claims import OWN_CYCLE_S, PACE_SEEDS  # noqa: E402
 from test_two_level_cpg import run as network_alone  # noqa: E402
 
 

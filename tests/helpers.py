@@ -65,6 +65,12 @@ def is_pace(report: GaitReport, tol: float = 0.12) -> bool:
     return phase_pattern(report, together=((LF, LH), (RF, RH)), apart=((LF, RF), (LH, RH)), tol=tol)
 
 
+def is_pronk(report: GaitReport, tol: float = 0.1) -> bool:
+    """The issue's pronk: all four feet touch down within tol cycles of the first."""
+    phases = np.asarray(report.relative_phase)
+    return bool(not np.isnan(phases).any() and all(circular_distance(p, 0.0) <= tol for p in phases))
+
+
 def dacbot_run(seconds: float = 60.0, values: tuple[tuple[str, float], ...] = (), **kwargs) -> Rollout:
     """A ``BioLoco/DACBOT-v0`` rollout under its preset, with some parameter ``values`` replaced."""
     record = ("driving", "foot_slip", "foot_contact", "joint_angles_deg")

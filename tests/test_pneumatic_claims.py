@@ -6,9 +6,9 @@ stated; gait metrics from the foot switches over the last 10 s; the CPG cycle fr
 
 import numpy as np
 import pytest
-from helpers import is_pace, pneumatic_run, preset_run
+from helpers import is_pace, is_pronk, pneumatic_run, preset_run
 
-from bioloco_gym.analysis.gait import GaitReport, circular_distance, gait_report
+from bioloco_gym.analysis.gait import GaitReport, gait_report
 from bioloco_gym.bench.rollout import Rollout
 
 #: The CPG's own cycle at the preset drive (paper 0.47 s; tests/test_two_level_cpg.py measures the model).
@@ -22,11 +22,6 @@ def cpg_cycle_s(run: Rollout) -> float:
     return float(np.mean(np.diff(up))) * run.step_dt if len(up) > 2 else float("nan")
 
 
-def is_pronk(report: GaitReport, tol: float = 0.1) -> bool:
-    phases = np.asarray(report.relative_phase)
-    return bool(not np.isnan(phases).any() and all(circular_distance(p, 0.0) <= tol for p in phases))
-
-
 # ------------------------------------------------------------------------------------- without feedback
 def test_without_feedback_the_four_cpgs_stay_in_phase_and_the_feet_keep_their_cycle():
     run, report = pneumatic_run(feedback=False, belt_speed=1.0)
@@ -38,15 +33,13 @@ def test_without_feedback_the_four_cpgs_stay_in_phase_and_the_feet_keep_their_cy
     assert cpg_cycle_s(run) == pytest.approx(OWN_CYCLE_S, rel=0.02)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known gap (README, pneumatic quadruped): with the CPGs exactly in phase the fore feet touch down "
-    "together but the hind feet 0.31 cycles later (duty 0.11: they barely load the belt), so the footfalls are "
-    "not a pronk; the paper saw the fore feet 'somewhat delayed'",
-)
 def test_without_feedback_the_robot_pronks():
+    # Section 3.1: the CPGs exactly in phase, the four feet touch down together (within 0.1 cycles).
     _, report = pneumatic_run(feedback=False, belt_speed=1.0)
     assert is_pronk(report), report
+    # Mechanism off: with the load feedback on, the same belt gives no pronk (the feedback moves the CPGs apart).
+    _, with_feedback = pneumatic_run(feedback=True, belt_speed=1.0)
+    assert not is_pronk(with_feedback), with_feedback
 
 
 # ----------------------------------------------------------------------------------------- with feedback
@@ -94,35 +87,12 @@ def test_with_feedback_a_pace_emerges_and_holds_for_30_s(seed):
     assert not is_pace(without), without
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known gap (README, pneumatic quadruped): the mean footfall phases pace, but the hind feet, which "
-    "barely load the belt (duty 0.11-0.17), vary from stride to stride by 0.17 (seed 0) to 0.21 cycles (seeds 1-3), "
-    "over the 0.125 the gait label allows, so the benchmark labels the footfalls irregular; the CPGs themselves "
-    "pace with a spread of 0.03",
-)
 def test_the_pace_is_steady_stride_by_stride():
     _, report = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75)
     assert report.label == "pace", report
 
 
-#: Seed 1: the roll's strongest oscillation is a slow wobble, not the pace cycle (measured, README).
-ROLL_SEEDS = [
-    0,
-    pytest.param(
-        1,
-        marks=pytest.mark.xfail(
-            strict=True,
-            reason="known gap (README, pneumatic quadruped): in seed 1 "
-            "the roll's strongest oscillation is a 1.25 s wobble, not the 0.53 s pace cycle",
-        ),
-    ),
-    2,
-    3,
-]
-
-
-@pytest.mark.parametrize("seed", ROLL_SEEDS)
+@pytest.mark.parametrize("seed", PACE_SEEDS)
 def test_the_body_roll_oscillates_with_the_pace_cycle(seed):
     run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75)
     assert roll_period_s(run) == pytest.approx(report.period, rel=0.1)

@@ -62,6 +62,6 @@ def test_a_design_variant_changes_the_model():
     stops = {
         name: variant.model.joint(f"{name}").solref[0] for name in ("LF_scapula", "RF_elbow", "LH_hip", "RH_ankle")
     }
-    assert stops == {"LF_scapula": 0.1, "RF_elbow": 0.1, "LH_hip": 0.02, "RH_ankle": 0.02}
-    assert default.model.joint("LF_scapula").solref[0] == 0.02
-    assert variant.muscle.fill_tau_s == 0.02 and default.muscle.fill_tau_s == 0.04
+    assert stops == {"LF_scapula": 0.1, "RF_elbow": 0.1, "LH_hip": 0.03, "RH_ankle": 0.03}
+    assert default.model.joint("LF_scapula").solref[0] == 0.03
+    assert variant.muscle.fill_tau_s == 0.02 and default.muscle.fill_tau_s == 0.05

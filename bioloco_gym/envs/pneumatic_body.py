@@ -12,9 +12,9 @@ Action (24, Box(-1, 1)): the valve duty of every muscle, legs ``LF, RF, LH, RH``
 fills the muscle ((a + 1) / 2); for the rest of the window it vents (section 2.3.2).
 
 Muscles: pressure relaxes towards the 0.6 MPa supply while the valve fills and towards atmosphere while it vents,
-first order with tau 40 ms; tension from pressure and contraction by the McKibben law of
-:func:`~bioloco_gym.envs.pneumatics.mckibben_force` (800 N at 0.6 MPa and no contraction, 0 at 34 %), applied to
-the muscle's tendon every 2 ms control tick.
+first order with tau 50 ms (the design's ``muscle.fill_tau_s``); tension from pressure and contraction by the
+McKibben law of :func:`~bioloco_gym.envs.pneumatics.mckibben_force` (800 N at 0.6 MPa and no contraction, 0 at
+34 %), applied to the muscle's tendon every 2 ms control tick.
 
 Observation (57, float32): joint angles (12, rad, 0 = standing, positive = extension), joint velocities (12),
 muscle pressures / 0.6 MPa (24), foot switches (4, 0/1), IMU roll and pitch (rad, right side down and nose down

@@ -45,7 +45,7 @@ class PneumaticLeg:
         lengths: Link lengths.
         angles: Standing link angles (a cat-like zig-zag).
         masses: Link masses.
-        joint_range: Range of every joint about standing (+-30 deg, the prototype's range).
+        joint_range: Range of every joint about standing (+-45 deg; model card choice 1 and "Body search").
         damping: Joint damping, N·m·s/rad (muscle and joint viscosity).
         moment_arm: Moment arm of every muscle about every joint it crosses.
         stop_time_constant: Time constant (s) of MuJoCo's joint-limit constraint, i.e. how hard the joint stops
@@ -56,10 +56,10 @@ class PneumaticLeg:
     lengths: tuple[float, float, float]
     angles: tuple[float, float, float]
     masses: tuple[float, float, float] = (0.2, 0.18, 0.12)
-    joint_range: float = math.radians(30.0)
-    damping: float = 0.5
-    moment_arm: float = 0.012
-    stop_time_constant: float = 0.02
+    joint_range: float = math.radians(45.0)
+    damping: float = 1.0
+    moment_arm: float = 0.015
+    stop_time_constant: float = 0.03
 
     def __post_init__(self) -> None:
         if min(*self.lengths, *self.masses, self.moment_arm, self.stop_time_constant) <= 0 or self.damping < 0:
@@ -102,14 +102,15 @@ class PneumaticTorso:
         size: Length (x), width (y), height (z) of the torso box (paper: 520 x 280 mm).
         mass: Torso mass: 7.4 kg minus the legs.
         string_stiffness: Each elastic string, N/m (tension only).
-        string_sag: How far below the running height the strings alone would hold the torso (paper: ~50 mm).
+        string_sag: How far below the standing height the strings alone would hold the torso (the paper: ~50 mm
+            below the running height; model card choice 7).
         string_height: Height of the string anchors above the torso's running position.
     """
 
     size: tuple[float, float, float] = (0.52, 0.28, 0.08)
     mass: float = 5.4
-    string_stiffness: float = 500.0
-    string_sag: float = 0.05
+    string_stiffness: float = 700.0
+    string_sag: float = 0.075
     string_height: float = 0.6
 
     def __post_init__(self) -> None:
@@ -136,7 +137,7 @@ class PneumaticDesign:
     fore: PneumaticLeg = FORE_LEG
     hind: PneumaticLeg = HIND_LEG
     torso: PneumaticTorso = PneumaticTorso()
-    muscle: MuscleParams = MuscleParams()
+    muscle: MuscleParams = MuscleParams(fill_tau_s=0.05)
 
 
 def muscle_table(leg: PneumaticLeg) -> list[tuple[str, dict[int, float]]]:

@@ -21,13 +21,13 @@
       <site name="torso_rear" pos="-0.240 0.000 0.040" size="0.01"/>
       <camera name="track" mode="trackcom" pos="0.3 -1.4 0.5" xyaxes="1 0.2 0 0 0.3 1"/>
       <body name="LF_scapula_link" pos="0.2200 0.1100 -0.0400">
-        <joint name="LF_scapula" axis="0 1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001" solreflimit="0.02 1"/>
+        <joint name="LF_scapula" axis="0 1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
         <geom class="link" type="capsule" size="0.012" fromto="0 0 0 0.03078 0 -0.08457" mass="0.2"/>
         <body name="LF_shoulder_link" pos="0.03078 0 -0.08457">
-          <joint name="LF_shoulder" axis="0 -1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001" solreflimit="0.02 1"/>
+          <joint name="LF_shoulder" axis="0 -1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
           <geom class="link" type="capsule" size="0.012" fromto="0 0 0 -0.06000 0 -0.10392" mass="0.18"/>
           <body name="LF_elbow_link" pos="-0.06000 0 -0.10392">
-            <joint name="LF_elbow" axis="0 1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001" solreflimit="0.02 1"/>
+            <joint name="LF_elbow" axis="0 1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
             <geom class="link" type="capsule" size="0.012" fromto="0 0 0 0.01046 0 -0.11954" mass="0.12"/>
             <geom name="LF_foot" class="foot" type="sphere" size="0.02" pos="0.01046 0 -0.11954" mass="0.02"/>
             <site name="LF_foot_site" type="sphere" pos="0.01046 0 -0.11954" size="0.024" rgba="0 0 0 0"/>
@@ -35,13 +35,13 @@
         </body>
       </body>
       <body name="RF_scapula_link" pos="0.2200 -0.1100 -0.0400">
-        <joint name="RF_scapula" axis="0 1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001" solreflimit="0.02 1"/>
+        <joint name="RF_scapula" axis="0 1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
         <geom class="link" type="capsule" size="0.012" fromto="0 0 0 0.03078 0 -0.08457" mass="0.2"/>
         <body name="RF_shoulder_link" pos="0.03078 0 -0.08457">
-          <joint name="RF_shoulder" axis="0 -1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001" solreflimit="0.02 1"/>
+          <joint name="RF_shoulder" axis="0 -1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
           <geom class="link" type="capsule" size="0.012" fromto="0 0 0 -0.06000 0 -0.10392" mass="0.18"/>
           <body name="RF_elbow_link" pos="-0.06000 0 -0.10392">
-            <joint name="RF_elbow" axis="0 1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001" solreflimit="0.02 1"/>
+            <joint name="RF_elbow" axis="0 1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
             <geom class="link" type="capsule" size="0.012" fromto="0 0 0 0.01046 0 -0.11954" mass="0.12"/>
             <geom name="RF_foot" class="foot" type="sphere" size="0.02" pos="0.01046 0 -0.11954" mass="0.02"/>
             <site name="RF_foot_site" type="sphere" pos="0.01046 0 -0.11954" size="0.024" rgba="0 0 0 0"/>
@@ -49,13 +49,13 @@
         </body>
       </body>
       <body name="LH_hip_link" pos="-0.2200 0.1100 -0.0400">
-        <joint name="LH_hip" axis="0 1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001" solreflimit="0.02 1"/>
+        <joint name="LH_hip" axis="0 1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
         <geom class="link" type="capsule" size="0.012" fromto="0 0 0 0.07000 0 -0.12124" mass="0.2"/>
         <body name="LH_knee_link" pos="0.07000 0 -0.12124">
-          <joint name="LH_knee" axis="0 -1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001" solreflimit="0.02 1"/>
+          <joint name="LH_knee" axis="0 -1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
           <geom class="link" type="capsule" size="0.012" fromto="0 0 0 -0.08356 0 -0.09959" mass="0.18"/>
           <body name="LH_ankle_link" pos="-0.08356 0 -0.09959">
-            <joint name="LH_ankle" axis="0 1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001" solreflimit="0.02 1"/>
+            <joint name="LH_ankle" axis="0 1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
             <geom class="link" type="capsule" size="0.012" fromto="0 0 0 0.03078 0 -0.08457" mass="0.12"/>
             <geom name="LH_foot" class="foot" type="sphere" size="0.02" pos="0.03078 0 -0.08457" mass="0.02"/>
             <site name="LH_foot_site" type="sphere" pos="0.03078 0 -0.08457" size="0.024" rgba="0 0 0 0"/>
@@ -63,13 +63,13 @@
         </body>
       </body>
       <body name="RH_hip_link" pos="-0.2200 -0.1100 -0.0400">
-        <joint name="RH_hip" axis="0 1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001" solreflimit="0.02 1"/>
+        <joint name="RH_hip" axis="0 1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
         <geom class="link" type="capsule" size="0.012" fromto="0 0 0 0.07000 0 -0.12124" mass="0.2"/>
         <body name="RH_knee_link" pos="0.07000 0 -0.12124">
-          <joint name="RH_knee" axis="0 -1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001" solreflimit="0.02 1"/>
+          <joint name="RH_knee" axis="0 -1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
           <geom class="link" type="capsule" size="0.012" fromto="0 0 0 -0.08356 0 -0.09959" mass="0.18"/>
           <body name="RH_ankle_link" pos="-0.08356 0 -0.09959">
-            <joint name="RH_ankle" axis="0 1 0" range="-0.5236 0.5236" damping="0.5" armature="0.001" solreflimit="0.02 1"/>
+            <joint name="RH_ankle" axis="0 1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
             <geom class="link" type="capsule" size="0.012" fromto="0 0 0 0.03078 0 -0.08457" mass="0.12"/>
             <geom name="RH_foot" class="foot" type="sphere" size="0.02" pos="0.03078 0 -0.08457" mass="0.02"/>
             <site name="RH_foot_site" type="sphere" pos="0.03078 0 -0.08457" size="0.024" rgba="0 0 0 0"/>
@@ -80,90 +80,90 @@
   </worldbody>
   <tendon>
     <fixed name="LF_prox_flexor">
-      <joint joint="LF_scapula" coef="0.012"/>
+      <joint joint="LF_scapula" coef="0.015"/>
     </fixed>
     <fixed name="LF_prox_extensor">
-      <joint joint="LF_scapula" coef="-0.012"/>
+      <joint joint="LF_scapula" coef="-0.015"/>
     </fixed>
     <fixed name="LF_mid_flexor">
-      <joint joint="LF_shoulder" coef="0.012"/>
+      <joint joint="LF_shoulder" coef="0.015"/>
     </fixed>
     <fixed name="LF_mid_extensor">
-      <joint joint="LF_shoulder" coef="-0.012"/>
+      <joint joint="LF_shoulder" coef="-0.015"/>
     </fixed>
     <fixed name="LF_biarticular_flexor">
-      <joint joint="LF_shoulder" coef="-0.012"/>
-      <joint joint="LF_elbow" coef="0.012"/>
+      <joint joint="LF_shoulder" coef="-0.015"/>
+      <joint joint="LF_elbow" coef="0.015"/>
     </fixed>
     <fixed name="LF_biarticular_extensor">
-      <joint joint="LF_shoulder" coef="0.012"/>
-      <joint joint="LF_elbow" coef="-0.012"/>
+      <joint joint="LF_shoulder" coef="0.015"/>
+      <joint joint="LF_elbow" coef="-0.015"/>
     </fixed>
     <fixed name="RF_prox_flexor">
-      <joint joint="RF_scapula" coef="0.012"/>
+      <joint joint="RF_scapula" coef="0.015"/>
     </fixed>
     <fixed name="RF_prox_extensor">
-      <joint joint="RF_scapula" coef="-0.012"/>
+      <joint joint="RF_scapula" coef="-0.015"/>
     </fixed>
     <fixed name="RF_mid_flexor">
-      <joint joint="RF_shoulder" coef="0.012"/>
+      <joint joint="RF_shoulder" coef="0.015"/>
     </fixed>
     <fixed name="RF_mid_extensor">
-      <joint joint="RF_shoulder" coef="-0.012"/>
+      <joint joint="RF_shoulder" coef="-0.015"/>
     </fixed>
     <fixed name="RF_biarticular_flexor">
-      <joint joint="RF_shoulder" coef="-0.012"/>
-      <joint joint="RF_elbow" coef="0.012"/>
+      <joint joint="RF_shoulder" coef="-0.015"/>
+      <joint joint="RF_elbow" coef="0.015"/>
     </fixed>
     <fixed name="RF_biarticular_extensor">
-      <joint joint="RF_shoulder" coef="0.012"/>
-      <joint joint="RF_elbow" coef="-0.012"/>
+      <joint joint="RF_shoulder" coef="0.015"/>
+      <joint joint="RF_elbow" coef="-0.015"/>
     </fixed>
     <fixed name="LH_prox_flexor">
-      <joint joint="LH_hip" coef="0.012"/>
+      <joint joint="LH_hip" coef="0.015"/>
     </fixed>
     <fixed name="LH_prox_extensor">
-      <joint joint="LH_hip" coef="-0.012"/>
+      <joint joint="LH_hip" coef="-0.015"/>
     </fixed>
     <fixed name="LH_mid_flexor">
-      <joint joint="LH_knee" coef="0.012"/>
+      <joint joint="LH_knee" coef="0.015"/>
     </fixed>
     <fixed name="LH_mid_extensor">
-      <joint joint="LH_knee" coef="-0.012"/>
+      <joint joint="LH_knee" coef="-0.015"/>
     </fixed>
     <fixed name="LH_biarticular_flexor">
-      <joint joint="LH_knee" coef="-0.012"/>
-      <joint joint="LH_ankle" coef="0.012"/>
+      <joint joint="LH_knee" coef="-0.015"/>
+      <joint joint="LH_ankle" coef="0.015"/>
     </fixed>
     <fixed name="LH_biarticular_extensor">
-      <joint joint="LH_knee" coef="0.012"/>
-      <joint joint="LH_ankle" coef="-0.012"/>
+      <joint joint="LH_knee" coef="0.015"/>
+      <joint joint="LH_ankle" coef="-0.015"/>
     </fixed>
     <fixed name="RH_prox_flexor">
-      <joint joint="RH_hip" coef="0.012"/>
+      <joint joint="RH_hip" coef="0.015"/>
     </fixed>
     <fixed name="RH_prox_extensor">
-      <joint joint="RH_hip" coef="-0.012"/>
+      <joint joint="RH_hip" coef="-0.015"/>
     </fixed>
     <fixed name="RH_mid_flexor">
-      <joint joint="RH_knee" coef="0.012"/>
+      <joint joint="RH_knee" coef="0.015"/>
     </fixed>
     <fixed name="RH_mid_extensor">
-      <joint joint="RH_knee" coef="-0.012"/>
+      <joint joint="RH_knee" coef="-0.015"/>
     </fixed>
     <fixed name="RH_biarticular_flexor">
-      <joint joint="RH_knee" coef="-0.012"/>
-      <joint joint="RH_ankle" coef="0.012"/>
+      <joint joint="RH_knee" coef="-0.015"/>
+      <joint joint="RH_ankle" coef="0.015"/>
     </fixed>
     <fixed name="RH_biarticular_extensor">
-      <joint joint="RH_knee" coef="0.012"/>
-      <joint joint="RH_ankle" coef="-0.012"/>
+      <joint joint="RH_knee" coef="0.015"/>
+      <joint joint="RH_ankle" coef="-0.015"/>
     </fixed>
-    <spatial name="string_front" stiffness="500.0" springlength="0 0.5766" width="0.003" rgba="0.9 0.9 0.2 1">
+    <spatial name="string_front" stiffness="700.0" springlength="0 0.6226" width="0.003" rgba="0.9 0.9 0.2 1">
       <site site="anchor_front"/>
       <site site="torso_front"/>
     </spatial>
-    <spatial name="string_rear" stiffness="500.0" springlength="0 0.5766" width="0.003" rgba="0.9 0.9 0.2 1">
+    <spatial name="string_rear" stiffness="700.0" springlength="0 0.6226" width="0.003" rgba="0.9 0.9 0.2 1">
       <site site="anchor_rear"/>
       <site site="torso_rear"/>
     </spatial>

@@ -1,0 +1,113 @@
+"""Which quadruped bodies pronk without feedback, and do they pace with it: python scripts/pneumatic_body_search.py.
+
+About 10 minutes on 2 cores. The paper leaves the leg mechanics open (moment arms, joint damping and stops, the
+strings' stiffness and sag, the valves' filling time), and with the model card's body the feet do not pronk without
+feedback: the hind feet touch down ~0.3 cycles after the fore feet (``scripts/pneumatic_diagnosis.py``). The
+network and the preset stay as they are; the body varies:
+
+1. a random search (seed 0) over those parameters, one value for all four legs each: per body the footfalls of a
+   20 s run without feedback on the 1.0 m/s belt (the test's pronk run): the largest distance of a foot from the
+   first one's phase (cycles; a pronk is <= 0.1) and the footfall cycle against the CPG's own;
+2. for the bodies that come closest to a pronk, the test's pace run: feedback on, 0.75 m/s, 30 s, seeds 0 and 1.
+
+Numbers go on the model card (envs_assets/pneumatic_quadruped/README.md, "Body search").
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
+from test_pneumatic_claims import OWN_CYCLE_S  # noqa: E402
+
+from bioloco_gym.analysis.gait import circular_distance  # noqa: E402
+from bioloco_gym.envs.pneumatic_model import PneumaticDesign  # noqa: E402
+
+#: Search ranges: (low, high, log-uniform) per parameter.
+RANGES: dict[str, tuple[float, float, bool]] = {
+    "moment_arm": (0.008, 0.03, True),
+    "damping": (0.05, 1.0, True),
+    "stop_time_constant": (0.02, 0.2, True),
+    "joint_range_deg": (25.0, 45.0, False),
+    "string_stiffness": (150.0, 1000.0, True),
+    "string_sag": (0.03, 0.12, False),
+    "fill_tau_s": (0.02, 0.06, False),
+}
+SAMPLES = 120
+#: How many of the bodies closest to a pronk get the pace runs.
+PACE_CHECKED = 8
+
+
+def design_from(p: dict[str, float]) -> PneumaticDesign:
+    """A body with the given search parameters (the same for fore and hind legs), the rest the model card's."""
+    base = PneumaticDesign()
+    legs = {
+        "moment_arm": p["moment_arm"],
+        "damping": p["damping"],
+        "stop_time_constant": p["stop_time_constant"],
+        "joint_range": math.radians(p["joint_range_deg"]),
+    }
+    return replace(
+        base,
+        fore=replace(base.fore, **legs),
+        hind=replace(base.hind, **legs),
+        torso=replace(base.torso, string_stiffness=p["string_stiffness"], string_sag=p["string_sag"]),
+        muscle=replace(base.muscle, fill_tau_s=p["fill_tau_s"]),
+    )
+
+
+def pronk_run(p: dict[str, float]) -> tuple[float, float, bool]:
+    """Without feedback, 1.0 m/s: (largest footfall distance from LF in cycles, footfall cycle / CPG cycle, fell)."""
+    run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design_from(p))
+    phases = np.asarray(report.relative_phase)
+    spread = float(max(circular_distance(x, 0.0) for x in phases)) if not np.isnan(phases).any() else float("nan")
+    return spread, report.period / OWN_CYCLE_S, run.fallen
+
+
+def pace_runs(p: dict[str, float]) -> int:
+    """Of seeds 0 and 1, how many pace (feet) for 30 s without a fall with feedback on the 0.75 m/s belt."""
+    paced = 0
+    for seed in (0, 1):
+        run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design_from(p))
+        paced += int(is_pace(report) and not run.fallen)
+    return paced
+
+
+def main() -> None:
+    rng = np.random.default_rng(0)
+    bodies = []
+    for _ in range(SAMPLES):
+        body = {}
+        for name, (lo, hi, log) in RANGES.items():
+            body[name] = float(10 ** rng.uniform(np.log10(lo), np.log10(hi)) if log else rng.uniform(lo, hi))
+        bodies.append(body)
+    with ProcessPoolExecutor(2) as pool:
+        results = list(pool.map(pronk_run, bodies))
+        standing = [(b, r) for b, r in zip(bodies, results, strict=True) if not r[2] and not np.isnan(r[0])]
+        spreads = np.array([r[0] for _, r in standing])
+        print(f"{SAMPLES} random bodies, no feedback, 1.0 m/s: {len(standing)} step without a fall")
+        for tol in (0.1, 0.15, 0.2, 0.3):
+            print(f"  all four feet within {tol} cycles of LF: {int(np.sum(spreads <= tol))}")
+        pronks = sum(
+            is_pronk(pneumatic_run(feedback=False, belt_speed=1.0, design=design_from(b))[1]) and abs(r[1] - 1.0) <= 0.1
+            for b, r in standing
+            if r[0] <= 0.1
+        )
+        print(f"  pronk by the test's criterion (and the footfall cycle within 10 % of the CPG's): {pronks}")
+        closest = sorted(standing, key=lambda item: item[1][0])[:PACE_CHECKED]
+        paces = list(pool.map(pace_runs, [b for b, _ in closest]))
+    print(f"the {PACE_CHECKED} bodies closest to a pronk, with feedback at 0.75 m/s (seeds 0, 1 pacing):")
+    for (body, (spread, cycle, _)), paced in zip(closest, paces, strict=True):
+        values = ", ".join(f"{k} {v:.3g}" for k, v in body.items())
+        print(f"  spread {spread:.2f} cycles, cycle x{cycle:.2f}; pace {paced}/2; {values}")
+
+
+if __name__ == "__main__":
+    main()
