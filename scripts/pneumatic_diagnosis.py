@@ -1,11 +1,11 @@
-"""Why the pneumatic quadruped does not pronk or pace: python scripts/pneumatic_diagnosis.py (about 10 s).
+"""Where the pneumatic quadruped's body stands: python scripts/pneumatic_diagnosis.py (about a minute).
 
 Prints the numbers of the model card's "Diagnosis" (envs_assets/pneumatic_quadruped/README.md, Status): how much of
 the weight the feet carry, in which neural phase each foot is on the belt, the mean joint angles per neural phase, the
 motoneuron outputs per phase of the neural model alone, the torso's bounce on its strings, how often the joints sit on
 their stops, and whether the leg-load estimate tracks the foot force. Records every 2 ms control tick of a 20 s run
 without feedback on the 1.0 m/s belt (the paper's pronk condition) and of one with feedback on the 0.75 m/s belt, and
-uses their last 10 s. Then (about a minute) the body variant the fifth session tried: softer joint stops
+uses their last 10 s. Then the body variant the fifth session tried: harder and softer joint stops
 (``PneumaticDesign`` through the env's ``design`` keyword), judged by the tests' pace and pronk criteria.
 """
 
@@ -106,7 +106,7 @@ def main() -> None:
         f"with feedback (0.75 m/s): leg-load estimate {fed['load'].min():.0f}-{fed['load'].max():.0f} N, correlation "
         f"with the foot force per leg {np.round(correlation, 2)}"
     )
-    print("softer joint stops (joint-limit time constant; model card default 0.02 s, a hard stop):")
+    print(f"joint stops (joint-limit time constant; model card {FORE_LEG.stop_time_constant} s, 0.02 s hardest):")
     for stop in (0.02, 0.05, 0.1, 0.2):
         design = PneumaticDesign(
             fore=replace(FORE_LEG, stop_time_constant=stop), hind=replace(HIND_LEG, stop_time_constant=stop)

@@ -100,9 +100,9 @@ def test_the_body_roll_oscillates_with_the_pace_cycle(seed):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="known gap (README, pneumatic quadruped): with feedback the footfall cycle is 0.483 s against the "
-    "CPG's own 0.471 s (+3 %; paper 0.47 -> 0.58 s, +23 %); the larger feedback gains that would lengthen "
-    "stance scatter the pace here (model card, 'Feedback gain')",
+    reason="known gap (README, pneumatic quadruped): with feedback the footfall cycle is 0.478 s against the "
+    "CPG's own 0.472 s (+1 %; paper 0.47 -> 0.58 s, +23 %); the leg-load estimate does not rise in stance, and "
+    "no feedback gain up to 2.0 lengthens the cycle (model card, 'Feedback gain')",
 )
 def test_with_feedback_the_cycle_lengthens_by_at_least_10_percent():
     _, report = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75)
@@ -113,7 +113,7 @@ def test_with_feedback_the_cycle_lengthens_by_at_least_10_percent():
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (README, pneumatic quadruped): the strong network (alpha -0.1, beta +0.1) with feedback "
-    "paces steadily here (phases 0.52, 0.05, 0.53; 0.564 s cycle; no fall in 20 s), where the paper's robot "
+    "paces steadily here (phases 0.50, 0.90, 0.41; 0.538 s cycle; no fall in 20 s), where the paper's robot "
     "could not run",
 )
 def test_strong_coupling_does_not_hold_a_steady_pace():
@@ -124,10 +124,9 @@ def test_strong_coupling_does_not_hold_a_steady_pace():
 # ------------------------------------------------------------------------------------------ the load sensor
 @pytest.mark.xfail(
     strict=True,
-    reason="known gap (README, pneumatic quadruped): the two-joint extensor's tension (177-364 N) follows its "
-    "valve, not the leg's load: its correlation with the foot force is -0.27 to -0.18 per leg; the joints sit on "
-    "their stops a third of the time, and the stops take load the muscle does not feel. The feedback acts as a "
-    "stance gate only",
+    reason="known gap (README, pneumatic quadruped): the two-joint extensor's tension (121-334 N) is higher in "
+    "swing than in stance: its correlation with the foot force is -0.41 to -0.32 per leg (its valve keeps it "
+    "pressurised into swing). The feedback acts as a stance gate only",
 )
 def test_the_leg_load_estimate_tracks_the_foot_force():
     # Section 2.1: the leg load is estimated from the two-joint muscle; the pace mechanism needs it to rise on
