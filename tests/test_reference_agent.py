@@ -31,7 +31,7 @@ def test_dacbot_reference_run_keeps_walking_and_slips_less_than_hand_tuned():
 
 def test_pneumatic_reference_run_keeps_the_speed_on_less_air():
     # agents/ppo_pneumatic (100 k steps): the reward's power term is the only one it can move on the belt, where the
-    # strings hold the torso's speed; measured cost of transport 75 against 113 over 4 seeds (card).
+    # strings hold the torso's speed; measured cost of transport 64 against 101 over 4 seeds (card).
     env = gym.make("BioLoco/PneumaticQuadruped-v0", belt_speed=0.75)
     seeds = (0,)
 
