@@ -27,6 +27,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from body_search import random_bodies  # noqa: E402
 from dacbot_diagnosis import reflex_run  # noqa: E402
 from helpers import BELT_CHANGE, belt_change_response, dacbot_run  # noqa: E402
 
@@ -96,12 +97,7 @@ def belt_change(p: dict[str, float]) -> tuple[float, float, float]:
 
 def main(samples: int = 200) -> None:
     rng = np.random.default_rng(0)
-    bodies = []
-    for _ in range(samples):
-        body = {}
-        for name, (lo, hi, log) in RANGES.items():
-            body[name] = float(10 ** rng.uniform(np.log10(lo), np.log10(hi)) if log else rng.uniform(lo, hi))
-        bodies.append(body)
+    bodies = random_bodies(RANGES, samples, rng)
     with ProcessPoolExecutor(2) as pool:
         cadences = list(pool.map(reflex_cadence, bodies))
         walking = [(b, c) for b, c in zip(bodies, cadences, strict=True) if not np.isnan(c).any()]

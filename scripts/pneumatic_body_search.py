@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from body_search import random_bodies  # noqa: E402
 from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
 from test_pneumatic_claims import OWN_CYCLE_S  # noqa: E402
 
@@ -82,12 +83,7 @@ def pace_runs(p: dict[str, float]) -> int:
 
 def main() -> None:
     rng = np.random.default_rng(0)
-    bodies = []
-    for _ in range(SAMPLES):
-        body = {}
-        for name, (lo, hi, log) in RANGES.items():
-            body[name] = float(10 ** rng.uniform(np.log10(lo), np.log10(hi)) if log else rng.uniform(lo, hi))
-        bodies.append(body)
+    bodies = random_bodies(RANGES, SAMPLES, rng)
     with ProcessPoolExecutor(2) as pool:
         results = list(pool.map(pronk_run, bodies))
         standing = [(b, r) for b, r in zip(bodies, results, strict=True) if not r[2] and not np.isnan(r[0])]

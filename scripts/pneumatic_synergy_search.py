@@ -22,6 +22,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
+from body_search import random_bodies  # noqa: E402
 from helpers import is_pace, pneumatic_run, preset_run  # noqa: E402
 
 import bioloco_gym.neural.two_level_cpg as network  # noqa: E402
@@ -62,12 +63,7 @@ def pace_and_load(p: dict[str, float]) -> tuple[list[tuple[bool, float]], list[f
 def main() -> None:
     use_paper_synergy()
     rng = np.random.default_rng(1)
-    bodies = []
-    for _ in range(160):
-        body = {}
-        for name, (lo, hi, log) in search.RANGES.items():
-            body[name] = float(10 ** rng.uniform(np.log10(lo), np.log10(hi)) if log else rng.uniform(lo, hi))
-        bodies.append(body)
+    bodies = random_bodies(search.RANGES, 160, rng)
     with ProcessPoolExecutor(2) as pool:
         results = list(pool.map(search.pronk_run, bodies))
         stepping = [
