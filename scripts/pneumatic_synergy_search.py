@@ -1,14 +1,16 @@
 """The paper's touch-down synergy in the motor map, over random bodies: python scripts/pneumatic_synergy_search.py.
 
-About 3 minutes on 2 cores. The seed (section 3.2, Fig. 10) says that when PF_td bursts, "Mn_1 for the scapula
+About 7 minutes on 2 cores. The seed (section 3.2, Fig. 10) says that when PF_td bursts, "Mn_1 for the scapula
 flexor, M_4 for the shoulder extensor, and M_6 for the two-joint muscle" burst strongly. The shipped fill-in motor
 map (``bioloco_gym.neural.two_level_cpg.EXCITATORY``) drives Mn4 from PF_td but Mn6, the two-joint extensor whose
 tension is the leg-load estimate, from PF_st and the lift-off neuron PF_lo, which keeps that muscle pressurised
 into swing (model card, Status: the estimate runs against the load). This study replaces PF_lo -> Mn6 by the
 paper's PF_td -> Mn6 (1.3) and adds PF_td -> Mn1 (1.0) — a variant of the network, patched into this process only,
-not a shipped option — and repeats the body search of ``scripts/pneumatic_body_search.py`` (seed 1, 160 bodies):
-how many pronk, and for the 12 closest to a pronk whether they pace (seeds 0-1, 30 s, 0.75 m/s), their footfall
-cycle and the correlation of the leg-load estimate with the foot force.
+not a shipped option — and repeats the body search of ``scripts/pneumatic_body_search.py`` (seed 2, 400 bodies):
+how many pronk (the test's criterion and cycle), and for every one that does, the claims it was not selected for:
+whether it paces (seeds 0-1, 30 s, 0.75 m/s), its footfall cycle against its CPGs' own (the paper: +23 %), the
+correlation of the leg-load estimate with the foot force (the sensor test asks > 0.5), and whether the strong network
+fails to hold a steady pace (the paper: it falls).
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
 from body_search import random_bodies  # noqa: E402
 from helpers import is_pace, pneumatic_run, preset_run  # noqa: E402
+from test_pneumatic_claims import cpg_cycle_s  # noqa: E402
 
 import bioloco_gym.neural.two_level_cpg as network  # noqa: E402
 
@@ -41,13 +44,16 @@ def use_paper_synergy() -> None:
     network._A[:] = network._matrix(tuple((pre, post, w) for (pre, post), w in edges.items()))
 
 
-def pace_and_load(p: dict[str, float]) -> tuple[list[tuple[bool, float]], list[float]]:
-    """(pace?, footfall cycle s) for seeds 0 and 1, and the per-leg load-force correlation (seed 0, 20 s)."""
+def other_claims(p: dict[str, float]) -> tuple[list[bool], list[float], list[float], bool]:
+    """For one body: pace in seeds 0 and 1, their footfall cycles over the CPGs' own cycle, the per-leg load-force
+    correlation (seed 0, 20 s) and whether the strong network fails to pace (falls or does not pace, 20 s)."""
     design = search.design_from(p)
-    paces = []
+    paces, cycles = [], []
+    without, _ = pneumatic_run(feedback=False, belt_speed=1.0, design=design)
     for seed in (0, 1):
         run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design)
-        paces.append((bool(is_pace(report) and not run.fallen), round(report.period, 3)))
+        paces.append(bool(is_pace(report) and not run.fallen))
+        cycles.append(round(report.period / cpg_cycle_s(without), 3))
     run = preset_run(
         "BioLoco/PneumaticQuadruped-v0",
         20.0,
@@ -57,29 +63,37 @@ def pace_and_load(p: dict[str, float]) -> tuple[list[tuple[bool, float]], list[f
         design=design,
     )
     load, force = run.infos["leg_load"][-200:], run.infos["foot_force"][-200:]
-    return paces, [round(float(np.corrcoef(load[:, leg], force[:, leg])[0, 1]), 2) for leg in range(4)]
+    correlation = [round(float(np.corrcoef(load[:, leg], force[:, leg])[0, 1]), 2) for leg in range(4)]
+    strong, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong", design=design)
+    return paces, cycles, correlation, bool(strong.fallen or not is_pace(report))
 
 
 def main() -> None:
     use_paper_synergy()
-    rng = np.random.default_rng(1)
-    bodies = random_bodies(search.RANGES, 160, rng)
+    rng = np.random.default_rng(2)
+    bodies = random_bodies(search.RANGES, 400, rng)
     with ProcessPoolExecutor(2) as pool:
         results = list(pool.map(search.pronk_run, bodies))
-        stepping = [
-            (b, r)
-            for b, r in zip(bodies, results, strict=True)
-            if not r[2] and not np.isnan(r[0]) and abs(r[1] - 1.0) <= 0.1
+        pronks = [
+            b
+            for b, (spread, cycle, fell) in zip(bodies, results, strict=True)
+            if not fell and spread <= 0.1 and abs(cycle - 1.0) <= 0.1
         ]
-        print(
-            f"paper's touch-down synergy, 160 random bodies: {len(stepping)} step at the CPG's cycle without a fall, "
-            f"{sum(r[0] <= 0.1 for _, r in stepping)} pronk (all feet within 0.1 cycles)"
-        )
-        closest = sorted(stepping, key=lambda item: item[1][0])[:12]
-        details = list(pool.map(pace_and_load, [b for b, _ in closest]))
-    for (body, (spread, _, _)), (paces, correlation) in zip(closest, details, strict=True):
+        print(f"paper's touch-down synergy, 400 random bodies: {len(pronks)} pronk at the CPG's cycle")
+        details = list(pool.map(other_claims, pronks))
+    both = [d for d in details if all(d[0])]
+    print(
+        f"  of these, pace in seeds 0 and 1: {len(both)}; strong network fails: {sum(d[3] for d in details)}; "
+        f"load-force correlation > 0 on every leg: {sum(min(d[2]) > 0 for d in details)}, > 0.5: "
+        f"{sum(min(d[2]) > 0.5 for d in details)}; cycle >= 1.1 x the CPG's in both seeds: "
+        f"{sum(min(d[1]) >= 1.1 for d in details)}"
+    )
+    for body, (paces, cycles, correlation, strong_fails) in zip(pronks, details, strict=True):
         values = ", ".join(f"{k} {v:.3g}" for k, v in body.items())
-        print(f"  spread {spread:.2f}; pace (seed 0, 1) {paces}; load-force correlation {correlation}; {values}")
+        print(
+            f"  pace {paces}, cycle x{cycles}, load-force {correlation}, strong network "
+            f"{'fails' if strong_fails else 'paces'}; {values}"
+        )
 
 
 if __name__ == "__main__":
