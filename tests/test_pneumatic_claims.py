@@ -10,6 +10,7 @@ from helpers import is_pace, is_pronk, pneumatic_run, preset_run
 
 from bioloco_gym.analysis.gait import GaitReport, gait_report
 from bioloco_gym.bench.rollout import Rollout
+from bioloco_gym.envs.pneumatic_model import FIRST_BODY_DESIGN
 
 #: The CPG's own cycle at the preset drive (paper 0.47 s; tests/test_two_level_cpg.py measures the model).
 OWN_CYCLE_S = 0.471
@@ -40,6 +41,13 @@ def test_without_feedback_the_robot_pronks():
     # Mechanism off: with the load feedback on, the same belt gives no pronk (the feedback moves the CPGs apart).
     _, with_feedback = pneumatic_run(feedback=True, belt_speed=1.0)
     assert not is_pronk(with_feedback), with_feedback
+
+
+def test_the_pronk_needs_the_searched_body():
+    # The body of the first five sessions (the first prototype's mechanics, kept as FIRST_BODY_DESIGN): the same
+    # network and preset, but the hind feet land ~0.3 cycles after the fore feet (model card, "Body search").
+    _, report = pneumatic_run(feedback=False, belt_speed=1.0, design=FIRST_BODY_DESIGN)
+    assert not is_pronk(report), report
 
 
 # ----------------------------------------------------------------------------------------- with feedback

@@ -33,7 +33,8 @@ Arguments (besides the body's): ``feedback`` (False sets w to 0, nothing else ch
 (``"weak"``: the paper's alpha = -0.02, beta = +0.02, the default; ``"strong"``: -0.1, +0.1): which preset
 ``bioloco_gym.hand_tuned(env)`` applies.
 
-Version history: v0, first release.
+Version history: v0, first release; before the first tagged release its default body changed once (sixth
+session: the body search of the model card; the earlier body is ``pneumatic_model.FIRST_BODY_DESIGN``).
 """
 
 from __future__ import annotations

@@ -38,7 +38,8 @@ pronk), ``suspended`` (strings shortened by 15 cm so the feet cannot touch), ``g
 :class:`~bioloco_gym.envs.pneumatic_model.PneumaticDesign`: legs, joint stops, torso, strings and muscles for a study of
 the body; default the model card's), ``target_speed``, ``render_mode``.
 
-Version history: v0, first release.
+Version history: v0, first release; before the first tagged release its default body changed once (sixth
+session: the body search of the model card; the earlier body is ``pneumatic_model.FIRST_BODY_DESIGN``).
 """
 
 from __future__ import annotations

@@ -17,7 +17,7 @@ fore and hind instances.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from bioloco_gym.envs.mjcf import mjcf_header
 from bioloco_gym.envs.pneumatics import MuscleParams
@@ -138,6 +138,17 @@ class PneumaticDesign:
     hind: PneumaticLeg = HIND_LEG
     torso: PneumaticTorso = PneumaticTorso()
     muscle: MuscleParams = MuscleParams(fill_tau_s=0.05)
+
+
+#: The body of the first to fifth sessions (the first prototype's values: 12 mm arms, +-30 deg joints with damping
+#: 0.5 and hard stops, strings 500 N/m with a 50 mm sag, valves tau 40 ms), kept so that numbers measured on it can
+#: be reproduced (``design=FIRST_BODY_DESIGN``): it paces with feedback but does not pronk (model card, CHANGELOG).
+FIRST_BODY_DESIGN = PneumaticDesign(
+    fore=replace(FORE_LEG, joint_range=math.radians(30.0), damping=0.5, moment_arm=0.012, stop_time_constant=0.02),
+    hind=replace(HIND_LEG, joint_range=math.radians(30.0), damping=0.5, moment_arm=0.012, stop_time_constant=0.02),
+    torso=PneumaticTorso(string_stiffness=500.0, string_sag=0.05),
+    muscle=MuscleParams(fill_tau_s=0.04),
+)
 
 
 def muscle_table(leg: PneumaticLeg) -> list[tuple[str, dict[int, float]]]:
