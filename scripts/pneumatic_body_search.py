@@ -29,7 +29,7 @@ from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
 from test_pneumatic_claims import OWN_CYCLE_S  # noqa: E402
 
 from bioloco_gym.analysis.gait import circular_distance  # noqa: E402
-from bioloco_gym.envs.pneumatic_model import PneumaticDesign  # noqa: E402
+from bioloco_gym.envs.pneumatic_model import PneumaticDesign, PneumaticLeg  # noqa: E402
 
 #: Search ranges: (low, high, log-uniform) per parameter.
 RANGES: dict[str, tuple[float, float, bool]] = {
@@ -49,16 +49,20 @@ PACE_CHECKED = 8
 def design_from(p: dict[str, float]) -> PneumaticDesign:
     """A body with the given search parameters (the same for fore and hind legs), the rest the model card's."""
     base = PneumaticDesign()
-    legs = {
-        "moment_arm": p["moment_arm"],
-        "damping": p["damping"],
-        "stop_time_constant": p["stop_time_constant"],
-        "joint_range": math.radians(p["joint_range_deg"]),
-    }
+
+    def leg(described: PneumaticLeg) -> PneumaticLeg:
+        return replace(
+            described,
+            moment_arm=p["moment_arm"],
+            damping=p["damping"],
+            stop_time_constant=p["stop_time_constant"],
+            joint_range=math.radians(p["joint_range_deg"]),
+        )
+
     return replace(
         base,
-        fore=replace(base.fore, **legs),
-        hind=replace(base.hind, **legs),
+        fore=leg(base.fore),
+        hind=leg(base.hind),
         torso=replace(base.torso, string_stiffness=p["string_stiffness"], string_sag=p["string_sag"]),
         muscle=replace(base.muscle, fill_tau_s=p["fill_tau_s"]),
     )

@@ -1,6 +1,6 @@
 """The paper's touch-down synergy in the motor map, over random bodies: python scripts/pneumatic_synergy_search.py.
 
-About 7 minutes on 2 cores. The seed (section 3.2, Fig. 10) says that when PF_td bursts, "Mn_1 for the scapula
+About 12 minutes on 2 cores. The seed (section 3.2, Fig. 10) says that when PF_td bursts, "Mn_1 for the scapula
 flexor, M_4 for the shoulder extensor, and M_6 for the two-joint muscle" burst strongly. The shipped fill-in motor
 map (``bioloco_gym.neural.two_level_cpg.EXCITATORY``) drives Mn4 from PF_td but Mn6, the two-joint extensor whose
 tension is the leg-load estimate, from PF_st and the lift-off neuron PF_lo, which keeps that muscle pressurised
@@ -10,7 +10,9 @@ not a shipped option — and repeats the body search of ``scripts/pneumatic_body
 how many pronk (the test's criterion and cycle), and for every one that does, the claims it was not selected for:
 whether it paces (seeds 0-1, 30 s, 0.75 m/s), its footfall cycle against its CPGs' own (the paper: +23 %), the
 correlation of the leg-load estimate with the foot force (the sensor test asks > 0.5), and whether the strong network
-fails to hold a steady pace (the paper: it falls).
+fails to hold a steady pace (the paper: it falls). Last, for each body that paces in both seeds, 12 bodies within
++-5 % of it in every parameter: how many pronk, pace in 4 of 4 seeds, keep the roll at the pace period in all four,
+and let the strong network fail (the robustness the shipped body has: 15 of 16 pronk and pace).
 """
 
 from __future__ import annotations
@@ -25,8 +27,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
 from body_search import random_bodies  # noqa: E402
-from helpers import is_pace, pneumatic_run, preset_run  # noqa: E402
-from test_pneumatic_claims import cpg_cycle_s  # noqa: E402
+from helpers import is_pace, is_pronk, pneumatic_run, preset_run  # noqa: E402
+from test_pneumatic_claims import OWN_CYCLE_S, cpg_cycle_s, roll_period_s  # noqa: E402
 
 import bioloco_gym.neural.two_level_cpg as network  # noqa: E402
 
@@ -68,6 +70,21 @@ def other_claims(p: dict[str, float]) -> tuple[list[bool], list[float], list[flo
     return paces, cycles, correlation, bool(strong.fallen or not is_pace(report))
 
 
+def neighbourhood_claims(p: dict[str, float]) -> tuple[bool, int, int, bool]:
+    """(pronk, seeds of 4 pacing, seeds whose roll has the pace period, strong network fails) for one body."""
+    design = search.design_from(p)
+    run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design)
+    pronk = bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen)
+    paces = rolls = 0
+    for seed in range(4):
+        run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design)
+        paced = bool(is_pace(report) and not run.fallen)
+        paces += paced
+        rolls += paced and abs(roll_period_s(run) / report.period - 1.0) <= 0.1
+    strong, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong", design=design)
+    return pronk, paces, rolls, bool(strong.fallen or not is_pace(report))
+
+
 def main() -> None:
     use_paper_synergy()
     rng = np.random.default_rng(2)
@@ -94,6 +111,21 @@ def main() -> None:
             f"  pace {paces}, cycle x{cycles}, load-force {correlation}, strong network "
             f"{'fails' if strong_fails else 'paces'}; {values}"
         )
+    pacers = [b for b, d in zip(pronks, details, strict=True) if all(d[0])]
+    with ProcessPoolExecutor(2) as pool:
+        for body in pacers:
+            near = [{k: v * float(rng.uniform(0.95, 1.05)) for k, v in body.items()} for _ in range(12)]
+            claims = list(pool.map(neighbourhood_claims, near))
+            pronk, pace, roll, strong = (
+                sum(c[0] for c in claims),
+                sum(c[1] == 4 for c in claims),
+                sum(c[2] == 4 for c in claims),
+                sum(c[3] for c in claims),
+            )
+            print(
+                f"  12 bodies within +-5 % of the pacer with arms {body['moment_arm']:.3g}: pronk {pronk}, pace in "
+                f"4 of 4 seeds {pace}, roll at the pace period in all 4 {roll}, strong network fails {strong}"
+            )
 
 
 if __name__ == "__main__":
