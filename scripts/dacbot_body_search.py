@@ -27,14 +27,14 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from body_search import random_bodies  # noqa: E402
+from body_search import Ranges, random_bodies  # noqa: E402
 from dacbot_diagnosis import reflex_run  # noqa: E402
 from helpers import BELT_CHANGE, belt_change_response, dacbot_run  # noqa: E402
 
 from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN, DacbotDesign  # noqa: E402
 
 #: Search ranges: (low, high, log-uniform) per parameter.
-RANGES: dict[str, tuple[float, float, bool]] = {
+RANGES: Ranges = {
     "hip_speed": (2.5, 8.0, False),
     "hip_torque": (0.25, 1.0, False),
     "knee_speed": (3.0, 12.0, False),

@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from body_search import random_bodies  # noqa: E402
+from body_search import Ranges, random_bodies  # noqa: E402
 from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
 from test_pneumatic_claims import OWN_CYCLE_S  # noqa: E402
 
@@ -32,7 +32,7 @@ from bioloco_gym.analysis.gait import circular_distance  # noqa: E402
 from bioloco_gym.envs.pneumatic_model import PneumaticDesign, PneumaticLeg  # noqa: E402
 
 #: Search ranges: (low, high, log-uniform) per parameter.
-RANGES: dict[str, tuple[float, float, bool]] = {
+RANGES: Ranges = {
     "moment_arm": (0.008, 0.03, True),
     "damping": (0.05, 1.0, True),
     "stop_time_constant": (0.02, 0.2, True),

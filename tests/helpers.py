@@ -77,6 +77,11 @@ def dacbot_run(seconds: float = 60.0, values: tuple[tuple[str, float], ...] = ()
     return preset_run("BioLoco/DACBOT-v0", seconds, values=values, record=record, **kwargs)
 
 
+def cpg_hz(run: Rollout, t: float) -> np.ndarray:
+    """(2,) DACBOT's CPG frequencies (Hz) at time t (``info["cpg"]``'s third column)."""
+    return run.cpg[int(t / run.step_dt) - 1, :, 2]
+
+
 #: The paper's belt change (section 3.1.2): 0.21 m/s, then 0.37 m/s from 62 s (after a 2 s ramp).
 BELT_CHANGE = ((0.0, 0.21), (60.0, 0.21), (62.0, 0.37))
 
@@ -84,7 +89,7 @@ BELT_CHANGE = ((0.0, 0.21), (60.0, 0.21), (62.0, 0.37))
 def belt_change_response(run: Rollout) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Per CPG, for a run on :data:`BELT_CHANGE`: its frequency (Hz) just before the change, its mean from 10 s after
     the change on (72 s to the end), and that window's peak-to-peak spread over its mean (how well it settled)."""
-    slow = run.cpg[int(60.0 / run.step_dt) - 1, :, 2]
+    slow = cpg_hz(run, 60.0)
     settled = run.cpg[int(72.0 / run.step_dt) :, :, 2]
     mean = settled.mean(axis=0)
     return slow, mean, np.ptp(settled, axis=0) / mean

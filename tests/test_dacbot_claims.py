@@ -6,7 +6,7 @@ switches (``info["foot_contact_samples"]``) with DACBOT's contact debounce, CPG 
 
 import numpy as np
 import pytest
-from helpers import BELT_CHANGE, belt_change_response, dacbot_run
+from helpers import BELT_CHANGE, belt_change_response, cpg_hz, dacbot_run
 
 from bioloco_gym.analysis.gait import GaitReport, debounce, leading_touchdowns
 from bioloco_gym.analysis.oscillators import oscillator_phases
@@ -17,11 +17,6 @@ from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN
 BELT = 0.21
 #: A neighbourhood of reflex parameters around the preset (G 2.2, Theta_A 95 deg): claims must hold across it.
 NEIGHBOURHOOD = [(g, a) for g in (2.1, 2.2, 2.3) for a in (90.0, 95.0, 100.0)]
-
-
-def cpg_hz(run: Rollout, t: float) -> np.ndarray:
-    """(2,) CPG frequencies (Hz) at time t."""
-    return run.cpg[int(t / run.step_dt) - 1, :, 2]
 
 
 def stepping_hz(report: GaitReport) -> float:
