@@ -5,7 +5,10 @@ the weight the feet carry, in which neural phase each foot is on the belt, the m
 motoneuron outputs per phase of the neural model alone, the torso's bounce on its strings, how often the joints sit on
 their stops, and whether the leg-load estimate tracks the foot force. Records every 2 ms control tick of a 20 s run
 without feedback on the 1.0 m/s belt (the paper's pronk condition) and of one with feedback on the 0.75 m/s belt, and
-uses their last 10 s. Then the body variant the fifth session tried: harder and softer joint stops
+uses their last 10 s. Then where the load falls in the neural cycle (how much of each RG-E phase the stance gate of
+eq. A5 is open, the foot force per RG phase), how far each joint lags its CPG's command with the robot suspended (the
+shipped body and three with less joint damping or quicker valves), and the neural model's own cycle when the feedback
+is on through the whole extensor phase. Last, the body variant the fifth session tried: harder and softer joint stops
 (``PneumaticDesign`` through the env's ``design`` keyword), judged by the tests' pace and pronk criteria.
 """
 
@@ -30,11 +33,25 @@ from bioloco_gym.neural.two_level_cpg import IDX, NEURONS
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
 from test_pneumatic_claims import OWN_CYCLE_S, PACE_SEEDS  # noqa: E402
+from test_two_level_cpg import gated_feedback_run, period_ms  # noqa: E402
 from test_two_level_cpg import run as network_alone  # noqa: E402
 
 
-def record_ticks(seconds: float = 20.0, feedback: bool = False, belt_speed: float = 1.0) -> dict[str, np.ndarray]:
-    env = gym.make("BioLoco/PneumaticQuadruped-v0", max_episode_steps=10**6, feedback=feedback, belt_speed=belt_speed)
+def record_ticks(
+    seconds: float = 20.0,
+    feedback: bool = False,
+    belt_speed: float = 1.0,
+    suspended: bool = False,
+    design: PneumaticDesign | None = None,
+) -> dict[str, np.ndarray]:
+    env = gym.make(
+        "BioLoco/PneumaticQuadruped-v0",
+        max_episode_steps=10**6,
+        feedback=feedback,
+        belt_speed=belt_speed,
+        suspended=suspended,
+        design=design or PneumaticDesign(),
+    )
     policy = bioloco_gym.hand_tuned(env)
     env.reset(seed=0)
     body = body_of(env)
@@ -65,12 +82,70 @@ def record_ticks(seconds: float = 20.0, feedback: bool = False, belt_speed: floa
     return out
 
 
+#: The control tick (s) at which record_ticks samples (the robot's 2 ms sampling).
+TICK_S = 0.002
+
+
 def motoneurons_alone(drive: float = 1.9) -> None:
     f = network_alone(drive)[:, 0]  # the tests' run of the neural model without a body, one leg
     extensor = f[:, IDX["RG_E"]] > f[:, IDX["RG_F"]]
     for name in NEURONS[6:12]:
         i = IDX[name]
         print(f"  {name}: f {f[extensor, i].mean():.2f} in RG-E, {f[~extensor, i].mean():.2f} in RG-F")
+
+
+def lengthening_alone(drive: float = 1.9) -> None:
+    """The neural model's cycle when the load feedback is on through the whole extensor phase (an ideal stance)."""
+    own = period_ms(gated_feedback_run(0.0, drive=drive)[0])
+    for gain in (0.03, 0.05, 0.07, 0.1):
+        period = period_ms(gated_feedback_run(gain, drive=drive)[0])
+        shown = "no rhythm (held in stance)" if period is None else f"{period:.0f} ms, x{period / own:.2f}"
+        print(f"  w {gain}: {shown} (own cycle {own:.0f} ms)")
+
+
+def joint_lag_suspended(design: PneumaticDesign) -> list[float]:
+    """How far each joint's angle lags its CPG's extensor command, in the air (no contact: the mechanics alone).
+
+    Per joint of LF and LH (the right legs mirror them), the lag of the peak of the cross-correlation between
+    f(RG-E) - f(RG-F) and the joint angle (extension positive), in cycles of the CPG's own rhythm; 0 would be a joint
+    that follows its command at once.
+    """
+    run = record_ticks(suspended=True, design=design)
+    command = run["rg"][:, 0, 1] - run["rg"][:, 0, 0]  # the four CPGs are in phase when suspended; LF's stands for all
+    command = command - command.mean()
+    cycle_ticks = OWN_CYCLE_S / TICK_S
+    lags = []
+    for leg in (0, 2):
+        for joint in range(3):
+            angle = run["joints"][:, 3 * leg + joint] - run["joints"][:, 3 * leg + joint].mean()
+            xcorr = [np.dot(command[: len(command) - k], angle[k:]) for k in range(int(cycle_ticks))]
+            lags.append(round(int(np.argmax(xcorr)) / cycle_ticks, 2))
+    return lags
+
+
+def quicker_legs(damping: float, fill_tau_s: float | None = None) -> PneumaticDesign:
+    """The shipped body with another joint damping (and valve time constant)."""
+    base = PneumaticDesign()
+    muscle = base.muscle if fill_tau_s is None else replace(base.muscle, fill_tau_s=fill_tau_s)
+    return replace(
+        base,
+        fore=replace(base.fore, damping=damping),
+        hind=replace(base.hind, damping=damping),
+        muscle=muscle,
+    )
+
+
+def stance_alignment(run: dict[str, np.ndarray]) -> None:
+    """Per leg: how much of the RG-E phase the stance gate of eq. A5 is open, and the foot force per RG phase."""
+    force, rg = run["force"], run["rg"]
+    for leg, name in enumerate(("LF", "RF", "LH", "RH")):
+        extensor = rg[:, leg, 1] > rg[:, leg, 0]
+        gate_open = np.mean(force[extensor, leg] >= 5.0)
+        in_extensor, in_flexor = force[extensor, leg].mean(), force[~extensor, leg].mean()
+        print(
+            f"  {name}: foot switch on in {gate_open:.2f} of the RG-E phase; foot force {in_extensor:.1f} N in RG-E, "
+            f"{in_flexor:.1f} N in RG-F"
+        )
 
 
 def main() -> None:
@@ -106,6 +181,15 @@ def main() -> None:
         f"with feedback (0.75 m/s): leg-load estimate {fed['load'].min():.0f}-{fed['load'].max():.0f} N, correlation "
         f"with the foot force per leg {np.round(correlation, 2)}"
     )
+    print("with feedback, where the load falls in the neural cycle (the gate of eq. A5 needs the foot on the belt):")
+    stance_alignment(fed)
+    print("suspended, each joint's lag behind its CPG's extensor command (cycles; LF then LH, proximal to distal):")
+    print(f"  shipped body: {joint_lag_suspended(PneumaticDesign())}")
+    for damping, tau in ((0.3, None), (0.1, None), (0.1, 0.015)):
+        valves = "" if tau is None else f", valves tau {tau * 1000:.0f} ms"
+        print(f"  damping {damping}{valves}: {joint_lag_suspended(quicker_legs(damping, tau))}")
+    print("neural model alone, feedback on through the whole extensor phase (preset drive 1.9):")
+    lengthening_alone()
     print(f"joint stops (joint-limit time constant; model card {FORE_LEG.stop_time_constant} s, 0.02 s hardest):")
     for stop in (0.02, 0.05, 0.1, 0.2):
         design = PneumaticDesign(

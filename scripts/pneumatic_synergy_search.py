@@ -36,14 +36,21 @@ SYNERGY = {("PF_Td", "Mn1"): 1.0, ("PF_Td", "Mn6"): 1.3}
 REMOVED = (("PF_Lo", "Mn6"),)
 
 
-def use_paper_synergy() -> None:
-    """Rewrite the network's excitatory matrix in place (the worker processes fork with it)."""
+def use_motor_map(paper_synergy: bool) -> None:
+    """Rewrite the network's excitatory matrix in place: the paper's touch-down synergy, or the shipped fill-in map
+    (worker processes fork with the matrix and may be reused, so a search that mixes the two sets it per body)."""
     edges = {(pre, post): w for pre, post, w in network.EXCITATORY}
-    for edge in REMOVED:
-        edges.pop(edge)
-    for edge, w in SYNERGY.items():
-        edges[edge] = edges.get(edge, 0.0) + w
+    if paper_synergy:
+        for edge in REMOVED:
+            edges.pop(edge)
+        for edge, w in SYNERGY.items():
+            edges[edge] = edges.get(edge, 0.0) + w
     network._A[:] = network._matrix(tuple((pre, post, w) for (pre, post), w in edges.items()))
+
+
+def use_paper_synergy() -> None:
+    """The paper's touch-down synergy in this process (see the module docstring)."""
+    use_motor_map(paper_synergy=True)
 
 
 def other_claims(p: dict[str, float]) -> tuple[list[bool], list[float], list[float], bool]:

@@ -129,6 +129,33 @@ def test_strong_coupling_does_not_hold_a_steady_pace():
     assert run.fallen or not is_pace(report), report
 
 
+# ------------------------------------------------------------------------------------ legs and their CPGs
+def stance_share_in_extensor_phase(run: Rollout, seconds: float = 10.0) -> np.ndarray:
+    """(legs,) Of each foot's time on the belt (foot switch) over the last ``seconds``, the share during its CPG's
+    extensor phase (f(RG-E) > f(RG-F) at the end of the env step the sample belongs to)."""
+    per_step = int(round(run.step_dt / run.sample_dt))
+    steps = int(seconds / run.step_dt)
+    extensor = np.repeat(run.cpg[-steps:, :, 1] > run.cpg[-steps:, :, 0], per_step, axis=0)
+    contact = run.contacts[: len(run.cpg) * per_step][-steps * per_step :]
+    return (contact & extensor).sum(axis=0) / np.maximum(contact.sum(axis=0), 1)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (README, pneumatic quadruped): the feet are on the belt mostly in the neural flexor phase: of "
+    "their stance 0.10-0.11 (fore) and 0.48-0.56 (hind) falls in RG-E without feedback, 0.36-0.42 with it "
+    "(seeds 0-3); suspended, the joints lag their CPG's command by 0.37-0.44 cycles (model card, 'Legs out of step "
+    "with their CPGs')",
+)
+@pytest.mark.parametrize("feedback, belt_speed", [(False, 1.0), (True, 0.75)])
+def test_the_feet_are_on_the_belt_in_the_extensor_phase(feedback, belt_speed):
+    # Figs. 8 and 10: each leg touches down, stands, lifts off and swings as PF_td, PF_st, PF_lf and PF_sw burst,
+    # "after a short time delay": stance belongs to the RG extensor phase. The eq. A5 feedback (foot switch while
+    # RG-E leads) can only lengthen a stance that falls there.
+    run, _ = pneumatic_run(seconds=30.0, feedback=feedback, belt_speed=belt_speed)
+    assert np.all(stance_share_in_extensor_phase(run) > 0.5), stance_share_in_extensor_phase(run)
+
+
 # ------------------------------------------------------------------------------------------ the load sensor
 @pytest.mark.xfail(
     strict=True,

@@ -80,9 +80,9 @@ def test_given_outputs_give_the_same_step():
     assert not np.array_equal(plain.v, state.v)
 
 
-def _gated_feedback_run(gain, ms=10000):
+def gated_feedback_run(gain, ms=10000, drive=1.4):
     """Leg load fed back while the extensor leads (stance), as the robot's stance-gated load signal."""
-    params = TwoLevelParams(drive=1.4, feedback_gain=gain)
+    params = TwoLevelParams(drive=drive, feedback_gain=gain)
     state = two_level_initial_state(1)
     ext, flex = [], []
     for _ in range(ms):
@@ -95,11 +95,11 @@ def _gated_feedback_run(gain, ms=10000):
 
 
 def test_leg_load_feedback_lengthens_stance_and_cycle_and_too_much_stops_it():
-    e0, f0 = _gated_feedback_run(0.0)
-    e1, f1 = _gated_feedback_run(0.02)
+    e0, f0 = gated_feedback_run(0.0)
+    e1, f1 = gated_feedback_run(0.02)
     assert np.mean(e1 > f1) > np.mean(e0 > f0) + 0.01  # feedback inhibits RG-F: longer extensor phase
     assert period_ms(e1) > 1.05 * period_ms(e0)  # the cycle lengthens (paper: 0.47 -> 0.58 s on the robot)
-    e2, f2 = _gated_feedback_run(0.1)
+    e2, f2 = gated_feedback_run(0.1)
     assert np.mean(e2 > f2) > 0.99  # too large a gain holds the leg in stance (paper: the robot fails)
 
 

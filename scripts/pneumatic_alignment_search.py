@@ -1,0 +1,120 @@
+"""Bodies whose feet stand in their CPG's extensor phase: python scripts/pneumatic_alignment_search.py [wide|aligned].
+
+About 10 minutes per region on 2 cores. In the shipped body the legs lag their CPGs by ~0.4 cycles (suspended,
+``scripts/pneumatic_diagnosis.py``): the feet are on the belt mostly in the neural flexor phase, where the eq. A5
+feedback (foot switch while RG-E leads) cannot act, so it cannot lengthen the stance (the paper: 0.47 -> 0.58 s).
+The lag comes from the joint damping, which dominates the muscles' stiffness, and from the valves. This search draws
+bodies (the seven values of ``scripts/pneumatic_body_search.py``), the feedback gain w (a fill-in) and the motor map
+(shipped fill-in or the paper's touch-down synergy, ``scripts/pneumatic_synergy_search.py``) at random, and per body
+runs the tests' pronk run (no feedback, 1.0 m/s, 20 s) and pace run (feedback, 0.75 m/s, 30 s, seed 0). It reports
+how many pronk, pace, have each foot's stance mostly in the RG-E phase (the tests'
+``stance_share_in_extensor_phase`` > 0.5) and lengthen the cycle by 10 %, and lists the bodies that pace.
+
+Regions: ``wide`` (seed 5; damping 0.05-1.0, valves 10-60 ms) and ``aligned`` (seed 7; damping 0.05-0.4, valves
+10-40 ms, where the lag is shorter). Numbers go on the model card ("Legs out of step with their CPGs").
+"""
+
+from __future__ import annotations
+
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+import pneumatic_body_search as search  # noqa: E402
+from body_search import Ranges, random_bodies  # noqa: E402
+from helpers import is_pace, is_pronk, pneumatic_run, preset_run  # noqa: E402
+from pneumatic_synergy_search import use_motor_map  # noqa: E402
+from test_pneumatic_claims import OWN_CYCLE_S, cpg_cycle_s, stance_share_in_extensor_phase  # noqa: E402
+
+#: Besides the body's seven values: the feedback gain w and the motor map (< 0.5 fill-in, >= 0.5 paper synergy).
+CONTROL: Ranges = {"w": (0.02, 0.3, True), "synergy": (0.0, 1.0, False)}
+REGIONS: dict[str, tuple[int, Ranges]] = {
+    "wide": (
+        5,
+        {
+            **search.RANGES,
+            "moment_arm": (0.008, 0.025, True),
+            "string_sag": (0.03, 0.15, False),
+            "fill_tau_s": (0.01, 0.06, False),
+            **CONTROL,
+        },
+    ),
+    "aligned": (
+        7,
+        {
+            **search.RANGES,
+            "moment_arm": (0.008, 0.025, True),
+            "damping": (0.05, 0.4, True),
+            "string_sag": (0.03, 0.15, False),
+            "fill_tau_s": (0.01, 0.04, False),
+            **CONTROL,
+        },
+    ),
+}
+SAMPLES = 400
+
+
+def claims(p: dict[str, float]) -> dict[str, Any]:
+    """The pronk run and the seed-0 pace run of one body (and its w and motor map)."""
+    use_motor_map(paper_synergy=p["synergy"] >= 0.5)
+    preset_run.cache_clear()  # cached rollouts do not know which motor map made them
+    design = search.design_from({k: v for k, v in p.items() if k not in CONTROL})
+    run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design)
+    out: dict[str, Any] = {
+        "pronk": bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen),
+        "pronk_phases": np.round(report.relative_phase, 2),
+        "pronk_stance_in_rg_e": np.round(stance_share_in_extensor_phase(run), 2),
+    }
+    own_cycle = cpg_cycle_s(run)
+    run, report = pneumatic_run(
+        seconds=30.0, feedback=True, belt_speed=0.75, design=design, values=(("feedback_gain", p["w"]),)
+    )
+    out.update(
+        fell=run.fallen,
+        pace=bool(is_pace(report) and not run.fallen),
+        pace_phases=np.round(report.relative_phase, 2),
+        pace_stance_in_rg_e=np.round(stance_share_in_extensor_phase(run), 2),
+        cycle=report.period / own_cycle,
+    )
+    return out
+
+
+def main() -> None:
+    region = sys.argv[1] if len(sys.argv) > 1 else "aligned"
+    if region not in REGIONS:
+        raise SystemExit(f"region must be one of {sorted(REGIONS)}, got {region!r}")
+    seed, ranges = REGIONS[region]
+    bodies = random_bodies(ranges, SAMPLES, np.random.default_rng(seed))
+    with ProcessPoolExecutor(2) as pool:
+        results = list(pool.map(claims, bodies, chunksize=4))
+    standing = [r for r in results if not r["fell"]]
+    aligned = [r for r in results if min(r["pronk_stance_in_rg_e"]) > 0.5]
+    print(f"region {region}: {SAMPLES} bodies; {len(standing)} stand through the pace run")
+    print(
+        f"  pronk {sum(r['pronk'] for r in results)}; pace (seed 0) {sum(r['pace'] for r in standing)}; both "
+        f"{sum(r['pronk'] and r['pace'] for r in standing)}"
+    )
+    print(
+        f"  stance mostly in RG-E, every foot: pronk run {len(aligned)} (of them pronk "
+        f"{sum(r['pronk'] for r in aligned)}), pace run {sum(min(r['pace_stance_in_rg_e']) > 0.5 for r in standing)}"
+    )
+    print(
+        f"  cycle >= 1.1 x the CPG's own: {sum(r['cycle'] >= 1.1 for r in standing)}, of them pace "
+        f"{sum(r['cycle'] >= 1.1 and r['pace'] for r in standing)}"
+    )
+    for body, r in zip(bodies, results, strict=True):
+        if r["pace"]:
+            values = ", ".join(f"{k} {v:.3g}" for k, v in body.items())
+            print(
+                f"  paces: cycle x{r['cycle']:.2f}, stance in RG-E {r['pace_stance_in_rg_e']}, pronk {r['pronk']} "
+                f"(feet after LF {r['pronk_phases']}); {values}"
+            )
+
+
+if __name__ == "__main__":
+    main()
