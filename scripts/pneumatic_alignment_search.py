@@ -5,7 +5,7 @@ About 10 minutes per region on 2 cores. In the shipped body the legs lag their C
 feedback (foot switch while RG-E leads) cannot act, so it cannot lengthen the stance (the paper: 0.47 -> 0.58 s).
 The lag comes from the joint damping, which dominates the muscles' stiffness, and from the valves. This search draws
 bodies (the seven values of ``scripts/pneumatic_body_search.py``), the feedback gain w (a fill-in) and the motor map
-(shipped fill-in or the paper's touch-down synergy, ``scripts/pneumatic_synergy_search.py``) at random, and per body
+(the controller's ``motor_map``: the shipped fill-in or the paper's touch-down synergy) at random, and per body
 runs the tests' pronk run (no feedback, 1.0 m/s, 20 s) and pace run (feedback, 0.75 m/s, 30 s, seed 0). It reports
 how many pronk, pace, have each foot's stance mostly in the RG-E phase (the tests'
 ``stance_share_in_extensor_phase`` > 0.5) and lengthen the cycle by 10 %, and lists the bodies that pace.
@@ -27,8 +27,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
 from body_search import Ranges, random_bodies  # noqa: E402
-from helpers import is_pace, is_pronk, pneumatic_run, preset_run  # noqa: E402
-from pneumatic_synergy_search import use_motor_map  # noqa: E402
+from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
 from test_pneumatic_claims import OWN_CYCLE_S, cpg_cycle_s, stance_share_in_extensor_phase  # noqa: E402
 
 #: Besides the body's seven values: the feedback gain w and the motor map (< 0.5 fill-in, >= 0.5 paper synergy).
@@ -61,10 +60,9 @@ SAMPLES = 400
 
 def claims(p: dict[str, float]) -> dict[str, Any]:
     """The pronk run and the seed-0 pace run of one body (and its w and motor map)."""
-    use_motor_map(paper_synergy=p["synergy"] >= 0.5)
-    preset_run.cache_clear()  # cached rollouts do not know which motor map made them
+    motor_map = "paper_touchdown" if p["synergy"] >= 0.5 else "fill_in"
     design = search.design_from({k: v for k, v in p.items() if k not in CONTROL})
-    run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design)
+    run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
     out: dict[str, Any] = {
         "pronk": bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen),
         "pronk_phases": np.round(report.relative_phase, 2),
@@ -72,7 +70,12 @@ def claims(p: dict[str, float]) -> dict[str, Any]:
     }
     own_cycle = cpg_cycle_s(run)
     run, report = pneumatic_run(
-        seconds=30.0, feedback=True, belt_speed=0.75, design=design, values=(("feedback_gain", p["w"]),)
+        seconds=30.0,
+        feedback=True,
+        belt_speed=0.75,
+        design=design,
+        motor_map=motor_map,
+        values=(("feedback_gain", p["w"]),),
     )
     out.update(
         fell=run.fallen,

@@ -68,9 +68,9 @@ def design_from(p: dict[str, float]) -> PneumaticDesign:
     )
 
 
-def pronk_run(p: dict[str, float]) -> tuple[float, float, bool]:
+def pronk_run(p: dict[str, float], motor_map: str = "fill_in") -> tuple[float, float, bool]:
     """Without feedback, 1.0 m/s: (largest footfall distance from LF in cycles, footfall cycle / CPG cycle, fell)."""
-    run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design_from(p))
+    run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design_from(p), motor_map=motor_map)
     phases = np.asarray(report.relative_phase)
     spread = float(max(circular_distance(x, 0.0) for x in phases)) if not np.isnan(phases).any() else float("nan")
     return spread, report.period / OWN_CYCLE_S, run.fallen

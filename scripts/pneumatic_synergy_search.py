@@ -2,11 +2,11 @@
 
 About 12 minutes on 2 cores. The seed (section 3.2, Fig. 10) says that when PF_td bursts, "Mn_1 for the scapula
 flexor, M_4 for the shoulder extensor, and M_6 for the two-joint muscle" burst strongly. The shipped fill-in motor
-map (``bioloco_gym.neural.two_level_cpg.EXCITATORY``) drives Mn4 from PF_td but Mn6, the two-joint extensor whose
+map (``bioloco_gym.neural.two_level_cpg.FILL_IN_MOTOR_MAP``) drives Mn4 from PF_td but Mn6, the two-joint extensor whose
 tension is the leg-load estimate, from PF_st and the lift-off neuron PF_lo, which keeps that muscle pressurised
 into swing (model card, Status: the estimate runs against the load). This study replaces PF_lo -> Mn6 by the
-paper's PF_td -> Mn6 (1.3) and adds PF_td -> Mn1 (1.0) — a variant of the network, patched into this process only,
-not a shipped option — and repeats the body search of ``scripts/pneumatic_body_search.py`` (seed 2, 400 bodies):
+paper's PF_td -> Mn6 (1.3) and adds PF_td -> Mn1 (1.0) — the controller's ``motor_map="paper_touchdown"`` — and
+repeats the body search of ``scripts/pneumatic_body_search.py`` (seed 2, 400 bodies):
 how many pronk (the test's criterion and cycle), and for every one that does, the claims it was not selected for:
 whether it paces (seeds 0-1, 30 s, 0.75 m/s), its footfall cycle against its CPGs' own (the paper: +23 %), the
 correlation of the leg-load estimate with the foot force (the sensor test asks > 0.5), and whether the strong network
@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import sys
 from concurrent.futures import ProcessPoolExecutor
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -30,27 +31,8 @@ from body_search import random_bodies  # noqa: E402
 from helpers import is_pace, is_pronk, pneumatic_run, preset_run  # noqa: E402
 from test_pneumatic_claims import OWN_CYCLE_S, cpg_cycle_s, roll_period_s  # noqa: E402
 
-import bioloco_gym.neural.two_level_cpg as network  # noqa: E402
-
-SYNERGY = {("PF_Td", "Mn1"): 1.0, ("PF_Td", "Mn6"): 1.3}
-REMOVED = (("PF_Lo", "Mn6"),)
-
-
-def use_motor_map(paper_synergy: bool) -> None:
-    """Rewrite the network's excitatory matrix in place: the paper's touch-down synergy, or the shipped fill-in map
-    (worker processes fork with the matrix and may be reused, so a search that mixes the two sets it per body)."""
-    edges = {(pre, post): w for pre, post, w in network.EXCITATORY}
-    if paper_synergy:
-        for edge in REMOVED:
-            edges.pop(edge)
-        for edge, w in SYNERGY.items():
-            edges[edge] = edges.get(edge, 0.0) + w
-    network._A[:] = network._matrix(tuple((pre, post, w) for (pre, post), w in edges.items()))
-
-
-def use_paper_synergy() -> None:
-    """The paper's touch-down synergy in this process (see the module docstring)."""
-    use_motor_map(paper_synergy=True)
+#: The seed's touch-down synergy (``bioloco_gym.neural.two_level_cpg.PAPER_TOUCHDOWN_MOTOR_MAP``), every run here.
+MAP = "paper_touchdown"
 
 
 def other_claims(p: dict[str, float]) -> tuple[list[bool], list[float], list[float], bool]:
@@ -58,9 +40,11 @@ def other_claims(p: dict[str, float]) -> tuple[list[bool], list[float], list[flo
     correlation (seed 0, 20 s) and whether the strong network fails to pace (falls or does not pace, 20 s)."""
     design = search.design_from(p)
     paces, cycles = [], []
-    without, _ = pneumatic_run(feedback=False, belt_speed=1.0, design=design)
+    without, _ = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=MAP)
     for seed in (0, 1):
-        run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design)
+        run, report = pneumatic_run(
+            seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design, motor_map=MAP
+        )
         paces.append(bool(is_pace(report) and not run.fallen))
         cycles.append(round(report.period / cpg_cycle_s(without), 3))
     run = preset_run(
@@ -70,34 +54,36 @@ def other_claims(p: dict[str, float]) -> tuple[list[bool], list[float], list[flo
         feedback=True,
         belt_speed=0.75,
         design=design,
+        motor_map=MAP,
     )
     load, force = run.infos["leg_load"][-200:], run.infos["foot_force"][-200:]
     correlation = [round(float(np.corrcoef(load[:, leg], force[:, leg])[0, 1]), 2) for leg in range(4)]
-    strong, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong", design=design)
+    strong, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong", design=design, motor_map=MAP)
     return paces, cycles, correlation, bool(strong.fallen or not is_pace(report))
 
 
 def neighbourhood_claims(p: dict[str, float]) -> tuple[bool, int, int, bool]:
     """(pronk, seeds of 4 pacing, seeds whose roll has the pace period, strong network fails) for one body."""
     design = search.design_from(p)
-    run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design)
+    run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=MAP)
     pronk = bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen)
     paces = rolls = 0
     for seed in range(4):
-        run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design)
+        run, report = pneumatic_run(
+            seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design, motor_map=MAP
+        )
         paced = bool(is_pace(report) and not run.fallen)
         paces += paced
         rolls += paced and abs(roll_period_s(run) / report.period - 1.0) <= 0.1
-    strong, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong", design=design)
+    strong, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong", design=design, motor_map=MAP)
     return pronk, paces, rolls, bool(strong.fallen or not is_pace(report))
 
 
 def main() -> None:
-    use_paper_synergy()
     rng = np.random.default_rng(2)
     bodies = random_bodies(search.RANGES, 400, rng)
     with ProcessPoolExecutor(2) as pool:
-        results = list(pool.map(search.pronk_run, bodies))
+        results = list(pool.map(partial(search.pronk_run, motor_map=MAP), bodies))
         pronks = [
             b
             for b, (spread, cycle, fell) in zip(bodies, results, strict=True)

@@ -160,8 +160,9 @@ def test_the_feet_are_on_the_belt_in_the_extensor_phase(feedback, belt_speed):
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (README, pneumatic quadruped): the two-joint extensor's tension (121-334 N) is higher in "
-    "swing than in stance: its correlation with the foot force is -0.41 to -0.32 per leg (its valve keeps it "
-    "pressurised into swing). The feedback acts as a stance gate only",
+    "swing than in stance: its correlation with the foot force is -0.50 to -0.38 per leg over env steps (-0.41 to "
+    "-0.32 over 2 ms ticks): the fill-in push-off synapse PF_lo -> Mn6 keeps it pressurised into swing. With the "
+    "seed's touch-down synergy (below) it turns positive, 0.18-0.37, still short of 0.5",
 )
 def test_the_leg_load_estimate_tracks_the_foot_force():
     # Section 2.1: the leg load is estimated from the two-joint muscle; the pace mechanism needs it to rise on
@@ -169,6 +170,29 @@ def test_the_leg_load_estimate_tracks_the_foot_force():
     run = preset_run(
         "BioLoco/PneumaticQuadruped-v0", 20.0, record=("leg_load", "foot_force"), feedback=True, belt_speed=0.75
     )
+    assert min(load_force_correlation(run)) > 0.5, load_force_correlation(run)
+
+
+def load_force_correlation(run: Rollout) -> list[float]:
+    """Per leg, the correlation of the leg-load estimate with the foot force over the last 10 s."""
     load, force = run.infos["leg_load"][-200:], run.infos["foot_force"][-200:]
-    correlations = [np.corrcoef(load[:, leg], force[:, leg])[0, 1] for leg in range(4)]
-    assert min(correlations) > 0.5, correlations
+    return [float(np.corrcoef(load[:, leg], force[:, leg])[0, 1]) for leg in range(4)]
+
+
+def test_with_the_papers_touch_down_synergy_the_load_estimate_rises_with_the_load():
+    # The seed's synergy (PF_td drives Mn6, the two-joint extensor whose tension is the estimate) pressurises that
+    # muscle from touch-down through stance. Mechanism off (the fill-in map's push-off PF_lo -> Mn6 instead): the
+    # estimate runs against the load. Same body, preset and belt.
+    def correlation(motor_map: str) -> list[float]:
+        run = preset_run(
+            "BioLoco/PneumaticQuadruped-v0",
+            20.0,
+            record=("leg_load", "foot_force"),
+            feedback=True,
+            belt_speed=0.75,
+            motor_map=motor_map,
+        )
+        return load_force_correlation(run)
+
+    assert min(correlation("paper_touchdown")) > 0.1, correlation("paper_touchdown")
+    assert max(correlation("fill_in")) < -0.1, correlation("fill_in")

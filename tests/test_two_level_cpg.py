@@ -5,6 +5,7 @@ import pytest
 
 from bioloco_gym.neural.two_level_cpg import (
     IDX,
+    MOTOR_MAPS,
     TwoLevelParams,
     population_output,
     two_level_initial_state,
@@ -12,8 +13,8 @@ from bioloco_gym.neural.two_level_cpg import (
 )
 
 
-def run(drive, ms=8000, legs=1):
-    params = TwoLevelParams(drive=drive)
+def run(drive, ms=8000, legs=1, motor_map="fill_in"):
+    params = TwoLevelParams(drive=drive, motor_map=motor_map)
     state = two_level_initial_state(legs)
     out = []
     for _ in range(ms):
@@ -101,6 +102,31 @@ def test_leg_load_feedback_lengthens_stance_and_cycle_and_too_much_stops_it():
     assert period_ms(e1) > 1.05 * period_ms(e0)  # the cycle lengthens (paper: 0.47 -> 0.58 s on the robot)
     e2, f2 = gated_feedback_run(0.1)
     assert np.mean(e2 > f2) > 0.99  # too large a gain holds the leg in stance (paper: the robot fails)
+
+
+def motoneurons_during_touch_down(motor_map):
+    """Mean f(Mn1..Mn6) while PF_td bursts (above half its peak), neural model alone."""
+    out = run(1.4, motor_map=motor_map)[:, 0]
+    touch_down = out[:, IDX["PF_Td"]] > 0.5 * out[:, IDX["PF_Td"]].max()
+    return {i: float(out[touch_down, IDX[f"Mn{i}"]].mean()) for i in range(1, 7)}
+
+
+def test_the_papers_touch_down_synergy_fires_mn1_mn4_and_mn6_with_pf_td():
+    # Section 3.2, Fig. 10: "when PF_td burst ..., Mn_1 for the scapula flexor, M_4 for the shoulder extensor, and M_6
+    # for the two-joint muscle ... burst strongly"; the swing flexors stay silent.
+    mn = motoneurons_during_touch_down("paper_touchdown")
+    assert min(mn[1], mn[4], mn[6]) > 0.5 and max(mn[3], mn[5]) < 0.1, mn
+    # Mechanism off: the fill-in map has no PF_td -> Mn1 synapse, and Mn1 is silent through touch-down.
+    assert motoneurons_during_touch_down("fill_in")[1] < 0.1
+
+
+def test_motor_maps_differ_only_in_the_touch_down_synergy():
+    fill_in = {(pre, post): w for pre, post, w in MOTOR_MAPS["fill_in"]}
+    paper = {(pre, post): w for pre, post, w in MOTOR_MAPS["paper_touchdown"]}
+    assert set(fill_in) ^ set(paper) == {("PF_Lo", "Mn6"), ("PF_Td", "Mn1"), ("PF_Td", "Mn6")}
+    assert all(fill_in[e] == paper[e] for e in set(fill_in) & set(paper))
+    with pytest.raises(ValueError, match="paper_touchdown"):
+        TwoLevelParams(motor_map="paper")
 
 
 PF_ORDER = ("PF_Td", "PF_St", "PF_Lo", "PF_Sw")

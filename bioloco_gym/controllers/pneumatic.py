@@ -31,7 +31,9 @@ Observation: the body's 57 values and f(RG-F), f(RG-E) of the four legs. ``info[
 
 Arguments (besides the body's): ``feedback`` (False sets w to 0, nothing else changes), ``coupling``
 (``"weak"``: the paper's alpha = -0.02, beta = +0.02, the default; ``"strong"``: -0.1, +0.1): which preset
-``bioloco_gym.hand_tuned(env)`` applies.
+``bioloco_gym.hand_tuned(env)`` applies; ``motor_map`` (``"fill_in"``, the default: the reference notes' cat-like
+PF -> motoneuron map, with which the shipped body's claims were measured; ``"paper_touchdown"``: the same with the
+seed's touch-down synergy, PF_td driving Mn1, Mn4 and Mn6, for studies of the load signal; model card, "Next step").
 
 Version history: v0, first release; before the first tagged release its default body changed once (sixth
 session: the body search of the model card; the earlier body is ``pneumatic_model.FIRST_BODY_DESIGN``).
@@ -49,6 +51,7 @@ from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
 from bioloco_gym.envs.pneumatics import fill_share
 from bioloco_gym.neural.two_level_cpg import (
     IDX,
+    MOTOR_MAPS,
     TwoLevelParams,
     TwoLevelState,
     population_output,
@@ -95,16 +98,19 @@ class PneumaticQuadrupedController(ControllerWrapper):
         *,
         feedback: bool = True,
         coupling: str = "weak",
+        motor_map: str = "fill_in",
     ) -> None:
         require_choice("coupling", coupling, COUPLINGS)
+        require_choice("motor_map", motor_map, tuple(MOTOR_MAPS))
         if not isinstance(env.unwrapped, PneumaticQuadrupedBodyEnv):
             raise TypeError("PneumaticQuadrupedController wraps a PneumaticQuadrupedBodyEnv")
         self.quadruped: PneumaticQuadrupedBodyEnv = env.unwrapped
         self.feedback = bool(feedback)
         self.coupling = coupling
+        self.motor_map = motor_map
         #: The preset ``hand_tuned`` applies: the paper's weak network or its strong one.
         self.preset_name = f"pneumatic_fukuoka2022_{coupling}"
-        self.cpg = TwoLevelParams()
+        self.cpg = TwoLevelParams(motor_map=motor_map)
         n = len(self.quadruped.leg_names)
         self._state: TwoLevelState = two_level_initial_state(n)
         self._outputs = population_output(self._state.v, self.cpg.neuron)  # f(V) of the current state
@@ -114,7 +120,7 @@ class PneumaticQuadrupedController(ControllerWrapper):
         self._feedback = np.zeros(n)
         self._tick_in_step = 0
         self._network: tuple[tuple[float, ...], TwoLevelParams, np.ndarray] | None = None
-        super().__init__(env, feedback=feedback, coupling=coupling)
+        super().__init__(env, feedback=feedback, coupling=coupling, motor_map=motor_map)
 
     def reset_controller(self, rng: np.random.Generator) -> None:
         # All four CPGs start in the same state (the paper: legs in phase while suspended); only the foot
@@ -136,7 +142,7 @@ class PneumaticQuadrupedController(ControllerWrapper):
         # Rebuilt only when the parameters change (a learned policy changes them per step, the presets never).
         key = (drive, gain, alpha, beta)
         if self._network is None or self._network[0] != key:
-            params = TwoLevelParams(drive=drive, feedback_gain=gain)
+            params = TwoLevelParams(drive=drive, feedback_gain=gain, motor_map=self.motor_map)
             self._network = (key, params, coupling_matrix(self.quadruped.leg_names, alpha, beta))
         return self._network[1], self._network[2]
 

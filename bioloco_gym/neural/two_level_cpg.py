@@ -26,6 +26,8 @@ from functools import lru_cache
 
 import numpy as np
 
+from bioloco_gym.validation import require_choice
+
 #: Neurons of one leg, in array order. Type-1 (NaP + K + leak) first, type-2 (leak only) after.
 NEURONS: tuple[str, ...] = (
     "RG_F", "RG_E", "PF_Sw", "PF_St", "PF_Lo", "PF_Td", "Mn1", "Mn2", "Mn3", "Mn4", "Mn5", "Mn6",
@@ -44,7 +46,10 @@ EXCITATORY: tuple[tuple[str, str, float], ...] = (
     ("RG_F", "PF_Lo", 0.3),  # fill-in: lift-off = a phasic burst at the start of the flexor phase
     ("PF_Td", "In_Td", 0.41),  # fill-in: relays that hold stance/swing back while a transition bursts
     ("PF_Lo", "In_Lo", 0.41),
-    ("PF_Sw", "Mn1", 1.95),  # fill-in motor map (controllers.md 1.4 suggestion, cat-like)
+)
+#: PF -> motoneuron weights (pre, post, a): the fill-in map of controllers.md 1.4 (cat-like; the default).
+FILL_IN_MOTOR_MAP: tuple[tuple[str, str, float], ...] = (
+    ("PF_Sw", "Mn1", 1.95),
     ("PF_St", "Mn2", 1.3),
     ("PF_Lo", "Mn3", 1.0),
     ("PF_Sw", "Mn3", 1.0),
@@ -52,8 +57,22 @@ EXCITATORY: tuple[tuple[str, str, float], ...] = (
     ("PF_St", "Mn4", 1.0),
     ("PF_Sw", "Mn5", 1.5),
     ("PF_St", "Mn6", 1.3),
-    ("PF_Lo", "Mn6", 1.3),
+    ("PF_Lo", "Mn6", 1.3),  # push-off: the lift-off burst pressurises the two-joint extensor
 )
+#: The fill-in map with the seed's touch-down synergy (section 3.2, Fig. 10: when PF_td bursts, "Mn_1 for the
+#: scapula flexor, M_4 for the shoulder extensor, and M_6 for the two-joint muscle" burst strongly): PF_td also
+#: drives Mn1 (1.0) and Mn6 (1.3, in place of the push-off PF_lo -> Mn6, so that the two-joint extensor, whose tension
+#: is the leg-load estimate, is pressurised from touch-down through stance). Weights fill-ins, as above.
+PAPER_TOUCHDOWN_MOTOR_MAP: tuple[tuple[str, str, float], ...] = (
+    *(edge for edge in FILL_IN_MOTOR_MAP if edge[:2] != ("PF_Lo", "Mn6")),
+    ("PF_Td", "Mn1", 1.0),
+    ("PF_Td", "Mn6", 1.3),
+)
+#: The motor maps a :class:`TwoLevelParams` can name.
+MOTOR_MAPS: dict[str, tuple[tuple[str, str, float], ...]] = {
+    "fill_in": FILL_IN_MOTOR_MAP,
+    "paper_touchdown": PAPER_TOUCHDOWN_MOTOR_MAP,
+}
 #: Inhibitory (pre, post, b) of one leg.
 INHIBITORY: tuple[tuple[str, str, float], ...] = (
     ("In_E", "RG_F", 2.2),  # Markin half-centre
@@ -73,7 +92,7 @@ TRANSITION_TAU_H = 40.0
 #: current turns the RG phase switch into a 15-30 ms burst instead of a plateau.
 TRANSITION_G_NAP = 3.5
 #: Which values above are not in the public record.
-FILL_IN = ("PF_Lo/PF_Td wiring, drive and tau_h", "In_Td/In_Lo", "motoneuron map")
+FILL_IN = ("PF_Lo/PF_Td wiring, drive and tau_h", "In_Td/In_Lo", "motoneuron map weights")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -132,16 +151,19 @@ class TwoLevelParams:
         feedback_gain: w, leg-load feedback onto RG-F (A3, A5).
         dt_ms: Integration step.
         neuron: Membrane parameters.
+        motor_map: PF -> motoneuron weights, a key of :data:`MOTOR_MAPS` (``"fill_in"``, ``"paper_touchdown"``).
     """
 
     drive: float = 1.4
     feedback_gain: float = 0.0
     dt_ms: float = 1.0
     neuron: NeuronParams = field(default_factory=NeuronParams)
+    motor_map: str = "fill_in"
 
     def __post_init__(self) -> None:
         if self.drive < 0 or self.feedback_gain < 0 or self.dt_ms <= 0:
             raise ValueError("drive and feedback_gain must be >= 0 and dt_ms > 0")
+        require_choice("motor_map", self.motor_map, MOTOR_MAPS)
 
 
 def _matrix(edges: tuple[tuple[str, str, float], ...]) -> np.ndarray:
@@ -151,7 +173,8 @@ def _matrix(edges: tuple[tuple[str, str, float], ...]) -> np.ndarray:
     return m
 
 
-_A = _matrix(EXCITATORY)
+#: Excitatory matrix per motor map: the network's own synapses plus that map's.
+_A_BY_MAP = {name: _matrix(EXCITATORY + edges) for name, edges in MOTOR_MAPS.items()}
 _B = _matrix(INHIBITORY)
 _C = np.array([DRIVE.get(n, 0.0) for n in NEURONS])
 _TYPE1 = np.arange(len(NEURONS)) < N_TYPE1
@@ -251,7 +274,7 @@ def two_level_step(
     const = _constants(p)
     v, h = state.v, state.h
     f = population_output(v, p) if outputs is None else outputs
-    exc = f @ _A
+    exc = f @ _A_BY_MAP[params.motor_map]
     exc += _C * params.drive
     inh = f @ _B
     inh[..., _RG_F] += params.feedback_gain * np.asarray(feedback)
