@@ -1,4 +1,8 @@
-"""Measure the pneumatic quadruped's README numbers: python scripts/pneumatic_claims.py (about half a minute)."""
+"""Measure the pneumatic quadruped's README numbers: python scripts/pneumatic_claims.py (about two minutes).
+
+Last, the same body with the seed's touch-down synergy (``motor_map="paper_touchdown"``): the load estimate's
+correlation with the foot force, and the pace runs over a range of the feedback gain w (a fill-in).
+"""
 
 import sys
 from pathlib import Path
@@ -6,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from helpers import pneumatic_run  # noqa: E402
+from helpers import is_pace, leg_load_correlation, pneumatic_run  # noqa: E402
 from test_pneumatic_claims import PACE_SEEDS, cpg_cycle_s, roll_period_s  # noqa: E402
 
 CONDITIONS = {
@@ -36,7 +40,36 @@ def main():
         phases = ", ".join(f"{p:.2f}" for p in g.relative_phase[1:])
         print(
             f"pace run, seed {seed}: RF, LH, RH after LF {phases}; footfall cycle {g.period:.3f} s; "
-            f"CPG cycle {cpg_cycle_s(run):.3f} s; roll period {roll_period_s(run):.3f} s; fell {run.fallen}"
+            f"CPG cycle {cpg_cycle_s(run):.3f} s; roll period {roll_period_s(run):.3f} s, peak-to-peak "
+            f"{np.rad2deg(np.ptp(run.infos['roll'][-200:])):.0f} deg; fell {run.fallen}"
+        )
+
+    paper_touchdown_synergy()
+
+
+def paper_touchdown_synergy() -> None:
+    """The shipped body and preset with ``motor_map="paper_touchdown"`` (model card, "The paper's touch-down
+    synergy")."""
+    for motor_map in ("fill_in", "paper_touchdown"):
+        correlation = np.round(leg_load_correlation(motor_map=motor_map), 2)
+        print(f"{motor_map}: leg-load vs foot-force correlation per leg {correlation}")
+    for gain in (0.01, 0.03, 0.05, 0.1, 0.2):
+        paces, cycles, rolls = 0, [], []
+        for seed in PACE_SEEDS:
+            run, g = pneumatic_run(
+                seconds=30.0,
+                seed=seed,
+                feedback=True,
+                belt_speed=0.75,
+                motor_map="paper_touchdown",
+                values=(("feedback_gain", gain),),
+            )
+            paces += is_pace(g) and not run.fallen
+            cycles.append(g.period)
+            rolls.append(np.rad2deg(np.ptp(run.infos["roll"][-200:])))
+        print(
+            f"paper_touchdown, w {gain}: pace in {paces} of {len(PACE_SEEDS)} seeds; footfall cycles "
+            f"{np.round(cycles, 3)} s; roll peak-to-peak {np.round(rolls, 0)} deg"
         )
 
 

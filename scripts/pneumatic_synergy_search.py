@@ -1,5 +1,8 @@
 """The paper's touch-down synergy in the motor map, over random bodies: python scripts/pneumatic_synergy_search.py.
 
+``python scripts/pneumatic_synergy_search.py near_shipped`` (about 8 minutes) searches around the shipped body instead,
+with the feedback gain w drawn too (model card, "The paper's touch-down synergy").
+
 About 12 minutes on 2 cores. The seed (section 3.2, Fig. 10) says that when PF_td bursts, "Mn_1 for the scapula
 flexor, M_4 for the shoulder extensor, and M_6 for the two-joint muscle" burst strongly. The shipped fill-in motor
 map (``bioloco_gym.neural.two_level_cpg.FILL_IN_MOTOR_MAP``) drives Mn4 from PF_td but Mn6, the two-joint extensor whose
@@ -28,7 +31,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
 from body_search import random_bodies  # noqa: E402
-from helpers import is_pace, is_pronk, pneumatic_run, preset_run  # noqa: E402
+from helpers import is_pace, is_pronk, leg_load_correlation, pneumatic_run  # noqa: E402
 from test_pneumatic_claims import OWN_CYCLE_S, cpg_cycle_s, roll_period_s  # noqa: E402
 
 #: The seed's touch-down synergy (``bioloco_gym.neural.two_level_cpg.PAPER_TOUCHDOWN_MOTOR_MAP``), every run here.
@@ -47,36 +50,73 @@ def other_claims(p: dict[str, float]) -> tuple[list[bool], list[float], list[flo
         )
         paces.append(bool(is_pace(report) and not run.fallen))
         cycles.append(round(report.period / cpg_cycle_s(without), 3))
-    run = preset_run(
-        "BioLoco/PneumaticQuadruped-v0",
-        20.0,
-        record=("leg_load", "foot_force"),
-        feedback=True,
-        belt_speed=0.75,
-        design=design,
-        motor_map=MAP,
-    )
-    load, force = run.infos["leg_load"][-200:], run.infos["foot_force"][-200:]
-    correlation = [round(float(np.corrcoef(load[:, leg], force[:, leg])[0, 1]), 2) for leg in range(4)]
+    correlation = [round(c, 2) for c in leg_load_correlation(design=design, motor_map=MAP)]
     strong, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong", design=design, motor_map=MAP)
     return paces, cycles, correlation, bool(strong.fallen or not is_pace(report))
 
 
 def neighbourhood_claims(p: dict[str, float]) -> tuple[bool, int, int, bool]:
     """(pronk, seeds of 4 pacing, seeds whose roll has the pace period, strong network fails) for one body."""
+    pronk, paces, rolls, _, strong_fails = preset_w_claims(p)
+    return pronk, paces, rolls, strong_fails
+
+
+def preset_w_claims(p: dict[str, float], w: float | None = None) -> tuple[bool, int, int, list[float], bool]:
+    """(pronk, seeds of 4 pacing, seeds whose roll has the pace period, footfall cycles over the CPGs' own, strong
+    network fails) for one body, with the preset's feedback gain or ``w``."""
     design = search.design_from(p)
+    values = () if w is None else (("feedback_gain", w),)
     run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=MAP)
     pronk = bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen)
+    own_cycle = cpg_cycle_s(run)
     paces = rolls = 0
+    cycles = []
     for seed in range(4):
         run, report = pneumatic_run(
-            seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design, motor_map=MAP
+            seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design, motor_map=MAP, values=values
         )
         paced = bool(is_pace(report) and not run.fallen)
         paces += paced
         rolls += paced and abs(roll_period_s(run) / report.period - 1.0) <= 0.1
-    strong, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong", design=design, motor_map=MAP)
-    return pronk, paces, rolls, bool(strong.fallen or not is_pace(report))
+        cycles.append(round(report.period / own_cycle, 3))
+    strong, report = pneumatic_run(
+        feedback=True, belt_speed=0.75, coupling="strong", design=design, motor_map=MAP, values=values
+    )
+    return pronk, paces, rolls, cycles, bool(strong.fallen or not is_pace(report))
+
+
+def near_the_shipped_body() -> None:
+    """120 bodies within +-20 % of the shipped one (seed 21), w drawn log-uniformly in 0.01-0.08, with the synergy."""
+    rng = np.random.default_rng(21)
+    shipped = {
+        "moment_arm": 0.015,
+        "damping": 1.0,
+        "stop_time_constant": 0.03,
+        "joint_range_deg": 45.0,
+        "string_stiffness": 700.0,
+        "string_sag": 0.075,
+        "fill_tau_s": 0.05,
+    }
+    bodies, gains = [], []
+    for _ in range(120):
+        body = {k: v * float(rng.uniform(0.8, 1.2)) for k, v in shipped.items()}
+        body["joint_range_deg"] = min(body["joint_range_deg"], 49.0)  # PneumaticLeg needs a range below 90 deg
+        bodies.append(body)
+        gains.append(float(np.exp(rng.uniform(np.log(0.01), np.log(0.08)))))
+    with ProcessPoolExecutor(2) as pool:
+        claims = list(pool.map(preset_w_claims, bodies, gains))
+    pacers = [(b, w, c) for b, w, c in zip(bodies, gains, claims, strict=True) if c[0] and c[1] == 4]
+    print(
+        f"paper's touch-down synergy, 120 bodies within +-20 % of the shipped one, w 0.01-0.08: pronk "
+        f"{sum(c[0] for c in claims)}; pronk and pace in 4 of 4 seeds {len(pacers)}; of these, roll at the pace period "
+        f"in all 4 {sum(c[2] == 4 for _, _, c in pacers)}, strong network fails {sum(c[4] for _, _, c in pacers)}"
+    )
+    for body, w, (_, _, rolls, cycles, strong_fails) in pacers:
+        values = ", ".join(f"{k} {v:.4g}" for k, v in body.items())
+        print(
+            f"  w {w:.3g}: cycle x{cycles}, roll at the pace period in {rolls} of 4, strong network "
+            f"{'fails' if strong_fails else 'paces'}; {values}"
+        )
 
 
 def main() -> None:
@@ -122,4 +162,7 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:] == ["near_shipped"]:
+        near_the_shipped_body()
+    else:
+        main()

@@ -95,6 +95,21 @@ def belt_change_response(run: Rollout) -> tuple[np.ndarray, np.ndarray, np.ndarr
     return slow, mean, np.ptp(settled, axis=0) / mean
 
 
+def leg_load_correlation(**kwargs) -> list[float]:
+    """The load-sensor run (``BioLoco/PneumaticQuadruped-v0``, preset, feedback on the 0.75 m/s belt, 20 s; ``kwargs``
+    for the env): per leg, the correlation of the leg-load estimate with the foot force over the last 10 s."""
+    run = preset_run(
+        "BioLoco/PneumaticQuadruped-v0",
+        20.0,
+        record=("leg_load", "foot_force"),
+        feedback=True,
+        belt_speed=0.75,
+        **kwargs,
+    )
+    load, force = run.infos["leg_load"][-200:], run.infos["foot_force"][-200:]
+    return [float(np.corrcoef(load[:, leg], force[:, leg])[0, 1]) for leg in range(4)]
+
+
 def pneumatic_run(seconds: float = 20.0, **kwargs) -> tuple[Rollout, GaitReport]:
     """A ``BioLoco/PneumaticQuadruped-v0`` rollout under its preset and its gait over the last 10 s."""
     run = preset_run("BioLoco/PneumaticQuadruped-v0", seconds, record=("roll", "load_feedback"), **kwargs)

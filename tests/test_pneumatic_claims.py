@@ -6,7 +6,7 @@ stated; gait metrics from the foot switches over the last 10 s; the CPG cycle fr
 
 import numpy as np
 import pytest
-from helpers import is_pace, is_pronk, pneumatic_run, preset_run
+from helpers import is_pace, is_pronk, leg_load_correlation, pneumatic_run
 
 from bioloco_gym.analysis.gait import GaitReport, gait_report
 from bioloco_gym.bench.rollout import Rollout
@@ -167,32 +167,13 @@ def test_the_feet_are_on_the_belt_in_the_extensor_phase(feedback, belt_speed):
 def test_the_leg_load_estimate_tracks_the_foot_force():
     # Section 2.1: the leg load is estimated from the two-joint muscle; the pace mechanism needs it to rise on
     # the legs the body leans onto. A sensor check, independent of the gait.
-    run = preset_run(
-        "BioLoco/PneumaticQuadruped-v0", 20.0, record=("leg_load", "foot_force"), feedback=True, belt_speed=0.75
-    )
-    assert min(load_force_correlation(run)) > 0.5, load_force_correlation(run)
-
-
-def load_force_correlation(run: Rollout) -> list[float]:
-    """Per leg, the correlation of the leg-load estimate with the foot force over the last 10 s."""
-    load, force = run.infos["leg_load"][-200:], run.infos["foot_force"][-200:]
-    return [float(np.corrcoef(load[:, leg], force[:, leg])[0, 1]) for leg in range(4)]
+    correlation = leg_load_correlation()
+    assert min(correlation) > 0.5, correlation
 
 
 def test_with_the_papers_touch_down_synergy_the_load_estimate_rises_with_the_load():
     # The seed's synergy (PF_td drives Mn6, the two-joint extensor whose tension is the estimate) pressurises that
     # muscle from touch-down through stance. Mechanism off (the fill-in map's push-off PF_lo -> Mn6 instead): the
     # estimate runs against the load. Same body, preset and belt.
-    def correlation(motor_map: str) -> list[float]:
-        run = preset_run(
-            "BioLoco/PneumaticQuadruped-v0",
-            20.0,
-            record=("leg_load", "foot_force"),
-            feedback=True,
-            belt_speed=0.75,
-            motor_map=motor_map,
-        )
-        return load_force_correlation(run)
-
-    assert min(correlation("paper_touchdown")) > 0.1, correlation("paper_touchdown")
-    assert max(correlation("fill_in")) < -0.1, correlation("fill_in")
+    paper, fill_in = leg_load_correlation(motor_map="paper_touchdown"), leg_load_correlation(motor_map="fill_in")
+    assert min(paper) > 0.1 and max(fill_in) < -0.1, (paper, fill_in)

@@ -33,10 +33,12 @@ Arguments (besides the body's): ``feedback`` (False sets w to 0, nothing else ch
 (``"weak"``: the paper's alpha = -0.02, beta = +0.02, the default; ``"strong"``: -0.1, +0.1): which preset
 ``bioloco_gym.hand_tuned(env)`` applies; ``motor_map`` (``"fill_in"``, the default: the reference notes' cat-like
 PF -> motoneuron map, with which the shipped body's claims were measured; ``"paper_touchdown"``: the same with the
-seed's touch-down synergy, PF_td driving Mn1, Mn4 and Mn6, for studies of the load signal; model card, "Next step").
+seed's touch-down synergy, PF_td driving Mn1, Mn4 and Mn6, for studies of the load signal; model card, "The
+paper's touch-down synergy").
 
 Version history: v0, first release; before the first tagged release its default body changed once (sixth
-session: the body search of the model card; the earlier body is ``pneumatic_model.FIRST_BODY_DESIGN``).
+session: the body search of the model card; the earlier body is ``pneumatic_model.FIRST_BODY_DESIGN``); the seventh
+added ``motor_map`` (default unchanged).
 """
 
 from __future__ import annotations
