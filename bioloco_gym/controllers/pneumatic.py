@@ -53,7 +53,6 @@ from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
 from bioloco_gym.envs.pneumatics import fill_share
 from bioloco_gym.neural.two_level_cpg import (
     IDX,
-    MOTOR_MAPS,
     TwoLevelParams,
     TwoLevelState,
     population_output,
@@ -103,7 +102,6 @@ class PneumaticQuadrupedController(ControllerWrapper):
         motor_map: str = "fill_in",
     ) -> None:
         require_choice("coupling", coupling, COUPLINGS)
-        require_choice("motor_map", motor_map, tuple(MOTOR_MAPS))
         if not isinstance(env.unwrapped, PneumaticQuadrupedBodyEnv):
             raise TypeError("PneumaticQuadrupedController wraps a PneumaticQuadrupedBodyEnv")
         self.quadruped: PneumaticQuadrupedBodyEnv = env.unwrapped
@@ -112,7 +110,7 @@ class PneumaticQuadrupedController(ControllerWrapper):
         self.motor_map = motor_map
         #: The preset ``hand_tuned`` applies: the paper's weak network or its strong one.
         self.preset_name = f"pneumatic_fukuoka2022_{coupling}"
-        self.cpg = TwoLevelParams(motor_map=motor_map)
+        self.cpg = TwoLevelParams(motor_map=motor_map)  # raises ValueError naming the maps for an unknown one
         n = len(self.quadruped.leg_names)
         self._state: TwoLevelState = two_level_initial_state(n)
         self._outputs = population_output(self._state.v, self.cpg.neuron)  # f(V) of the current state

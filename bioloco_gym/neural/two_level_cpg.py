@@ -15,8 +15,10 @@ constant is below 1 ms (the reference code's RK2 at 2 ms needs V clipped to stay
 The period shifts by about 2 % against a 0.25 ms step (modelling notes).
 
 Network per leg (names in :data:`NEURONS`): the Markin half-centre RG-F / RG-E with In-F / In-E; four PF
-neurons; six motoneurons. Weights not in the public record are **fill-ins** (:data:`FILL_IN`, chosen as
-controllers.md 1.4 suggests and tuned on the burst order, see the tests). Batch axis: legs (and envs), leading.
+neurons; six motoneurons, driven by the PF neurons through a motor map (:data:`MOTOR_MAPS`: the reference notes'
+fill-in, or the same with the seed's touch-down synergy). Weights not in the public record are **fill-ins**
+(:data:`FILL_IN`, chosen as controllers.md 1.4 suggests and tuned on the burst order, see the tests). Batch axis:
+legs (and envs), leading.
 """
 
 from __future__ import annotations
@@ -36,7 +38,8 @@ NEURONS: tuple[str, ...] = (
 N_TYPE1 = 12
 IDX = {name: i for i, name in enumerate(NEURONS)}
 
-#: Excitatory (pre, post, a) of one leg. Markin 2010 values where they exist (controllers.md 1.3).
+#: Excitatory (pre, post, a) of one leg but the PF -> motoneuron map (:data:`MOTOR_MAPS`). Markin 2010 values where
+#: they exist (controllers.md 1.3).
 EXCITATORY: tuple[tuple[str, str, float], ...] = (
     ("RG_F", "In_F", 0.41),  # Markin: RG -> its interneuron
     ("RG_E", "In_E", 0.41),
