@@ -54,7 +54,7 @@ def paper_touchdown_synergy() -> None:
         correlation = np.round(leg_load_correlation(motor_map=motor_map), 2)
         print(f"{motor_map}: leg-load vs foot-force correlation per leg {correlation}")
     for gain in (0.01, 0.03, 0.05, 0.1, 0.2):
-        paces, cycles, rolls = 0, [], []
+        paces, cycles, rolls, roll_periods = 0, [], [], []
         for seed in PACE_SEEDS:
             run, g = pneumatic_run(
                 seconds=30.0,
@@ -67,9 +67,10 @@ def paper_touchdown_synergy() -> None:
             paces += is_pace(g) and not run.fallen
             cycles.append(g.period)
             rolls.append(np.rad2deg(np.ptp(run.infos["roll"][-200:])))
+            roll_periods.append(roll_period_s(run))
         print(
             f"paper_touchdown, w {gain}: pace in {paces} of {len(PACE_SEEDS)} seeds; footfall cycles "
-            f"{np.round(cycles, 3)} s; roll peak-to-peak {np.round(rolls, 0)} deg"
+            f"{np.round(cycles, 3)} s; roll peak-to-peak {np.round(rolls, 0)} deg, period {np.round(roll_periods, 2)} s"
         )
 
 
