@@ -6,7 +6,7 @@ stated; gait metrics from the foot switches over the last 10 s; the CPG cycle fr
 
 import numpy as np
 import pytest
-from helpers import is_pace, is_pronk, leg_load_correlation, pneumatic_run
+from helpers import LF, LH, RF, RH, is_pace, is_pronk, leg_load_correlation, pneumatic_run
 
 from bioloco_gym.analysis.gait import GaitReport, gait_report
 from bioloco_gym.bench.rollout import Rollout
@@ -104,6 +104,28 @@ def test_the_pace_is_steady_stride_by_stride():
 def test_the_body_roll_oscillates_with_the_pace_cycle(seed):
     run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75)
     assert roll_period_s(run) == pytest.approx(report.period, rel=0.1)
+
+
+def lean_onto_stance(run: Rollout, seconds: float = 10.0) -> float:
+    """Correlation, over the last ``seconds``, of the body roll (right side down positive) with how many more right
+    than left feet are on the belt (per env step, from the foot switches)."""
+    per_step = int(round(run.step_dt / run.sample_dt))
+    steps = int(seconds / run.step_dt)
+    on_belt = run.contacts[: len(run.cpg) * per_step].reshape(-1, per_step, 4).mean(axis=1)[-steps:]
+    right_minus_left = on_belt[:, RF] + on_belt[:, RH] - on_belt[:, LF] - on_belt[:, LH]
+    return float(np.corrcoef(run.infos["roll"][-steps:], right_minus_left)[0, 1])
+
+
+@pytest.mark.parametrize("seed", PACE_SEEDS)
+def test_the_body_leans_onto_the_side_whose_legs_stand(seed):
+    # Fig. 10: "when the body tilted rightward ..., the two right legs were in the stance phases and the two left legs
+    # were in the swing phases", and the reverse: the legs the body leans onto stand (and, through the load feedback,
+    # stand longer). Measured 0.56-0.62.
+    run, _ = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75)
+    assert lean_onto_stance(run) > 0.4
+    # Mechanism off (no feedback, same belt): the sides stand together, and the roll says nothing about them.
+    without, _ = pneumatic_run(seconds=30.0, seed=seed, feedback=False, belt_speed=0.75)
+    assert abs(lean_onto_stance(without)) < 0.2
 
 
 @pytest.mark.xfail(
