@@ -1,4 +1,4 @@
-"""Bodies whose feet stand in their CPG's extensor phase: python scripts/pneumatic_alignment_search.py [wide|aligned].
+"""Bodies whose feet stand in their CPG's extensor phase: python scripts/pneumatic_alignment_search.py [region].
 
 About 10 minutes per region on 2 cores. In the shipped body the legs lag their CPGs by ~0.4 cycles (suspended,
 ``scripts/pneumatic_diagnosis.py``): the feet are on the belt mostly in the neural flexor phase, where the eq. A5
@@ -10,8 +10,9 @@ runs the tests' pronk run (no feedback, 1.0 m/s, 20 s) and pace run (feedback, 0
 how many pronk, pace, have each foot's stance mostly in the RG-E phase (the tests'
 ``stance_share_in_extensor_phase`` > 0.5) and lengthen the cycle by 10 %, and lists the bodies that pace.
 
-Regions: ``wide`` (seed 5; damping 0.05-1.0, valves 10-60 ms) and ``aligned`` (seed 7; damping 0.05-0.4, valves
-10-40 ms, where the lag is shorter). Numbers go on the model card ("Legs out of step with their CPGs").
+Regions: ``wide`` (seed 5; damping 0.05-1.0, valves 10-60 ms), ``aligned`` (seed 7; damping 0.05-0.4, valves
+10-40 ms, where the lag is shorter) and ``aligned_biarticular`` (seed 9; as ``aligned``, with the two-joint muscles'
+middle-joint arm 0.1-1 x their distal one). Numbers go on the model card ("Legs out of step with their CPGs").
 """
 
 from __future__ import annotations
@@ -51,6 +52,20 @@ REGIONS: dict[str, tuple[int, Ranges]] = {
             "damping": (0.05, 0.4, True),
             "string_sag": (0.03, 0.15, False),
             "fill_tau_s": (0.01, 0.04, False),
+            **CONTROL,
+        },
+    ),
+    # As "aligned", and the two-joint muscles' middle-joint arm reduced (in stance the biarticular extensor, with
+    # equal arms, out-pulls the middle-joint extensor and folds the leg; model card, "Legs out of step").
+    "aligned_biarticular": (
+        9,
+        {
+            **search.RANGES,
+            "moment_arm": (0.008, 0.025, True),
+            "damping": (0.05, 0.4, True),
+            "string_sag": (0.03, 0.15, False),
+            "fill_tau_s": (0.01, 0.04, False),
+            "biarticular_middle_ratio": (0.1, 1.0, False),
             **CONTROL,
         },
     ),

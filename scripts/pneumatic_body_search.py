@@ -47,7 +47,10 @@ PACE_CHECKED = 8
 
 
 def design_from(p: dict[str, float]) -> PneumaticDesign:
-    """A body with the given search parameters (the same for fore and hind legs), the rest the model card's."""
+    """A body with the given search parameters (the same for fore and hind legs), the rest the model card's.
+
+    ``biarticular_middle_ratio`` is optional (``scripts/pneumatic_alignment_search.py`` draws it); the other seven
+    are required."""
     base = PneumaticDesign()
 
     def leg(described: PneumaticLeg) -> PneumaticLeg:
@@ -57,6 +60,7 @@ def design_from(p: dict[str, float]) -> PneumaticDesign:
             damping=p["damping"],
             stop_time_constant=p["stop_time_constant"],
             joint_range=math.radians(p["joint_range_deg"]),
+            biarticular_middle_ratio=p.get("biarticular_middle_ratio", described.biarticular_middle_ratio),
         )
 
     return replace(

@@ -102,9 +102,20 @@ def test_pneumatic_quadruped_matches_the_paper_and_runs_without_warnings(suspend
         lambda: BipedTorso(support_x_damping=-0.1),
         lambda: PneumaticTorso(string_stiffness=0.0),
         lambda: replace(HIND_LEG, joint_range=2.0),
+        lambda: replace(HIND_LEG, biarticular_middle_ratio=-0.5),
     ],
 )
 def test_design_parts_refuse_unphysical_values(build):
     # A design is user input (the envs' design keyword): a bad value fails at construction, with a message.
     with pytest.raises(ValueError):
         build()
+
+
+def test_the_biarticular_middle_ratio_scales_only_the_two_joint_muscles_middle_arm():
+    from bioloco_gym.envs.pneumatic_model import muscle_table
+
+    equal, reduced = muscle_table(HIND_LEG), muscle_table(replace(HIND_LEG, biarticular_middle_ratio=0.25))
+    for (name, arms), (_, arms_reduced) in zip(equal, reduced, strict=True):
+        for joint, arm in arms.items():
+            scale = 0.25 if name.startswith("biarticular") and joint == 1 else 1.0
+            assert arms_reduced[joint] == pytest.approx(scale * arm), (name, joint)

@@ -50,6 +50,8 @@ class PneumaticLeg:
         moment_arm: Moment arm of every muscle about every joint it crosses.
         stop_time_constant: Time constant (s) of MuJoCo's joint-limit constraint, i.e. how hard the joint stops
             are: 0.02 (MuJoCo's default) is a hard stop, larger values a rubber stopper (model card, tried).
+        biarticular_middle_ratio: The two-joint muscles' moment arm at the middle joint over their arm at the
+            distal joint (1: equal arms, the model card's; a cat's gastrocnemius has the smaller arm at the knee).
     """
 
     joints: tuple[str, str, str]
@@ -60,10 +62,13 @@ class PneumaticLeg:
     damping: float = 1.0
     moment_arm: float = 0.015
     stop_time_constant: float = 0.03
+    biarticular_middle_ratio: float = 1.0
 
     def __post_init__(self) -> None:
         if min(*self.lengths, *self.masses, self.moment_arm, self.stop_time_constant) <= 0 or self.damping < 0:
             raise ValueError("leg lengths, masses, moment arm and stop time constant must be positive, damping >= 0")
+        if not 0.0 <= self.biarticular_middle_ratio <= 2.0:
+            raise ValueError(f"biarticular_middle_ratio must lie in [0, 2], got {self.biarticular_middle_ratio}")
         if not 0.0 < self.joint_range < math.pi / 2:
             raise ValueError(f"joint_range must lie in (0, pi/2) rad, got {self.joint_range}")
 
@@ -159,13 +164,14 @@ def muscle_table(leg: PneumaticLeg) -> list[tuple[str, dict[int, float]]]:
     biarticular flexor the reverse.
     """
     r = leg.moment_arm
+    r_mid = r * leg.biarticular_middle_ratio  # the two-joint muscles' arm at the middle joint
     return [
         ("prox_flexor", {0: r}),
         ("prox_extensor", {0: -r}),
         ("mid_flexor", {1: r}),
         ("mid_extensor", {1: -r}),
-        ("biarticular_flexor", {1: -r, 2: r}),
-        ("biarticular_extensor", {1: r, 2: -r}),
+        ("biarticular_flexor", {1: -r_mid, 2: r}),
+        ("biarticular_extensor", {1: r_mid, 2: -r}),
     ]
 
 
