@@ -11,8 +11,10 @@ how many pronk, pace, have each foot's stance mostly in the RG-E phase (the test
 ``stance_share_in_extensor_phase`` > 0.5) and lengthen the cycle by 10 %, and lists the bodies that pace.
 
 Regions: ``wide`` (seed 5; damping 0.05-1.0, valves 10-60 ms), ``aligned`` (seed 7; damping 0.05-0.4, valves
-10-40 ms, where the lag is shorter) and ``aligned_biarticular`` (seed 9; as ``aligned``, with the two-joint muscles'
-middle-joint arm 0.1-1 x their distal one). Numbers go on the model card ("Legs out of step with their CPGs").
+10-40 ms, where the lag is shorter), ``aligned_biarticular`` (seed 9; as ``aligned``, with the two-joint muscles'
+middle-joint arm 0.1-1 x their distal one) and ``near_body_x`` (seed 11; every body value within +-15 % of
+:data:`BODY_X`, the one body of ``aligned_biarticular`` that pronks, paces and stands in RG-E, with the shipped
+fill-in motor map and w 0.05-0.2). Numbers go on the model card ("Legs out of step with their CPGs").
 """
 
 from __future__ import annotations
@@ -70,12 +72,28 @@ REGIONS: dict[str, tuple[int, Ranges]] = {
         },
     ),
 }
+#: Draw 80 of region ``aligned_biarticular`` (it drew the paper's synergy and w 0.046): pronk, pace and stance in
+#: RG-E; with the fill-in map and w 0.1 (measured by hand) the stance stays in RG-E and the cycle lengthens.
+BODY_X: dict[str, float] = {
+    "moment_arm": 0.010062609171262145,
+    "damping": 0.34604031087010995,
+    "stop_time_constant": 0.03312416675948673,
+    "joint_range_deg": 35.74998134238017,
+    "string_stiffness": 999.275909338036,
+    "string_sag": 0.047350629871892064,
+    "fill_tau_s": 0.017708350507255173,
+    "biarticular_middle_ratio": 0.5463745422316509,
+}
+REGIONS["near_body_x"] = (
+    11,
+    {**{k: (0.85 * v, 1.15 * v, False) for k, v in BODY_X.items()}, "w": (0.05, 0.2, True)},
+)
 SAMPLES = 400
 
 
 def claims(p: dict[str, float]) -> dict[str, Any]:
     """The pronk run and the seed-0 pace run of one body (and its w and motor map)."""
-    motor_map = "paper_touchdown" if p["synergy"] >= 0.5 else "fill_in"
+    motor_map = "paper_touchdown" if p.get("synergy", 0.0) >= 0.5 else "fill_in"  # no "synergy" drawn: fill-in
     design = search.design_from({k: v for k, v in p.items() if k not in CONTROL})
     run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
     out: dict[str, Any] = {

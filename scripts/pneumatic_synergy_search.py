@@ -61,26 +61,28 @@ def neighbourhood_claims(p: dict[str, float]) -> tuple[bool, int, int, bool]:
     return pronk, paces, rolls, strong_fails
 
 
-def preset_w_claims(p: dict[str, float], w: float | None = None) -> tuple[bool, int, int, list[float], bool]:
+def preset_w_claims(
+    p: dict[str, float], w: float | None = None, motor_map: str = MAP
+) -> tuple[bool, int, int, list[float], bool]:
     """(pronk, seeds of 4 pacing, seeds whose roll has the pace period, footfall cycles over the CPGs' own, strong
-    network fails) for one body, with the preset's feedback gain or ``w``."""
+    network fails) for one body, with the preset's feedback gain or ``w`` (and the synergy unless ``motor_map``)."""
     design = search.design_from(p)
     values = () if w is None else (("feedback_gain", w),)
-    run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=MAP)
+    run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
     pronk = bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen)
     own_cycle = cpg_cycle_s(run)
     paces = rolls = 0
     cycles = []
     for seed in range(4):
         run, report = pneumatic_run(
-            seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design, motor_map=MAP, values=values
+            seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design, motor_map=motor_map, values=values
         )
         paced = bool(is_pace(report) and not run.fallen)
         paces += paced
         rolls += paced and abs(roll_period_s(run) / report.period - 1.0) <= 0.1
         cycles.append(round(report.period / own_cycle, 3))
     strong, report = pneumatic_run(
-        feedback=True, belt_speed=0.75, coupling="strong", design=design, motor_map=MAP, values=values
+        feedback=True, belt_speed=0.75, coupling="strong", design=design, motor_map=motor_map, values=values
     )
     return pronk, paces, rolls, cycles, bool(strong.fallen or not is_pace(report))
 
