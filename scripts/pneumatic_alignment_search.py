@@ -1,6 +1,7 @@
 """Bodies whose feet stand in their CPG's extensor phase: python scripts/pneumatic_alignment_search.py [region].
 
-About 10 minutes per region on 2 cores. In the shipped body the legs lag their CPGs by ~0.4 cycles (suspended,
+About 10 minutes per region on the seventh session's 2-core machine (near_body_x, whose bodies rarely fall: 52 minutes
+on the eighth session's slower one). In the shipped body the legs lag their CPGs by ~0.4 cycles (suspended,
 ``scripts/pneumatic_diagnosis.py``): the feet are on the belt mostly in the neural flexor phase, where the eq. A5
 feedback (foot switch while RG-E leads) cannot act, so it cannot lengthen the stance (the paper: 0.47 -> 0.58 s).
 The lag comes from the joint damping, which dominates the muscles' stiffness, and from the valves. This search draws
@@ -8,13 +9,16 @@ bodies (the seven values of ``scripts/pneumatic_body_search.py``), the feedback 
 (the controller's ``motor_map``: the shipped fill-in or the paper's touch-down synergy) at random, and per body
 runs the tests' pronk run (no feedback, 1.0 m/s, 20 s) and pace run (feedback, 0.75 m/s, 30 s, seed 0). It reports
 how many pronk, pace, have each foot's stance mostly in the RG-E phase (the tests'
-``stance_share_in_extensor_phase`` > 0.5) and lengthen the cycle by 10 %, and lists the bodies that pace.
+``stance_share_in_extensor_phase`` > 0.5) and lengthen the cycle by 10 %, lists the bodies that pace, and runs each
+of them again over seeds 0-3 and with the strong network (pace count, roll period, cycles, strong-network failure).
 
 Regions: ``wide`` (seed 5; damping 0.05-1.0, valves 10-60 ms), ``aligned`` (seed 7; damping 0.05-0.4, valves
 10-40 ms, where the lag is shorter), ``aligned_biarticular`` (seed 9; as ``aligned``, with the two-joint muscles'
 middle-joint arm 0.1-1 x their distal one) and ``near_body_x`` (seed 11; every body value within +-15 % of
 :data:`BODY_X`, the one body of ``aligned_biarticular`` that pronks, paces and stands in RG-E, with the shipped
-fill-in motor map and w 0.05-0.2). Numbers go on the model card ("Legs out of step with their CPGs").
+fill-in motor map and w 0.05-0.2). ``probe`` (about 3 minutes) looks closer at :data:`NEAR_X_PACER`, the one body of
+``near_body_x`` that pronks and paces: seeds 0-3 at its own w, other w, and stiffer legs (larger moment arms).
+Numbers go on the model card ("Legs out of step with their CPGs").
 """
 
 from __future__ import annotations
@@ -31,7 +35,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
 from body_search import Ranges, random_bodies  # noqa: E402
 from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
-from test_pneumatic_claims import OWN_CYCLE_S, cpg_cycle_s, stance_share_in_extensor_phase  # noqa: E402
+from pneumatic_synergy_search import preset_w_claims  # noqa: E402
+from test_pneumatic_claims import (  # noqa: E402
+    OWN_CYCLE_S,
+    cpg_cycle_s,
+    roll_period_s,
+    stance_share_in_extensor_phase,
+)
 
 #: Besides the body's seven values: the feedback gain w and the motor map (< 0.5 fill-in, >= 0.5 paper synergy).
 CONTROL: Ranges = {"w": (0.02, 0.3, True), "synergy": (0.0, 1.0, False)}
@@ -88,6 +98,18 @@ REGIONS["near_body_x"] = (
     11,
     {**{k: (0.85 * v, 1.15 * v, False) for k, v in BODY_X.items()}, "w": (0.05, 0.2, True)},
 )
+#: Draw 391 of region ``near_body_x``: it pronks and paces in seed 0 (cycle x1.09, stance in RG-E 0.66-0.84).
+NEAR_X_PACER: dict[str, float] = {
+    "moment_arm": 0.011510777418117714,
+    "damping": 0.3058512966316832,
+    "stop_time_constant": 0.028575496501517948,
+    "joint_range_deg": 37.769121559790165,
+    "string_stiffness": 1117.9650749597167,
+    "string_sag": 0.04155421754476921,
+    "fill_tau_s": 0.016632966482999313,
+    "biarticular_middle_ratio": 0.5760722663352653,
+    "w": 0.12159424805992447,
+}
 SAMPLES = 400
 
 
@@ -120,10 +142,53 @@ def claims(p: dict[str, float]) -> dict[str, Any]:
     return out
 
 
+def seeds_and_strong_network(p: dict[str, float]) -> tuple[bool, int, int, list[float], bool]:
+    """``pneumatic_synergy_search.preset_w_claims`` for a drawn body with its own w and motor map: (pronk, seeds of
+    4 pacing, seeds whose roll has the pace period, footfall cycles over the CPGs' own, strong network fails)."""
+    motor_map = "paper_touchdown" if p.get("synergy", 0.0) >= 0.5 else "fill_in"
+    body = {k: v for k, v in p.items() if k not in CONTROL}
+    return preset_w_claims(body, p["w"], motor_map)
+
+
+def probe_run(moment_arm: float, w: float | None, seed: int) -> str:
+    """One run of :data:`NEAR_X_PACER` with its arms at ``moment_arm``: the pronk run (``w`` None) or a pace run."""
+    body = {k: v for k, v in NEAR_X_PACER.items() if k not in CONTROL}
+    design = search.design_from({**body, "moment_arm": moment_arm})
+    if w is None:
+        run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design)
+        return (
+            f"arms {moment_arm * 1e3:.1f} mm, no feedback: pronk {is_pronk(report) and not run.fallen}, feet after LF "
+            f"{np.round(report.relative_phase, 2)}, footfall cycle {report.period:.3f} s (CPGs {cpg_cycle_s(run):.3f})"
+        )
+    run, report = pneumatic_run(
+        seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design, values=(("feedback_gain", w),)
+    )
+    return (
+        f"arms {moment_arm * 1e3:.1f} mm, w {w:.3g}, seed {seed}: fell {run.fallen}, pace {is_pace(report)}, feet "
+        f"after LF {np.round(report.relative_phase, 2)}, cycle {report.period:.3f} s, roll period "
+        f"{roll_period_s(run):.2f} s, stance in RG-E {np.round(stance_share_in_extensor_phase(run), 2)}"
+    )
+
+
+def probe() -> None:
+    """:data:`NEAR_X_PACER` over seeds 0-3 at its own w and at four others, and with stiffer legs (fill-in map)."""
+    arm, own_w = NEAR_X_PACER["moment_arm"], NEAR_X_PACER["w"]
+    jobs: list[tuple[float, float | None, int]] = [(arm, None, 0)]
+    jobs += [(arm, w, seed) for w in (own_w, 0.03, 0.05, 0.08, 0.2) for seed in range(4)]
+    for stiffer in (0.013, 0.015, 0.018):
+        jobs += [(stiffer, None, 0)] + [(stiffer, w, seed) for w in (0.05, own_w) for seed in range(4)]
+    with ProcessPoolExecutor(2) as pool:
+        for line in pool.map(probe_run, *zip(*jobs, strict=True)):
+            print(line)
+
+
 def main() -> None:
     region = sys.argv[1] if len(sys.argv) > 1 else "aligned"
+    if region == "probe":
+        probe()
+        return
     if region not in REGIONS:
-        raise SystemExit(f"region must be one of {sorted(REGIONS)}, got {region!r}")
+        raise SystemExit(f"region must be one of {sorted(REGIONS)} or 'probe', got {region!r}")
     seed, ranges = REGIONS[region]
     bodies = random_bodies(ranges, SAMPLES, np.random.default_rng(seed))
     with ProcessPoolExecutor(2) as pool:
@@ -143,13 +208,23 @@ def main() -> None:
         f"  cycle >= 1.1 x the CPG's own: {sum(r['cycle'] >= 1.1 for r in standing)}, of them pace "
         f"{sum(r['cycle'] >= 1.1 and r['pace'] for r in standing)}"
     )
-    for body, r in zip(bodies, results, strict=True):
-        if r["pace"]:
-            values = ", ".join(f"{k} {v:.3g}" for k, v in body.items())
-            print(
-                f"  paces: cycle x{r['cycle']:.2f}, stance in RG-E {r['pace_stance_in_rg_e']}, pronk {r['pronk']} "
-                f"(feet after LF {r['pronk_phases']}); {values}"
-            )
+    pacers = [body for body, r in zip(bodies, results, strict=True) if r["pace"]]
+    for body in pacers:
+        r = results[bodies.index(body)]
+        values = ", ".join(f"{k} {v:.3g}" for k, v in body.items())
+        print(
+            f"  paces: cycle x{r['cycle']:.2f}, stance in RG-E {r['pace_stance_in_rg_e']}, pronk {r['pronk']} "
+            f"(feet after LF {r['pronk_phases']}); {values}"
+        )
+    # The seed-0 pace may be luck: every pacer again over seeds 0-3 and with the strong network.
+    with ProcessPoolExecutor(2) as pool:
+        checks = list(pool.map(seeds_and_strong_network, pacers))
+    for body, (pronk, paces, rolls, cycles, strong_fails) in zip(pacers, checks, strict=True):
+        print(
+            f"  pacer with arms {body['moment_arm']:.3g}, damping {body['damping']:.3g}: pace in {paces} of 4 seeds, "
+            f"roll at the pace period in {rolls}, cycles x{cycles}, strong network "
+            f"{'fails' if strong_fails else 'paces'} (pronk {pronk})"
+        )
 
 
 if __name__ == "__main__":
