@@ -6,6 +6,7 @@ correlation with the foot force, and the pace runs over a range of the feedback 
 
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -13,7 +14,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from helpers import is_pace, leg_load_correlation, pneumatic_run  # noqa: E402
 from test_pneumatic_claims import PACE_SEEDS, cpg_cycle_s, roll_period_s  # noqa: E402
 
-CONDITIONS = {
+CONDITIONS: dict[str, dict[str, Any]] = {
     "no feedback, belt 1.0 m/s": {"feedback": False, "belt_speed": 1.0},
     "feedback, belt 0.75 m/s": {"feedback": True, "belt_speed": 0.75},
     "feedback, suspended": {"feedback": True, "suspended": True},

@@ -20,7 +20,7 @@ import gymnasium as gym
 import numpy as np
 
 import bioloco_gym
-from bioloco_gym.envs.base import body_of
+from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
 from bioloco_gym.envs.pneumatic_model import (
     FORE_LEG,
     HIND_LEG,
@@ -54,7 +54,9 @@ def record_ticks(
     )
     policy = bioloco_gym.hand_tuned(env)
     env.reset(seed=0)
-    body = body_of(env)
+    body = env.unwrapped
+    assert isinstance(body, PneumaticQuadrupedBodyEnv)
+    torso = body.data.body("torso")
     controller = env.get_wrapper_attr("cpg_info")
     rows: dict[str, list[np.ndarray]] = {"force": [], "rg": [], "joints": [], "height": [], "load": []}
     tick = body.tick
@@ -64,7 +66,7 @@ def record_ticks(
         rows["force"].append(body.foot_force.copy())
         rows["rg"].append(np.asarray(controller()).copy())  # (legs, 2): f(RG-F), f(RG-E)
         rows["joints"].append(body.data.qpos[7:19].copy())
-        rows["height"].append(np.array(body.data.xpos[body._torso, 2]))
+        rows["height"].append(np.array(torso.xpos[2]))
         rows["load"].append(body.leg_load.copy())
 
     body.tick = recorded  # type: ignore[method-assign]  # an instance attribute, for this run only
