@@ -14,10 +14,12 @@ of them again over seeds 0-3 and with the strong network (pace count, roll perio
 
 Regions: ``wide`` (seed 5; damping 0.05-1.0, valves 10-60 ms), ``aligned`` (seed 7; damping 0.05-0.4, valves
 10-40 ms, where the lag is shorter), ``aligned_biarticular`` (seed 9; as ``aligned``, with the two-joint muscles'
-middle-joint arm 0.1-1 x their distal one) and ``near_body_x`` (seed 11; every body value within +-15 % of
+middle-joint arm 0.1-1 x their distal one), ``near_body_x`` (seed 11; every body value within +-15 % of
 :data:`BODY_X`, the one body of ``aligned_biarticular`` that pronks, paces and stands in RG-E, with the shipped
-fill-in motor map and w 0.05-0.2). ``probe`` (about 3 minutes) looks closer at :data:`NEAR_X_PACER`, the one body of
-``near_body_x`` that pronks and paces: seeds 0-3 at its own w, other w, and stiffer legs (larger moment arms).
+fill-in motor map and w 0.05-0.2) and ``near_body_x_fore_hind`` (seed 13, 150 bodies; within +-10 % of
+:data:`BODY_X`, the hind legs' moment arm 0.7-1.4 x and damping 0.5-2 x the fore legs', fill-in map, w 0.05-0.2).
+``probe`` (about 3 minutes) looks closer at :data:`NEAR_X_PACER`, the one body of ``near_body_x`` that pronks and
+paces: seeds 0-3 at its own w, other w, and stiffer legs (larger moment arms).
 Numbers go on the model card ("Legs out of step with their CPGs").
 """
 
@@ -111,6 +113,19 @@ NEAR_X_PACER: dict[str, float] = {
     "w": 0.12159424805992447,
 }
 SAMPLES = 400
+#: Regions drawn with fewer bodies (their runs rarely end early in a fall, so they take longer per body).
+SAMPLES_BY_REGION = {"near_body_x_fore_hind": 150}
+# Around body X (+-10 %), the hind legs' moment arm and damping drawn apart from the fore legs': in the quick bodies
+# of near_body_x the hind feet land 0.08-0.31 cycles off their fore feet.
+REGIONS["near_body_x_fore_hind"] = (
+    13,
+    {
+        **{k: (0.9 * v, 1.1 * v, False) for k, v in BODY_X.items()},
+        "hind_arm_ratio": (0.7, 1.4, True),
+        "hind_damping_ratio": (0.5, 2.0, True),
+        "w": (0.05, 0.2, True),
+    },
+)
 
 
 def claims(p: dict[str, float]) -> dict[str, Any]:
@@ -190,12 +205,13 @@ def main() -> None:
     if region not in REGIONS:
         raise SystemExit(f"region must be one of {sorted(REGIONS)} or 'probe', got {region!r}")
     seed, ranges = REGIONS[region]
-    bodies = random_bodies(ranges, SAMPLES, np.random.default_rng(seed))
+    samples = SAMPLES_BY_REGION.get(region, SAMPLES)
+    bodies = random_bodies(ranges, samples, np.random.default_rng(seed))
     with ProcessPoolExecutor(2) as pool:
         results = list(pool.map(claims, bodies, chunksize=4))
     standing = [r for r in results if not r["fell"]]
     aligned = [r for r in results if min(r["pronk_stance_in_rg_e"]) > 0.5]
-    print(f"region {region}: {SAMPLES} bodies; {len(standing)} stand through the pace run")
+    print(f"region {region}: {samples} bodies; {len(standing)} stand through the pace run")
     print(
         f"  pronk {sum(r['pronk'] for r in results)}; pace (seed 0) {sum(r['pace'] for r in standing)}; both "
         f"{sum(r['pronk'] and r['pace'] for r in standing)}"

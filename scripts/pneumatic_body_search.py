@@ -47,17 +47,19 @@ PACE_CHECKED = 8
 
 
 def design_from(p: dict[str, float]) -> PneumaticDesign:
-    """A body with the given search parameters (the same for fore and hind legs), the rest the model card's.
+    """A body with the given search parameters (the same for fore and hind legs unless a hind ratio is given), the
+    rest the model card's.
 
-    ``biarticular_middle_ratio`` is optional (``scripts/pneumatic_alignment_search.py`` draws it); the other seven
-    are required."""
+    ``biarticular_middle_ratio``, ``hind_arm_ratio`` and ``hind_damping_ratio`` (the hind legs' moment arm and damping
+    over the fore legs') are optional (``scripts/pneumatic_alignment_search.py`` draws them); the other seven are
+    required."""
     base = PneumaticDesign()
 
-    def leg(described: PneumaticLeg) -> PneumaticLeg:
+    def leg(described: PneumaticLeg, arm_scale: float = 1.0, damping_scale: float = 1.0) -> PneumaticLeg:
         return replace(
             described,
-            moment_arm=p["moment_arm"],
-            damping=p["damping"],
+            moment_arm=p["moment_arm"] * arm_scale,
+            damping=p["damping"] * damping_scale,
             stop_time_constant=p["stop_time_constant"],
             joint_range=math.radians(p["joint_range_deg"]),
             biarticular_middle_ratio=p.get("biarticular_middle_ratio", described.biarticular_middle_ratio),
@@ -66,7 +68,7 @@ def design_from(p: dict[str, float]) -> PneumaticDesign:
     return replace(
         base,
         fore=leg(base.fore),
-        hind=leg(base.hind),
+        hind=leg(base.hind, p.get("hind_arm_ratio", 1.0), p.get("hind_damping_ratio", 1.0)),
         torso=replace(base.torso, string_stiffness=p["string_stiffness"], string_sag=p["string_sag"]),
         muscle=replace(base.muscle, fill_tau_s=p["fill_tau_s"]),
     )
