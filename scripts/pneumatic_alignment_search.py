@@ -85,7 +85,8 @@ REGIONS: dict[str, tuple[int, Ranges]] = {
     ),
 }
 #: Draw 80 of region ``aligned_biarticular`` (it drew the paper's synergy and w 0.046): pronk, pace and stance in
-#: RG-E; with the fill-in map and w 0.1 (measured by hand) the stance stays in RG-E and the cycle lengthens.
+#: RG-E. With the fill-in map and w 0.1 (a scratch run, seventh session) the stance stayed in RG-E and the cycle
+#: lengthened; region ``near_body_x`` is the systematic check.
 BODY_X: dict[str, float] = {
     "moment_arm": 0.010062609171262145,
     "damping": 0.34604031087010995,
