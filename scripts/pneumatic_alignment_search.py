@@ -47,6 +47,23 @@ from test_pneumatic_claims import (  # noqa: E402
 
 #: Besides the body's seven values: the feedback gain w and the motor map (< 0.5 fill-in, >= 0.5 paper synergy).
 CONTROL: Ranges = {"w": (0.02, 0.3, True), "synergy": (0.0, 1.0, False)}
+
+
+def within(values: dict[str, float], fraction: float) -> Ranges:
+    """Uniform ranges within +-``fraction`` of each of ``values``."""
+    return {k: ((1.0 - fraction) * v, (1.0 + fraction) * v, False) for k, v in values.items()}
+
+
+def drawn_motor_map(p: dict[str, float]) -> str:
+    """The motor map a drawn parameter set names (a region that draws no ``synergy`` keeps the fill-in)."""
+    return "paper_touchdown" if p.get("synergy", 0.0) >= 0.5 else "fill_in"
+
+
+def body_values(p: dict[str, float]) -> dict[str, float]:
+    """The body's values of a drawn parameter set (without w and the motor map)."""
+    return {k: v for k, v in p.items() if k not in CONTROL}
+
+
 REGIONS: dict[str, tuple[int, Ranges]] = {
     "wide": (
         5,
@@ -99,7 +116,7 @@ BODY_X: dict[str, float] = {
 }
 REGIONS["near_body_x"] = (
     11,
-    {**{k: (0.85 * v, 1.15 * v, False) for k, v in BODY_X.items()}, "w": (0.05, 0.2, True)},
+    {**within(BODY_X, 0.15), "w": (0.05, 0.2, True)},
 )
 #: Draw 391 of region ``near_body_x``: it pronks and paces in seed 0 (cycle x1.09, stance in RG-E 0.66-0.84).
 NEAR_X_PACER: dict[str, float] = {
@@ -121,7 +138,7 @@ SAMPLES_BY_REGION = {"near_body_x_fore_hind": 150}
 REGIONS["near_body_x_fore_hind"] = (
     13,
     {
-        **{k: (0.9 * v, 1.1 * v, False) for k, v in BODY_X.items()},
+        **within(BODY_X, 0.1),
         "hind_arm_ratio": (0.7, 1.4, True),
         "hind_damping_ratio": (0.5, 2.0, True),
         "w": (0.05, 0.2, True),
@@ -131,8 +148,8 @@ REGIONS["near_body_x_fore_hind"] = (
 
 def claims(p: dict[str, float]) -> dict[str, Any]:
     """The pronk run and the seed-0 pace run of one body (and its w and motor map)."""
-    motor_map = "paper_touchdown" if p.get("synergy", 0.0) >= 0.5 else "fill_in"  # no "synergy" drawn: fill-in
-    design = search.design_from({k: v for k, v in p.items() if k not in CONTROL})
+    motor_map = drawn_motor_map(p)
+    design = search.design_from(body_values(p))
     run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
     out: dict[str, Any] = {
         "pronk": bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen),
@@ -161,15 +178,12 @@ def claims(p: dict[str, float]) -> dict[str, Any]:
 def seeds_and_strong_network(p: dict[str, float]) -> tuple[bool, int, int, list[float], bool]:
     """``pneumatic_synergy_search.preset_w_claims`` for a drawn body with its own w and motor map: (pronk, seeds of
     4 pacing, seeds whose roll has the pace period, footfall cycles over the CPGs' own, strong network fails)."""
-    motor_map = "paper_touchdown" if p.get("synergy", 0.0) >= 0.5 else "fill_in"
-    body = {k: v for k, v in p.items() if k not in CONTROL}
-    return preset_w_claims(body, p["w"], motor_map)
+    return preset_w_claims(body_values(p), p["w"], drawn_motor_map(p))
 
 
 def probe_run(moment_arm: float, w: float | None, seed: int) -> str:
     """One run of :data:`NEAR_X_PACER` with its arms at ``moment_arm``: the pronk run (``w`` None) or a pace run."""
-    body = {k: v for k, v in NEAR_X_PACER.items() if k not in CONTROL}
-    design = search.design_from({**body, "moment_arm": moment_arm})
+    design = search.design_from({**body_values(NEAR_X_PACER), "moment_arm": moment_arm})
     if w is None:
         run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design)
         return (
@@ -225,15 +239,15 @@ def main() -> None:
         f"  cycle >= 1.1 x the CPG's own: {sum(r['cycle'] >= 1.1 for r in standing)}, of them pace "
         f"{sum(r['cycle'] >= 1.1 and r['pace'] for r in standing)}"
     )
-    pacers = [body for body, r in zip(bodies, results, strict=True) if r["pace"]]
-    for body in pacers:
-        r = results[bodies.index(body)]
+    paced = [(body, r) for body, r in zip(bodies, results, strict=True) if r["pace"]]
+    for body, r in paced:
         values = ", ".join(f"{k} {v:.3g}" for k, v in body.items())
         print(
             f"  paces: cycle x{r['cycle']:.2f}, stance in RG-E {r['pace_stance_in_rg_e']}, pronk {r['pronk']} "
             f"(feet after LF {r['pronk_phases']}); {values}"
         )
     # The seed-0 pace may be luck: every pacer again over seeds 0-3 and with the strong network.
+    pacers = [body for body, _ in paced]
     with ProcessPoolExecutor(2) as pool:
         checks = list(pool.map(seeds_and_strong_network, pacers))
     for body, (pronk, paces, rolls, cycles, strong_fails) in zip(pacers, checks, strict=True):
