@@ -37,7 +37,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
 from body_search import Ranges, random_bodies  # noqa: E402
 from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
-from pneumatic_synergy_search import preset_w_claims  # noqa: E402
+from pneumatic_synergy_search import BodyClaims, preset_w_claims  # noqa: E402
 from test_pneumatic_claims import (  # noqa: E402
     OWN_CYCLE_S,
     cpg_cycle_s,
@@ -175,9 +175,8 @@ def claims(p: dict[str, float]) -> dict[str, Any]:
     return out
 
 
-def seeds_and_strong_network(p: dict[str, float]) -> tuple[bool, int, int, list[float], bool]:
-    """``pneumatic_synergy_search.preset_w_claims`` for a drawn body with its own w and motor map: (pronk, seeds of
-    4 pacing, seeds whose roll has the pace period, footfall cycles over the CPGs' own, strong network fails)."""
+def seeds_and_strong_network(p: dict[str, float]) -> BodyClaims:
+    """``pneumatic_synergy_search.preset_w_claims`` for a drawn body with its own w and motor map."""
     return preset_w_claims(body_values(p), p["w"], drawn_motor_map(p))
 
 
@@ -250,11 +249,11 @@ def main() -> None:
     pacers = [body for body, _ in paced]
     with ProcessPoolExecutor(2) as pool:
         checks = list(pool.map(seeds_and_strong_network, pacers))
-    for body, (pronk, paces, rolls, cycles, strong_fails) in zip(pacers, checks, strict=True):
+    for body, c in zip(pacers, checks, strict=True):
         print(
-            f"  pacer with arms {body['moment_arm']:.3g}, damping {body['damping']:.3g}: pace in {paces} of 4 seeds, "
-            f"roll at the pace period in {rolls}, cycles x{cycles}, strong network "
-            f"{'fails' if strong_fails else 'paces'} (pronk {pronk})"
+            f"  pacer with arms {body['moment_arm']:.3g}, damping {body['damping']:.3g}: pace in {c.paces} of 4 seeds, "
+            f"roll at the pace period in {c.rolls}, cycles x{c.cycles}, strong network "
+            f"{'fails' if c.strong_fails else 'paces'} (pronk {c.pronk})"
         )
 
 

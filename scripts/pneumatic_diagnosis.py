@@ -1,8 +1,9 @@
 """Where the pneumatic quadruped's body stands: python scripts/pneumatic_diagnosis.py (about a minute).
 
 Prints the numbers of the model card's "Diagnosis" (envs_assets/pneumatic_quadruped/README.md, Status): how much of
-the weight the feet carry, in which neural phase each foot is on the belt, the mean joint angles per neural phase, the
-motoneuron outputs per phase of the neural model alone, the torso's bounce on its strings, how often the joints sit on
+the weight the feet carry, in which neural phase each foot is on the belt, the mean joint angles per neural phase, each
+foot's loop in the torso frame per tenth of its CPG's cycle (suspended and on the belt; ninth session), the motoneuron
+outputs per phase of the neural model alone, the torso's bounce on its strings, how often the joints sit on
 their stops, and whether the leg-load estimate tracks the foot force. Records every 2 ms control tick of a 20 s run
 without feedback on the 1.0 m/s belt (the paper's pronk condition) and of one with feedback on the 0.75 m/s belt, and
 uses their last 10 s. Then where the load falls in the neural cycle (how much of each RG-E phase the stance gate of
@@ -24,6 +25,7 @@ from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
 from bioloco_gym.envs.pneumatic_model import (
     FORE_LEG,
     HIND_LEG,
+    LEG_NAMES,
     PneumaticDesign,
     PneumaticTorso,
     standing_torso_height,
@@ -58,7 +60,8 @@ def record_ticks(
     assert isinstance(body, PneumaticQuadrupedBodyEnv)
     torso = body.data.body("torso")
     controller = env.get_wrapper_attr("cpg_info")
-    rows: dict[str, list[np.ndarray]] = {"force": [], "rg": [], "joints": [], "height": [], "load": []}
+    rows: dict[str, list[np.ndarray]] = {"force": [], "rg": [], "joints": [], "height": [], "load": [], "feet": []}
+    feet = [body.data.site(f"{leg}_foot_site") for leg in LEG_NAMES]
     tick = body.tick
 
     def recorded(ctrl: np.ndarray) -> None:
@@ -68,6 +71,8 @@ def record_ticks(
         rows["joints"].append(body.data.qpos[7:19].copy())
         rows["height"].append(np.array(torso.xpos[2]))
         rows["load"].append(body.leg_load.copy())
+        to_torso = torso.xmat.reshape(3, 3).T  # world -> torso frame: the foot's path as the leg draws it
+        rows["feet"].append(np.array([to_torso @ (foot.xpos - torso.xpos) for foot in feet]))
 
     body.tick = recorded  # type: ignore[method-assign]  # an instance attribute, for this run only
     for _ in range(int(seconds / body.dt)):
@@ -137,6 +142,31 @@ def quicker_legs(damping: float, fill_tau_s: float | None = None) -> PneumaticDe
     )
 
 
+def foot_loop(run: dict[str, np.ndarray], label: str) -> None:
+    """Each foot's path in the torso frame per tenth of its CPG's cycle, counted from the onset of RG-E.
+
+    Height in mm below the foot's highest point (0 = highest), fore-aft in mm about the mean (+ = forward), and the
+    share of the tenth with the foot switch on. A leg that steps as the paper describes is low while it moves back
+    (RG-E: touch-down and stance) and high while it moves forward (RG-F: lift-off and swing); LF and LH stand for
+    their right-hand twins.
+    """
+    print(f"  {label}:")
+    for leg in (0, 2):
+        extensor = run["rg"][:, leg, 1] > run["rg"][:, leg, 0]
+        onsets = np.flatnonzero(extensor[1:] & ~extensor[:-1]) + 1
+        tenth = np.full(len(extensor), -1)
+        for start, end in zip(onsets[:-1], onsets[1:], strict=True):
+            tenth[start:end] = (10 * np.arange(end - start)) // (end - start)
+        x, z = run["feet"][:, leg, 0], run["feet"][:, leg, 2]
+        by_tenth = [tenth == k for k in range(10)]
+        height = np.array([z[k].mean() for k in by_tenth])
+        fore_aft = np.array([x[k].mean() for k in by_tenth])
+        stance = [float(np.mean(run["force"][k, leg] >= 5.0)) for k in by_tenth]
+        print(f"    {LEG_NAMES[leg]} height {np.round((height - height.max()) * 1e3).astype(int)}")
+        print(f"       fore-aft {np.round((fore_aft - fore_aft.mean()) * 1e3).astype(int)}")
+        print(f"       on the belt {np.round(stance, 1)}")
+
+
 def stance_alignment(run: dict[str, np.ndarray]) -> None:
     """Per leg: how much of the RG-E phase the stance gate of eq. A5 is open, and the foot force per RG phase."""
     force, rg = run["force"], run["rg"]
@@ -164,6 +194,9 @@ def main() -> None:
             f"{name}: on the belt {stance.mean():.2f} of the time, {in_extensor:.2f} of it in the RG-E phase; "
             f"joints (rad) in RG-E {q_extensor}, in RG-F {q_flexor}"
         )
+    print("foot loops per tenth of the CPG cycle from the RG-E onset (mm; the shipped body):")
+    foot_loop(record_ticks(suspended=True), "suspended")
+    foot_loop(run, "no feedback, 1.0 m/s belt")
     print("motoneurons of the neural model alone (d 1.9):")
     motoneurons_alone()
     height = run["height"]

@@ -24,15 +24,23 @@ import sys
 from concurrent.futures import ProcessPoolExecutor
 from functools import partial
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
+
+from bioloco_gym.envs.pneumatic_model import PneumaticDesign
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
 from body_search import random_bodies  # noqa: E402
 from helpers import is_pace, is_pronk, leg_load_correlation, pneumatic_run  # noqa: E402
-from test_pneumatic_claims import OWN_CYCLE_S, cpg_cycle_s, roll_period_s  # noqa: E402
+from test_pneumatic_claims import (  # noqa: E402
+    OWN_CYCLE_S,
+    cpg_cycle_s,
+    roll_period_s,
+    stance_share_in_extensor_phase,
+)
 
 #: The seed's touch-down synergy (``bioloco_gym.neural.two_level_cpg.PAPER_TOUCHDOWN_MOTOR_MAP``), every run here.
 MAP = "paper_touchdown"
@@ -57,19 +65,27 @@ def other_claims(p: dict[str, float]) -> tuple[list[bool], list[float], list[flo
 
 def neighbourhood_claims(p: dict[str, float]) -> tuple[bool, int, int, bool]:
     """(pronk, seeds of 4 pacing, seeds whose roll has the pace period, strong network fails) for one body."""
-    pronk, paces, rolls, _, strong_fails = preset_w_claims(p)
-    return pronk, paces, rolls, strong_fails
+    claims = preset_w_claims(p)
+    return claims.pronk, claims.paces, claims.rolls, claims.strong_fails
 
 
-def preset_w_claims(
-    p: dict[str, float], w: float | None = None, motor_map: str = MAP
-) -> tuple[bool, int, int, list[float], bool]:
-    """(pronk, seeds of 4 pacing, seeds whose roll has the pace period, footfall cycles over the CPGs' own, strong
-    network fails) for one body, with the preset's feedback gain or ``w`` (and the synergy unless ``motor_map``)."""
-    design = search.design_from(p)
+class BodyClaims(NamedTuple):
+    """The claims of one body with one feedback gain and motor map (:func:`design_claims`)."""
+
+    pronk: bool  # no feedback, 1.0 m/s: the test's pronk at the CPGs' own cycle (+-10 %), no fall
+    paces: int  # of seeds 0-3, how many pace for 30 s on the 0.75 m/s belt with feedback, no fall
+    rolls: int  # of those, how many roll at the pace period (+-10 %)
+    cycles: list[float]  # per seed, the footfall cycle over the CPGs' own
+    strong_fails: bool  # the strong network falls or does not pace (the paper's result)
+    stance_in_rg_e: list[float]  # per leg, the pronk run's stance share in the RG-E phase (> 0.5: aligned)
+
+
+def design_claims(design: PneumaticDesign, w: float | None = None, motor_map: str = MAP) -> BodyClaims:
+    """The claims of one body, with the preset's feedback gain or ``w`` (and the synergy unless ``motor_map``)."""
     values = () if w is None else (("feedback_gain", w),)
     run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
     pronk = bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen)
+    stance_in_rg_e = [round(float(s), 2) for s in stance_share_in_extensor_phase(run)]
     own_cycle = cpg_cycle_s(run)
     paces = rolls = 0
     cycles = []
@@ -84,7 +100,12 @@ def preset_w_claims(
     strong, report = pneumatic_run(
         feedback=True, belt_speed=0.75, coupling="strong", design=design, motor_map=motor_map, values=values
     )
-    return pronk, paces, rolls, cycles, bool(strong.fallen or not is_pace(report))
+    return BodyClaims(pronk, paces, rolls, cycles, bool(strong.fallen or not is_pace(report)), stance_in_rg_e)
+
+
+def preset_w_claims(p: dict[str, float], w: float | None = None, motor_map: str = MAP) -> BodyClaims:
+    """:func:`design_claims` of the body a search draws (``pneumatic_body_search.design_from``)."""
+    return design_claims(search.design_from(p), w, motor_map)
 
 
 def near_the_shipped_body() -> None:
@@ -107,17 +128,18 @@ def near_the_shipped_body() -> None:
         gains.append(float(np.exp(rng.uniform(np.log(0.01), np.log(0.08)))))
     with ProcessPoolExecutor(2) as pool:
         claims = list(pool.map(preset_w_claims, bodies, gains))
-    pacers = [(b, w, c) for b, w, c in zip(bodies, gains, claims, strict=True) if c[0] and c[1] == 4]
+    pacers = [(b, w, c) for b, w, c in zip(bodies, gains, claims, strict=True) if c.pronk and c.paces == 4]
     print(
         f"paper's touch-down synergy, 120 bodies within +-20 % of the shipped one, w 0.01-0.08: pronk "
-        f"{sum(c[0] for c in claims)}; pronk and pace in 4 of 4 seeds {len(pacers)}; of these, roll at the pace period "
-        f"in all 4 {sum(c[2] == 4 for _, _, c in pacers)}, strong network fails {sum(c[4] for _, _, c in pacers)}"
+        f"{sum(c.pronk for c in claims)}; pronk and pace in 4 of 4 seeds {len(pacers)}; of these, roll at the pace "
+        f"period in all 4 {sum(c.rolls == 4 for *_, c in pacers)}, strong network fails "
+        f"{sum(c.strong_fails for *_, c in pacers)}"
     )
-    for body, w, (_, _, rolls, cycles, strong_fails) in pacers:
+    for body, w, c in pacers:
         values = ", ".join(f"{k} {v:.4g}" for k, v in body.items())
         print(
-            f"  w {w:.3g}: cycle x{cycles}, roll at the pace period in {rolls} of 4, strong network "
-            f"{'fails' if strong_fails else 'paces'}; {values}"
+            f"  w {w:.3g}: cycle x{c.cycles}, roll at the pace period in {c.rolls} of 4, strong network "
+            f"{'fails' if c.strong_fails else 'paces'}; {values}"
         )
 
 

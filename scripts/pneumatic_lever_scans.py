@@ -1,0 +1,155 @@
+"""One lever at a time: python scripts/pneumatic_lever_scans.py [valves|biarticular|fore_angles|strings|all] or
+feedback_gain.
+
+About 4-6 minutes per scan on 2 cores (``all``: ~20). The random searches (``scripts/pneumatic_alignment_search.py``)
+change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
+``pneumatic_synergy_search.design_claims`` (pronk, pace in seeds 0-3, roll at the pace period, cycle over the CPGs' own,
+strong network, stance share in RG-E), fill-in motor map. Numbers go on the model card ("Legs out of step", "One lever
+at a time").
+
+- ``valves``: the shipped body with quicker valves (time constant 50 -> 12 ms), w 0.03 (the preset) and 0.1: is
+  the shipped body's fore stance in RG-F (``scripts/pneumatic_diagnosis.py``'s foot loop) the valves' doing?
+- ``biarticular``: the shipped body with the two-joint muscles' middle-joint arm reduced (ratio 0.8 -> 0.2), which
+  put the quick bodies' stance into RG-E.
+- ``fore_angles``: the fore legs' standing zig-zag (scapula, upper arm, forearm angles from the vertical; the links
+  rescaled to the shipped 0.305 m height) on :data:`BODY_X` and :data:`NEAR_X_PACER`, the quick bodies whose fore
+  feet land 0.2-0.4 cycles off their left-right anti-phase.
+- ``strings``: the string anchors 1.2 and 2.5 m above the torso instead of 0.6 m (a longer pendulum: the quick bodies'
+  slow 1.1-1.7 s roll is near the 0.6 m strings' 1.6 s sway) on the shipped body and the two quick ones.
+- ``feedback_gain`` (not in ``all``; ~8 minutes): the shipped body over the feedback gains :data:`GAINS`, with the
+  strong network over seeds 0-3 as well. The preset's w was chosen on the first body; this is its sweep on the present
+  one.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+import pneumatic_body_search as search  # noqa: E402
+from helpers import is_pace, pneumatic_run  # noqa: E402
+from pneumatic_alignment_search import BODY_X, NEAR_X_PACER, body_values  # noqa: E402
+from pneumatic_synergy_search import BodyClaims, design_claims  # noqa: E402
+
+from bioloco_gym.envs.pneumatic_model import PneumaticDesign  # noqa: E402
+
+#: The quick bodies and the feedback gain each is run with (body X paced with the fill-in map at w 0.1 in a scratch
+#: run of the seventh session; NEAR_X_PACER carries its own drawn w).
+QUICK_BODIES: dict[str, tuple[PneumaticDesign, float]] = {
+    "body X": (search.design_from(BODY_X), 0.1),
+    "near-X pacer": (search.design_from(body_values(NEAR_X_PACER)), NEAR_X_PACER["w"]),
+}
+SHIPPED = PneumaticDesign()
+SCANS = ("valves", "biarticular", "fore_angles", "strings")
+#: Feedback gains of the ``feedback_gain`` scan (the preset: 0.03, chosen on the first body).
+GAINS = (0.02, 0.03, 0.05, 0.07, 0.1, 0.15, 0.2, 0.3)
+#: Fore-leg standing angles (deg; scapula, upper arm, forearm): the shipped one first, then the hind legs' zig-zag
+#: and four others with a more or less bent shoulder and elbow.
+FORE_ANGLES_DEG = ((20, -30, 5), (30, -40, 20), (10, -25, 15), (25, -40, 10), (15, -35, 20), (20, -30, 25))
+
+
+def with_fore_angles(design: PneumaticDesign, degrees: tuple[float, float, float]) -> PneumaticDesign:
+    """``design`` with the fore legs standing at ``degrees``, their links scaled to stand as tall as before."""
+    fore = design.fore
+    angles = tuple(math.radians(d) for d in degrees)
+    height = sum(length * math.cos(a) for length, a in zip(fore.lengths, angles, strict=True))
+    lengths = tuple(length * fore.height / height for length in fore.lengths)
+    return replace(design, fore=replace(fore, angles=angles, lengths=lengths))  # type: ignore[arg-type]
+
+
+def with_string_height(design: PneumaticDesign, height: float) -> PneumaticDesign:
+    return replace(design, torso=replace(design.torso, string_height=height))
+
+
+def variants(scan: str) -> list[tuple[str, PneumaticDesign, float | None]]:
+    """(label, body, feedback gain or None for the preset's) of one scan."""
+    if scan == "valves":
+        return [
+            (f"valves {tau * 1e3:.0f} ms, w {w}", replace(SHIPPED, muscle=replace(SHIPPED.muscle, fill_tau_s=tau)), w)
+            for tau in (0.05, 0.03, 0.02, 0.012)
+            for w in (0.03, 0.1)
+        ]
+    if scan == "biarticular":
+        return [
+            (
+                f"two-joint middle arm x{ratio}, w {w}",
+                replace(
+                    SHIPPED,
+                    fore=replace(SHIPPED.fore, biarticular_middle_ratio=ratio),
+                    hind=replace(SHIPPED.hind, biarticular_middle_ratio=ratio),
+                ),
+                w,
+            )
+            for ratio in (0.8, 0.6, 0.4, 0.2)
+            for w in (0.03, 0.1)
+        ]
+    if scan == "fore_angles":
+        return [
+            (f"{name}, fore legs at {degrees} deg", with_fore_angles(design, degrees), w)
+            for degrees in FORE_ANGLES_DEG
+            for name, (design, w) in QUICK_BODIES.items()
+        ]
+    if scan == "strings":
+        bodies = [("shipped body", SHIPPED, None), *((n, d, w) for n, (d, w) in QUICK_BODIES.items())]
+        return [
+            (f"{name}, anchors {height} m up", with_string_height(design, height), w)
+            for height in (1.2, 2.5)
+            for name, design, w in bodies
+        ]
+    raise SystemExit(f"scan must be one of {sorted(SCANS)} or 'all', got {scan!r}")
+
+
+def claims_of(variant: tuple[str, PneumaticDesign, float | None]) -> BodyClaims:
+    _, design, w = variant
+    return design_claims(design, w, motor_map="fill_in")
+
+
+def strong_network_fails(w: float, seed: int) -> bool:
+    """The strong-coupling test's run (20 s, feedback, 0.75 m/s) on the shipped body at ``w`` and ``seed``: fell or
+    no pace."""
+    run, report = pneumatic_run(
+        feedback=True, belt_speed=0.75, coupling="strong", seed=seed, values=(("feedback_gain", w),)
+    )
+    return bool(run.fallen or not is_pace(report))
+
+
+def feedback_gain_scan() -> None:
+    """The shipped body over :data:`GAINS`: every claim, and the strong network over seeds 0-3 (the test: seed 0)."""
+    runs = [(f"shipped body, w {w}", SHIPPED, w) for w in GAINS]
+    jobs = [(w, seed) for w in GAINS for seed in range(4)]
+    with ProcessPoolExecutor(2) as pool:
+        claims = list(pool.map(claims_of, runs))
+        strong = dict(zip(jobs, pool.map(strong_network_fails, *zip(*jobs, strict=True)), strict=True))
+    for w, c in zip(GAINS, claims, strict=True):
+        fails = [seed for seed in range(4) if strong[(w, seed)]]
+        print(
+            f"w {w}: pronk {c.pronk}; pace in {c.paces} of 4 seeds, roll at the pace period in {c.rolls}, cycles "
+            f"x{c.cycles}; strong network fails in seeds {fails} of 0-3",
+            flush=True,
+        )
+
+
+def main() -> None:
+    scan = sys.argv[1] if len(sys.argv) > 1 else "all"
+    if scan == "feedback_gain":
+        feedback_gain_scan()
+        return
+    chosen = SCANS if scan == "all" else (scan,)
+    runs = [v for s in chosen for v in variants(s)]
+    with ProcessPoolExecutor(2) as pool:
+        for (label, _, _), c in zip(runs, pool.map(claims_of, runs), strict=True):
+            print(
+                f"{label}: pronk {c.pronk}, stance in RG-E {c.stance_in_rg_e}; pace in {c.paces} of 4 seeds, roll at "
+                f"the pace period in {c.rolls}, cycles x{c.cycles}, strong network "
+                f"{'fails' if c.strong_fails else 'paces'}",
+                flush=True,
+            )
+
+
+if __name__ == "__main__":
+    main()
