@@ -56,10 +56,11 @@ FORE_ANGLES_DEG = ((20, -30, 5), (30, -40, 20), (10, -25, 15), (25, -40, 10), (1
 def with_fore_angles(design: PneumaticDesign, degrees: tuple[float, float, float]) -> PneumaticDesign:
     """``design`` with the fore legs standing at ``degrees``, their links scaled to stand as tall as before."""
     fore = design.fore
-    angles = tuple(math.radians(d) for d in degrees)
-    height = sum(length * math.cos(a) for length, a in zip(fore.lengths, angles, strict=True))
-    lengths = tuple(length * fore.height / height for length in fore.lengths)
-    return replace(design, fore=replace(fore, angles=angles, lengths=lengths))  # type: ignore[arg-type]
+    scapula, upper_arm, forearm = (math.radians(d) for d in degrees)
+    upright = replace(fore, angles=(scapula, upper_arm, forearm))
+    scale = fore.height / upright.height
+    first, second, third = fore.lengths
+    return replace(design, fore=replace(upright, lengths=(first * scale, second * scale, third * scale)))
 
 
 def with_string_height(design: PneumaticDesign, height: float) -> PneumaticDesign:
