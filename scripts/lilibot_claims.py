@@ -1,7 +1,10 @@
 """Measure every Lilibot claim of the README in one run: python scripts/lilibot_claims.py
 
-Prints markdown tables (the README's Lilibot section is pasted from this output).
+Prints markdown tables (the README's Lilibot section is pasted from this output). Last, where the 1.25 kg payload
+sits along the trunk (``TrunkGeometry.payload_x``; the paper does not say) against the trot's fore-hind phase.
 """
+
+from dataclasses import replace
 
 import gymnasium as gym
 import numpy as np
@@ -12,7 +15,10 @@ from bioloco_gym.analysis.gait import circular_distance
 from bioloco_gym.analysis.oscillators import oscillator_phases, phase_differences
 from bioloco_gym.bench.conditions import CONDITIONS
 from bioloco_gym.bench.rollout import rollout
-from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
+from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, LilibotDesign
+
+#: Payload centres along the trunk (m; 0 the trunk's middle, the default; -0.022 over the trunk's centre of mass).
+PAYLOAD_PLACEMENTS = (-0.04, -0.022, 0.0, 0.02, 0.04)
 
 PAPER_EPS = {
     c.kwargs["leg_config"]: c.paper["specific_resistance"] for c in CONDITIONS["BioLoco/Lilibot-v0"] if c.paper
@@ -84,6 +90,24 @@ def main():
             f"{np.rad2deg(r.infos['pitch'][pitch_at]):.2f} deg, body roll at 29.5 s (plane 10 deg) "
             f"{np.rad2deg(r.infos['roll'][roll_at]):.2f} deg"
         )
+    print()
+    print_payload_placements()
+
+
+def print_payload_placements(seeds: tuple[int, ...] = (0, 1)) -> None:
+    """Max deviation from the trot (seeds 0 and 1) with the 1.25 kg payload at each of :data:`PAYLOAD_PLACEMENTS`."""
+    print("| orientation | " + " | ".join(f"payload at x = {x * 100:+.1f} cm" for x in PAYLOAD_PLACEMENTS) + " |")
+    print("|---|" + "---|" * len(PAYLOAD_PLACEMENTS))
+    base = LilibotDesign()
+    for cfg in LEG_CONFIGS:
+        cells = []
+        for x in PAYLOAD_PLACEMENTS:
+            design = replace(base, trunk=replace(base.trunk, payload_x=x))
+            runs = [run(leg_config=cfg, payload_kg=1.25, design=design, seed=s) for s in seeds]
+            devs = [trot_deviation(g.relative_phase) for _, g in runs]
+            fell = any(r.fallen for r, _ in runs)
+            cells.append(" / ".join(f"{d:.3f}" for d in devs) + (" (fell)" if fell else ""))
+        print(f"| {cfg} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

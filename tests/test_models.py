@@ -9,7 +9,7 @@ import pytest
 from bioloco_gym.assets import asset_path
 from bioloco_gym.envs.base import load_scene
 from bioloco_gym.envs.dacbot_model import BipedTorso, VoltageMotor
-from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, ServoModel, TrunkGeometry, robot_xml
+from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, LilibotDesign, ServoModel, TrunkGeometry, robot_xml
 from bioloco_gym.envs.pneumatic_model import HIND_LEG, PneumaticTorso
 
 
@@ -43,6 +43,20 @@ def test_lilibot_mass_and_size_match_paper():
     assert model.body_subtreemass[trunk] == pytest.approx(2.5, abs=1e-6)  # Table 1: 2.5 kg
     payload = load_scene("lilibot", "flat", robot_xml("all_elbow", payload_kg=1.25))
     assert payload.body_subtreemass[trunk] == pytest.approx(3.75, abs=1e-6)
+
+
+def test_payload_sits_where_the_trunk_geometry_puts_it():
+    def payload_x(design: LilibotDesign) -> float:
+        model = load_scene("lilibot", "flat", robot_xml("all_elbow", payload_kg=1.25, design=design))
+        data = mujoco.MjData(model)
+        mujoco.mj_forward(model, data)
+        return float(data.xpos[model.body("payload").id, 0] - data.xpos[model.body("trunk").id, 0])
+
+    base = LilibotDesign()
+    assert payload_x(base) == pytest.approx(0.0, abs=1e-9)
+    assert payload_x(replace(base, trunk=replace(base.trunk, payload_x=-0.03))) == pytest.approx(-0.03, abs=1e-9)
+    with pytest.raises(ValueError, match="payload_x"):
+        TrunkGeometry(payload_x=0.1)  # the 12 cm box would overhang the 30 cm trunk
 
 
 @pytest.mark.parametrize("leg_config", sorted(LEG_CONFIGS))

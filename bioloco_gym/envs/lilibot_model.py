@@ -82,6 +82,10 @@ class LegGeometry:
         return self.hip_mass + self.femur_mass + self.tibia_mass
 
 
+#: Half-sizes (m) of the payload box strapped on the trunk top (model card choice 15: 12 x 10 x 4 cm).
+PAYLOAD_HALF_SIZE = (0.06, 0.05, 0.02)
+
+
 @dataclass(frozen=True, kw_only=True)
 class TrunkGeometry:
     """The rigid trunk (IMU, PC and battery inside); m and kg.
@@ -92,6 +96,8 @@ class TrunkGeometry:
         hip_x: Fore-aft distance of the hips from the trunk centre.
         hip_y: Lateral distance of the leg planes from the trunk centre.
         com_offset_x: Centre of mass offset along x (battery placement).
+        payload_x: Fore-aft position of the payload box's centre on the trunk top (0: the trunk's middle, the
+            model card's; the paper does not say where its load sat). Only used with ``payload_kg`` > 0.
     """
 
     size: tuple[float, float, float] = (0.30, 0.175, 0.06)
@@ -99,10 +105,14 @@ class TrunkGeometry:
     hip_x: float = 0.13
     hip_y: float = 0.0875
     com_offset_x: float = -0.022
+    payload_x: float = 0.0
 
     def __post_init__(self) -> None:
         if self.mass <= 0 or min(self.size) <= 0:
             raise ValueError("the trunk needs a positive mass and size")
+        room = 0.5 * self.size[0] - PAYLOAD_HALF_SIZE[0]
+        if abs(self.payload_x) > room:
+            raise ValueError(f"payload_x must lie in [-{room:.3f}, {room:.3f}] m (on the trunk), got {self.payload_x}")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -247,8 +257,8 @@ def robot_xml(
     inertia = " ".join(f"{trunk.mass * (a**2 + b**2) / 3:.6f}" for a, b in ((ly, lz), (lx, lz), (lx, ly)))
     # The payload is a body of its own: the trunk's explicit <inertial> would ignore a geom's mass.
     payload = (
-        f'\n      <body name="payload" pos="0 0 {lz + 0.02:.3f}">'
-        f'\n        <geom name="payload" type="box" size="0.06 0.05 0.02" mass="{payload_kg}"'
+        f'\n      <body name="payload" pos="{trunk.payload_x} 0 {lz + PAYLOAD_HALF_SIZE[2]:.3f}">'
+        f'\n        <geom name="payload" type="box" size="{" ".join(map(str, PAYLOAD_HALF_SIZE))}" mass="{payload_kg}"'
         f' rgba="0.8 0.5 0.1 1" contype="2" conaffinity="1"/>\n      </body>'
         if payload_kg > 0
         else ""
