@@ -1,7 +1,7 @@
-"""One lever at a time: python scripts/pneumatic_lever_scans.py [valves|biarticular|fore_angles|strings|all] or
-feedback_gain.
+"""One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|fore_angles|strings|all]
+or feedback_gain.
 
-About 4-6 minutes per scan on 2 cores (``all``: ~20). The random searches (``scripts/pneumatic_alignment_search.py``)
+About 4-6 minutes per scan on 2 cores (``all``: ~25). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
 ``pneumatic_synergy_search.design_claims`` (pronk, pace in seeds 0-3, roll at the pace period, cycle over the CPGs' own,
 strong network, stance share in RG-E), fill-in motor map. Numbers go on the model card ("Legs out of step", "One lever
@@ -9,6 +9,9 @@ at a time").
 
 - ``valves``: the shipped body with quicker valves (time constant 50 -> 12 ms), w 0.03 (the preset) and 0.1: is
   the shipped body's fore stance in RG-F (``scripts/pneumatic_diagnosis.py``'s foot loop) the valves' doing?
+- ``damping``: the shipped body with less joint damping (1.0 -> 0.15 N·m·s/rad), with its 15 mm arms and with 20 mm
+  ones (the muscles' stiffness about a joint grows with the arm squared): damping over stiffness is the legs' time
+  constant, which the foot loop shows is too long.
 - ``biarticular``: the shipped body with the two-joint muscles' middle-joint arm reduced (ratio 0.8 -> 0.2), which
   put the quick bodies' stance into RG-E.
 - ``fore_angles``: the fore legs' standing zig-zag (scapula, upper arm, forearm angles from the vertical; the links
@@ -45,7 +48,7 @@ QUICK_BODIES: dict[str, tuple[PneumaticDesign, float]] = {
     "near-X pacer": (search.design_from(body_values(NEAR_X_PACER)), NEAR_X_PACER["w"]),
 }
 SHIPPED = PneumaticDesign()
-SCANS = ("valves", "biarticular", "fore_angles", "strings")
+SCANS = ("valves", "damping", "biarticular", "fore_angles", "strings")
 #: Feedback gains of the ``feedback_gain`` scan (the preset: 0.03, chosen on the first body).
 GAINS = (0.02, 0.03, 0.05, 0.07, 0.1, 0.15, 0.2, 0.3)
 #: Fore-leg standing angles (deg; scapula, upper arm, forearm): the shipped one first, then the hind legs' zig-zag
@@ -63,6 +66,18 @@ def with_fore_angles(design: PneumaticDesign, degrees: tuple[float, float, float
     return replace(design, fore=replace(upright, lengths=(first * scale, second * scale, third * scale)))
 
 
+def with_joints(design: PneumaticDesign, damping: float, moment_arm: float) -> PneumaticDesign:
+    """``design`` with another joint damping and muscle moment arm in every leg."""
+    fore = replace(design.fore, damping=damping, moment_arm=moment_arm)
+    return replace(design, fore=fore, hind=replace(design.hind, damping=damping, moment_arm=moment_arm))
+
+
+def with_biarticular_ratio(design: PneumaticDesign, ratio: float) -> PneumaticDesign:
+    """``design`` with the two-joint muscles' middle-joint arm at ``ratio`` times their distal one in every leg."""
+    fore = replace(design.fore, biarticular_middle_ratio=ratio)
+    return replace(design, fore=fore, hind=replace(design.hind, biarticular_middle_ratio=ratio))
+
+
 def with_string_height(design: PneumaticDesign, height: float) -> PneumaticDesign:
     return replace(design, torso=replace(design.torso, string_height=height))
 
@@ -77,17 +92,15 @@ def variants(scan: str) -> list[tuple[str, PneumaticDesign, float | None]]:
         ]
     if scan == "biarticular":
         return [
-            (
-                f"two-joint middle arm x{ratio}, w {w}",
-                replace(
-                    SHIPPED,
-                    fore=replace(SHIPPED.fore, biarticular_middle_ratio=ratio),
-                    hind=replace(SHIPPED.hind, biarticular_middle_ratio=ratio),
-                ),
-                w,
-            )
+            (f"two-joint middle arm x{ratio}, w {w}", with_biarticular_ratio(SHIPPED, ratio), w)
             for ratio in (0.8, 0.6, 0.4, 0.2)
             for w in (0.03, 0.1)
+        ]
+    if scan == "damping":
+        return [
+            (f"damping {damping}, arms {arm * 1e3:.0f} mm", with_joints(SHIPPED, damping, arm), None)
+            for arm in (0.015, 0.02)
+            for damping in (0.7, 0.5, 0.3, 0.15)
         ]
     if scan == "fore_angles":
         return [
