@@ -1,7 +1,7 @@
-"""One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|fore_angles|strings|all]
-or feedback_gain.
+"""One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
+fore_angles|strings|all] or feedback_gain.
 
-About 4-6 minutes per scan on 2 cores (``all``: ~25). The random searches (``scripts/pneumatic_alignment_search.py``)
+About 2-6 minutes per scan on 2 cores (``all``: ~28). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
 ``pneumatic_synergy_search.design_claims`` (pronk, pace in seeds 0-3, roll at the pace period, cycle over the CPGs' own,
 strong network, stance share in RG-E), fill-in motor map. Numbers go on the model card ("Legs out of step", "One lever
@@ -14,6 +14,8 @@ at a time").
   constant, which the foot loop shows is too long.
 - ``biarticular``: the shipped body with the two-joint muscles' middle-joint arm reduced (ratio 0.8 -> 0.2), which
   put the quick bodies' stance into RG-E.
+- ``shipped_fore_angles``: the shipped body with fore legs whose elbow has room to extend (:data:`ELBOW_ROOM_DEG`):
+  does the shipped fore elbow, which can extend past straight, lift the foot in RG-E?
 - ``fore_angles``: the fore legs' standing zig-zag (scapula, upper arm, forearm angles from the vertical; the links
   rescaled to the shipped 0.305 m height) on :data:`BODY_X` and :data:`NEAR_X_PACER`, the quick bodies whose fore
   feet land 0.2-0.4 cycles off their left-right anti-phase.
@@ -48,12 +50,15 @@ QUICK_BODIES: dict[str, tuple[PneumaticDesign, float]] = {
     "near-X pacer": (search.design_from(body_values(NEAR_X_PACER)), NEAR_X_PACER["w"]),
 }
 SHIPPED = PneumaticDesign()
-SCANS = ("valves", "damping", "biarticular", "fore_angles", "strings")
+SCANS = ("valves", "damping", "biarticular", "shipped_fore_angles", "fore_angles", "strings")
 #: Feedback gains of the ``feedback_gain`` scan (the preset: 0.03, chosen on the first body).
 GAINS = (0.02, 0.03, 0.05, 0.07, 0.1, 0.15, 0.2, 0.3)
 #: Fore-leg standing angles (deg; scapula, upper arm, forearm): the shipped one first, then the hind legs' zig-zag
 #: and four others with a more or less bent shoulder and elbow.
 FORE_ANGLES_DEG = ((20, -30, 5), (30, -40, 20), (10, -25, 15), (25, -40, 10), (15, -35, 20), (20, -30, 25))
+#: Fore-leg postures whose elbow bends 50-60 deg (the shipped one: 35 deg, less than the +-45 deg joint range, so the
+#: elbow can extend past straight and shorten the leg again).
+ELBOW_ROOM_DEG = ((20, -30, 20), (20, -30, 25), (30, -40, 20), (20, -40, 15))
 
 
 def with_fore_angles(design: PneumaticDesign, degrees: tuple[float, float, float]) -> PneumaticDesign:
@@ -102,6 +107,8 @@ def variants(scan: str) -> list[tuple[str, PneumaticDesign, float | None]]:
             for arm in (0.015, 0.02)
             for damping in (0.7, 0.5, 0.3, 0.15)
         ]
+    if scan == "shipped_fore_angles":
+        return [(f"shipped body, fore legs at {d} deg", with_fore_angles(SHIPPED, d), None) for d in ELBOW_ROOM_DEG]
     if scan == "fore_angles":
         return [
             (f"{name}, fore legs at {degrees} deg", with_fore_angles(design, degrees), w)

@@ -52,6 +52,9 @@ class PneumaticLeg:
             are: 0.02 (MuJoCo's default) is a hard stop, larger values a rubber stopper (model card, tried).
         biarticular_middle_ratio: The two-joint muscles' moment arm at the middle joint over their arm at the
             distal joint (1: equal arms, the model card's; a cat's gastrocnemius has the smaller arm at the knee).
+        straight_stop: Margin (rad) short of straight at which the middle and distal joints stop extending
+            (:data:`STRAIGHT_STOP` in the model card's legs), or None for the symmetric ``joint_range`` alone, which
+            lets a joint that stands bent by less than the range (the fore elbow: 35 deg) extend past straight.
     """
 
     joints: tuple[str, str, str]
@@ -63,6 +66,7 @@ class PneumaticLeg:
     moment_arm: float = 0.015
     stop_time_constant: float = 0.03
     biarticular_middle_ratio: float = 1.0
+    straight_stop: float | None = None
 
     def __post_init__(self) -> None:
         if min(*self.lengths, *self.masses, self.moment_arm, self.stop_time_constant) <= 0 or self.damping < 0:
@@ -71,11 +75,24 @@ class PneumaticLeg:
             raise ValueError(f"biarticular_middle_ratio must lie in [0, 2], got {self.biarticular_middle_ratio}")
         if not 0.0 < self.joint_range < math.pi / 2:
             raise ValueError(f"joint_range must lie in (0, pi/2) rad, got {self.joint_range}")
+        if self.straight_stop is not None and not 0.0 <= self.straight_stop < min(self.bends()):
+            raise ValueError(f"straight_stop must lie in [0, {min(self.bends()):.3f}) rad, got {self.straight_stop}")
 
     @property
     def height(self) -> float:
         """Vertical extent of the standing leg, joint to foot centre."""
         return sum(length * math.cos(a) for length, a in zip(self.lengths, self.angles, strict=True))
+
+    def bends(self) -> tuple[float, float]:
+        """How far the middle and distal joints stand bent (rad): the extension that would make them straight."""
+        return abs(self.angles[1] - self.angles[0]), abs(self.angles[2] - self.angles[1])
+
+    def extension_limits(self) -> tuple[float, float, float]:
+        """Each joint's extension stop (rad from standing): the range, or short of straight (``straight_stop``)."""
+        if self.straight_stop is None:
+            return self.joint_range, self.joint_range, self.joint_range
+        middle, distal = (min(self.joint_range, bend - self.straight_stop) for bend in self.bends())
+        return self.joint_range, middle, distal
 
     def axis_signs(self) -> tuple[int, int, int]:
         """Sign of the y axis that makes a positive angle extend each joint (see the module docstring)."""
@@ -85,17 +102,25 @@ class PneumaticLeg:
         return signs[0], signs[1], signs[2]
 
 
+#: How far short of straight the middle and distal joints stop extending (model card choice 1): at straight, since a
+#: joint cannot bend backwards (the soft stop lets it overshoot a little under load, as a rubber stopper would). Only
+#: the fore elbow, which stands bent by 35 deg, less than the +-45 deg range, is limited by it (ninth session; before,
+#: it stood past straight 59 % of the time).
+STRAIGHT_STOP = 0.0
+
 #: Fore legs: scapula, upper arm, forearm; hind legs: thigh, shank, metatarsus. Lengths after the cat (seed:
 #: "determined based on the biological findings"; values not given), chosen so both stand 0.305 m tall.
 FORE_LEG = PneumaticLeg(
     joints=("scapula", "shoulder", "elbow"),
     lengths=(0.09, 0.12, 0.12),
     angles=(math.radians(20.0), math.radians(-30.0), math.radians(5.0)),
+    straight_stop=STRAIGHT_STOP,
 )
 HIND_LEG = PneumaticLeg(
     joints=("hip", "knee", "ankle"),
     lengths=(0.14, 0.13, 0.09),
     angles=(math.radians(30.0), math.radians(-40.0), math.radians(20.0)),
+    straight_stop=STRAIGHT_STOP,
 )
 
 
@@ -177,12 +202,14 @@ def muscle_table(leg: PneumaticLeg) -> list[tuple[str, dict[int, float]]]:
 
 def _leg_xml(name: str, leg: PneumaticLeg, x: float, y: float, z: float) -> str:
     signs = leg.axis_signs()
-    lo, hi = -leg.joint_range, leg.joint_range
+    lo = -leg.joint_range
     parts: list[str] = []
     # Nested bodies: each link hangs from its joint along its standing direction.
     px, pz = 0.0, 0.0
     indent = "      "
+    limits = leg.extension_limits()
     for i, (joint, length, angle, mass) in enumerate(zip(leg.joints, leg.lengths, leg.angles, leg.masses, strict=True)):
+        hi = limits[i]
         pos = f"{x:.4f} {y:.4f} {z:.4f}" if i == 0 else f"{px:.5f} 0 {pz:.5f}"
         ex, ez = length * math.sin(angle), -length * math.cos(angle)
         parts.append(

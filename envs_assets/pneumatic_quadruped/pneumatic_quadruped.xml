@@ -27,7 +27,7 @@
           <joint name="LF_shoulder" axis="0 -1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
           <geom class="link" type="capsule" size="0.012" fromto="0 0 0 -0.06000 0 -0.10392" mass="0.18"/>
           <body name="LF_elbow_link" pos="-0.06000 0 -0.10392">
-            <joint name="LF_elbow" axis="0 1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
+            <joint name="LF_elbow" axis="0 1 0" range="-0.7854 0.6109" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
             <geom class="link" type="capsule" size="0.012" fromto="0 0 0 0.01046 0 -0.11954" mass="0.12"/>
             <geom name="LF_foot" class="foot" type="sphere" size="0.02" pos="0.01046 0 -0.11954" mass="0.02"/>
             <site name="LF_foot_site" type="sphere" pos="0.01046 0 -0.11954" size="0.024" rgba="0 0 0 0"/>
@@ -41,7 +41,7 @@
           <joint name="RF_shoulder" axis="0 -1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
           <geom class="link" type="capsule" size="0.012" fromto="0 0 0 -0.06000 0 -0.10392" mass="0.18"/>
           <body name="RF_elbow_link" pos="-0.06000 0 -0.10392">
-            <joint name="RF_elbow" axis="0 1 0" range="-0.7854 0.7854" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
+            <joint name="RF_elbow" axis="0 1 0" range="-0.7854 0.6109" damping="1.0" armature="0.001" solreflimit="0.03 1"/>
             <geom class="link" type="capsule" size="0.012" fromto="0 0 0 0.01046 0 -0.11954" mass="0.12"/>
             <geom name="RF_foot" class="foot" type="sphere" size="0.02" pos="0.01046 0 -0.11954" mass="0.02"/>
             <site name="RF_foot_site" type="sphere" pos="0.01046 0 -0.11954" size="0.024" rgba="0 0 0 0"/>
