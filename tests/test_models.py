@@ -117,6 +117,7 @@ def test_pneumatic_quadruped_matches_the_paper_and_runs_without_warnings(suspend
         lambda: PneumaticTorso(string_stiffness=0.0),
         lambda: replace(HIND_LEG, joint_range=2.0),
         lambda: replace(HIND_LEG, biarticular_middle_ratio=-0.5),
+        lambda: replace(HIND_LEG, straight_stop=-0.1),
     ],
 )
 def test_design_parts_refuse_unphysical_values(build):
@@ -133,3 +134,22 @@ def test_the_biarticular_middle_ratio_scales_only_the_two_joint_muscles_middle_a
         for joint, arm in arms.items():
             scale = 0.25 if name.startswith("biarticular") and joint == 1 else 1.0
             assert arms_reduced[joint] == pytest.approx(scale * arm), (name, joint)
+
+
+def test_no_pneumatic_leg_joint_extends_past_straight():
+    # A knee or elbow cannot bend backwards: the shipped legs' middle and distal joints stop extending where the
+    # joint would be straight (the fore elbow stands bent by 35 deg, less than the +-45 deg range, so its stop is
+    # the tighter one); without the straight stop the range alone would let the elbow extend past straight.
+    from bioloco_gym.envs.pneumatic_model import FORE_LEG
+    from bioloco_gym.envs.pneumatic_model import robot_xml as pneumatic_xml
+
+    model = load_scene("pneumatic_quadruped", "treadmill", pneumatic_xml())
+    for leg, name in ((FORE_LEG, "LF"), (HIND_LEG, "LH")):
+        for joint, bend in zip(leg.joints[1:], leg.bends(), strict=True):
+            upper = model.jnt_range[model.joint(f"{name}_{joint}").id, 1]
+            assert upper <= bend + 1e-4, (name, joint, upper, bend)
+    assert model.jnt_range[model.joint("LF_elbow").id, 1] == pytest.approx(np.radians(35.0), abs=1e-4)
+    unstopped = load_scene(
+        "pneumatic_quadruped", "treadmill", pneumatic_xml(fore=replace(FORE_LEG, straight_stop=None))
+    )
+    assert unstopped.jnt_range[unstopped.joint("LF_elbow").id, 1] > np.radians(35.0)

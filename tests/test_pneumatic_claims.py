@@ -120,7 +120,7 @@ def lean_onto_stance(run: Rollout, seconds: float = 10.0) -> float:
 def test_the_body_leans_onto_the_side_whose_legs_stand(seed):
     # Fig. 10: "when the body tilted rightward ..., the two right legs were in the stance phases and the two left legs
     # were in the swing phases", and the reverse: the legs the body leans onto stand (and, through the load feedback,
-    # stand longer). Measured 0.56-0.62.
+    # stand longer). Measured 0.57-0.62 (without feedback -0.05 to 0.16).
     run, _ = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75)
     assert lean_onto_stance(run) > 0.4
     # Mechanism off (no feedback, same belt): the sides stand together, and the roll says nothing about them.
@@ -130,8 +130,8 @@ def test_the_body_leans_onto_the_side_whose_legs_stand(seed):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="known gap (README, pneumatic quadruped): with feedback the footfall cycle is 0.478 s against the "
-    "CPG's own 0.472 s (+1 %; paper 0.47 -> 0.58 s, +23 %); the leg-load estimate does not rise in stance, and "
+    reason="known gap (README, pneumatic quadruped): with feedback the footfall cycle is 0.495 s against the "
+    "CPG's own 0.472 s (+5 %; paper 0.47 -> 0.58 s, +23 %); the leg-load estimate does not rise in stance, and "
     "no feedback gain up to 2.0 lengthens the cycle (model card, 'Feedback gain')",
 )
 def test_with_feedback_the_cycle_lengthens_by_at_least_10_percent():
@@ -143,7 +143,7 @@ def test_with_feedback_the_cycle_lengthens_by_at_least_10_percent():
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (README, pneumatic quadruped): the strong network (alpha -0.1, beta +0.1) with feedback "
-    "paces steadily here (phases 0.50, 0.90, 0.41; 0.538 s cycle; no fall in 20 s), where the paper's robot "
+    "paces steadily here (phases 0.49, 0.91, 0.44; 0.548 s cycle; no fall in 20 s), where the paper's robot "
     "could not run",
 )
 def test_strong_coupling_does_not_hold_a_steady_pace():
@@ -165,8 +165,8 @@ def stance_share_in_extensor_phase(run: Rollout, seconds: float = 10.0) -> np.nd
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (README, pneumatic quadruped): the feet are on the belt mostly in the neural flexor phase: of "
-    "their stance 0.10-0.11 (fore) and 0.48-0.56 (hind) falls in RG-E without feedback, 0.36-0.42 with it "
-    "(seeds 0-3); suspended, the joints lag their CPG's command by 0.37-0.44 cycles (model card, 'Legs out of step "
+    "their stance 0.06-0.08 (fore) and 0.52-0.54 (hind) falls in RG-E without feedback, 0.33-0.41 with it "
+    "(seeds 0-3); suspended, the joints lag their CPG's command by 0.36-0.44 cycles (model card, 'Legs out of step "
     "with their CPGs')",
 )
 @pytest.mark.parametrize("feedback, belt_speed", [(False, 1.0), (True, 0.75)])
@@ -181,10 +181,10 @@ def test_the_feet_are_on_the_belt_in_the_extensor_phase(feedback, belt_speed):
 # ------------------------------------------------------------------------------------------ the load sensor
 @pytest.mark.xfail(
     strict=True,
-    reason="known gap (README, pneumatic quadruped): the two-joint extensor's tension (121-334 N) is higher in "
-    "swing than in stance: its correlation with the foot force is -0.50 to -0.38 per leg over env steps (-0.41 to "
-    "-0.32 over 2 ms ticks): the fill-in push-off synapse PF_lo -> Mn6 keeps it pressurised into swing. With the "
-    "seed's touch-down synergy (below) it turns positive, 0.18-0.37, still short of 0.5",
+    reason="known gap (README, pneumatic quadruped): the two-joint extensor's tension (121-338 N) is higher in "
+    "swing than in stance: its correlation with the foot force is -0.50 to -0.25 per leg over env steps: the "
+    "fill-in push-off synapse PF_lo -> Mn6 keeps it pressurised into swing. With the seed's touch-down synergy "
+    "(below) it turns positive, 0.19-0.36, still short of 0.5",
 )
 def test_the_leg_load_estimate_tracks_the_foot_force():
     # Section 2.1: the leg load is estimated from the two-joint muscle; the pace mechanism needs it to rise on
