@@ -7,8 +7,8 @@ _SOURCES = {
     "CPG cycle (section 3.1), measured with bioloco_gym.neural.two_level_cpg",
     "feedback_gain": "fill-in: the seed does not give w; 0.03 paced at the feet in 4 of 4 seeds in the sweep of w "
     "0.02-2.0 on the first body, where w >= 0.07 failed as the paper's too large a gain did (model card, 'Feedback "
-    "gain'); on the present body w 0.02-0.3 pace alike (4 of 4 seeds but w 0.05: 2) and none lengthens the cycle or "
-    "stops the strong network's pace (python scripts/pneumatic_lever_scans.py feedback_gain), so 0.03 stays",
+    "gain'); on the present body w 0.02-0.3 pace alike (4 of 4 seeds each) and none lengthens the cycle or stops the "
+    "strong network's pace (python scripts/pneumatic_lever_scans.py feedback_gain), so 0.03 stays",
     "load_gain": "fill-in: the seed does not give k_f; with the muscle-tension load estimate (170-370 N) the sigmoid "
     "centred at 5 N saturates for any k_f >= 0.01, so k_f has no effect in this model (model card)",
 }
