@@ -37,9 +37,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
 from body_search import Ranges, random_bodies  # noqa: E402
 from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
-from pneumatic_synergy_search import BodyClaims, preset_w_claims  # noqa: E402
+from pneumatic_synergy_search import BodyClaims, preset_w_claims, pronks_at_own_cycle  # noqa: E402
 from test_pneumatic_claims import (  # noqa: E402
-    OWN_CYCLE_S,
     cpg_cycle_s,
     roll_period_s,
     stance_share_in_extensor_phase,
@@ -152,7 +151,7 @@ def claims(p: dict[str, float]) -> dict[str, Any]:
     design = search.design_from(body_values(p))
     run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
     out: dict[str, Any] = {
-        "pronk": bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen),
+        "pronk": pronks_at_own_cycle(run, report),
         "pronk_phases": np.round(report.relative_phase, 2),
         "pronk_stance_in_rg_e": np.round(stance_share_in_extensor_phase(run), 2),
     }

@@ -132,14 +132,8 @@ def joint_lag_suspended(design: PneumaticDesign) -> list[float]:
 
 def quicker_legs(damping: float, fill_tau_s: float | None = None) -> PneumaticDesign:
     """The shipped body with another joint damping (and valve time constant)."""
-    base = PneumaticDesign()
-    muscle = base.muscle if fill_tau_s is None else replace(base.muscle, fill_tau_s=fill_tau_s)
-    return replace(
-        base,
-        fore=replace(base.fore, damping=damping),
-        hind=replace(base.hind, damping=damping),
-        muscle=muscle,
-    )
+    base = PneumaticDesign().with_legs(damping=damping)
+    return base if fill_tau_s is None else replace(base, muscle=replace(base.muscle, fill_tau_s=fill_tau_s))
 
 
 def foot_loop(run: dict[str, np.ndarray], label: str) -> None:

@@ -71,18 +71,6 @@ def with_fore_angles(design: PneumaticDesign, degrees: tuple[float, float, float
     return replace(design, fore=replace(upright, lengths=(first * scale, second * scale, third * scale)))
 
 
-def with_joints(design: PneumaticDesign, damping: float, moment_arm: float) -> PneumaticDesign:
-    """``design`` with another joint damping and muscle moment arm in every leg."""
-    fore = replace(design.fore, damping=damping, moment_arm=moment_arm)
-    return replace(design, fore=fore, hind=replace(design.hind, damping=damping, moment_arm=moment_arm))
-
-
-def with_biarticular_ratio(design: PneumaticDesign, ratio: float) -> PneumaticDesign:
-    """``design`` with the two-joint muscles' middle-joint arm at ``ratio`` times their distal one in every leg."""
-    fore = replace(design.fore, biarticular_middle_ratio=ratio)
-    return replace(design, fore=fore, hind=replace(design.hind, biarticular_middle_ratio=ratio))
-
-
 def with_string_height(design: PneumaticDesign, height: float) -> PneumaticDesign:
     return replace(design, torso=replace(design.torso, string_height=height))
 
@@ -97,13 +85,13 @@ def variants(scan: str) -> list[tuple[str, PneumaticDesign, float | None]]:
         ]
     if scan == "biarticular":
         return [
-            (f"two-joint middle arm x{ratio}, w {w}", with_biarticular_ratio(SHIPPED, ratio), w)
+            (f"two-joint middle arm x{ratio}, w {w}", SHIPPED.with_legs(biarticular_middle_ratio=ratio), w)
             for ratio in (0.8, 0.6, 0.4, 0.2)
             for w in (0.03, 0.1)
         ]
     if scan == "damping":
         return [
-            (f"damping {damping}, arms {arm * 1e3:.0f} mm", with_joints(SHIPPED, damping, arm), None)
+            (f"damping {damping}, arms {arm * 1e3:.0f} mm", SHIPPED.with_legs(damping=damping, moment_arm=arm), None)
             for arm in (0.015, 0.02)
             for damping in (0.7, 0.5, 0.3, 0.15)
         ]
@@ -142,11 +130,12 @@ def strong_network_fails(w: float, seed: int) -> bool:
 def feedback_gain_scan() -> None:
     """The shipped body over :data:`GAINS`: every claim, and the strong network over seeds 0-3 (the test: seed 0)."""
     runs = [(f"shipped body, w {w}", SHIPPED, w) for w in GAINS]
-    jobs = [(w, seed) for w in GAINS for seed in range(4)]
+    jobs = [(w, seed) for w in GAINS for seed in (1, 2, 3)]  # seed 0 is design_claims' own strong run
     with ProcessPoolExecutor(2) as pool:
         claims = list(pool.map(claims_of, runs))
         strong = dict(zip(jobs, pool.map(strong_network_fails, *zip(*jobs, strict=True)), strict=True))
     for w, c in zip(GAINS, claims, strict=True):
+        strong[(w, 0)] = c.strong_fails
         fails = [seed for seed in range(4) if strong[(w, seed)]]
         print(
             f"w {w}: pronk {c.pronk}; pace in {c.paces} of 4 seeds, roll at the pace period in {c.rolls}, cycles "

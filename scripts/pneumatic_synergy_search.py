@@ -28,6 +28,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from bioloco_gym.analysis.gait import GaitReport
+from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.envs.pneumatic_model import PneumaticDesign
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -80,11 +82,16 @@ class BodyClaims(NamedTuple):
     stance_in_rg_e: list[float]  # per leg, the pronk run's stance share in the RG-E phase (> 0.5: aligned)
 
 
+def pronks_at_own_cycle(run: Rollout, report: GaitReport) -> bool:
+    """The tests' pronk (all feet within 0.1 cycles of LF) at the CPGs' own cycle (+-10 %), without a fall."""
+    return bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen)
+
+
 def design_claims(design: PneumaticDesign, w: float | None = None, motor_map: str = MAP) -> BodyClaims:
     """The claims of one body, with the preset's feedback gain or ``w`` (and the synergy unless ``motor_map``)."""
     values = () if w is None else (("feedback_gain", w),)
     run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
-    pronk = bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen)
+    pronk = pronks_at_own_cycle(run, report)
     stance_in_rg_e = [round(float(s), 2) for s in stance_share_in_extensor_phase(run)]
     own_cycle = cpg_cycle_s(run)
     paces = rolls = 0

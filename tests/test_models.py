@@ -153,3 +153,13 @@ def test_no_pneumatic_leg_joint_extends_past_straight():
         "pneumatic_quadruped", "treadmill", pneumatic_xml(fore=replace(FORE_LEG, straight_stop=None))
     )
     assert unstopped.jnt_range[unstopped.joint("LF_elbow").id, 1] > np.radians(35.0)
+
+
+def test_a_design_changes_both_legs_alike():
+    from bioloco_gym.envs.pneumatic_model import PneumaticDesign
+
+    base = PneumaticDesign()
+    changed = base.with_legs(damping=0.3, moment_arm=0.02)
+    assert changed.fore == replace(base.fore, damping=0.3, moment_arm=0.02)
+    assert changed.hind == replace(base.hind, damping=0.3, moment_arm=0.02)
+    assert (changed.torso, changed.muscle) == (base.torso, base.muscle)

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from typing import Any
 
 from bioloco_gym.envs.mjcf import mjcf_header
 from bioloco_gym.envs.pneumatics import MuscleParams
@@ -168,6 +169,10 @@ class PneumaticDesign:
     hind: PneumaticLeg = HIND_LEG
     torso: PneumaticTorso = PneumaticTorso()
     muscle: MuscleParams = MuscleParams(fill_tau_s=0.05)
+
+    def with_legs(self, **changes: Any) -> PneumaticDesign:
+        """This design with the same :class:`PneumaticLeg` fields changed in the fore and the hind legs."""
+        return replace(self, fore=replace(self.fore, **changes), hind=replace(self.hind, **changes))
 
 
 #: The body of the first to fifth sessions (the first prototype's values: 12 mm arms, +-30 deg joints with damping
