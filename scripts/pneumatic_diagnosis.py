@@ -1,16 +1,19 @@
 """Where the pneumatic quadruped's body stands: python scripts/pneumatic_diagnosis.py (about a minute).
 
 Prints the numbers of the model card's "Diagnosis" (envs_assets/pneumatic_quadruped/README.md, Status): how much of
-the weight the feet carry, in which neural phase each foot is on the belt, the mean joint angles per neural phase, each
-foot's loop in the torso frame per tenth of its CPG's cycle (suspended and on the belt; ninth session), the motoneuron
-outputs per phase of the neural model alone, the torso's bounce on its strings, how often the joints sit on
-their stops, and whether the leg-load estimate tracks the foot force. Records every 2 ms control tick of a 20 s run
-without feedback on the 1.0 m/s belt (the paper's pronk condition) and of one with feedback on the 0.75 m/s belt, and
-uses their last 10 s. Then where the load falls in the neural cycle (how much of each RG-E phase the stance gate of
-eq. A5 is open, the foot force per RG phase), how far each joint lags its CPG's command with the robot suspended (the
-shipped body and three with less joint damping or quicker valves), and the neural model's own cycle when the feedback
-is on through the whole extensor phase. Last, the body variant the fifth session tried: harder and softer joint stops
-(``PneumaticDesign`` through the env's ``design`` keyword), judged by the tests' pace and pronk criteria.
+the weight the feet carry and how high the torso runs above the height at which the strings alone would hold it, how
+much of the weight the legs can hold with every valve held open at one duty (tenth session, with stronger legs too),
+how the stance muscles move each foot (quasi-statically), in which neural phase each foot is on the belt, the mean
+joint angles per neural phase, each foot's loop in the torso frame per tenth of its CPG's cycle (suspended and on
+the belt; ninth session), the motoneuron outputs per phase of the neural model alone, the torso's bounce on its
+strings, how often the joints sit on their stops, and whether the leg-load estimate tracks the foot force. Records
+every 2 ms control tick of a 20 s run without feedback on the 1.0 m/s belt (the paper's pronk condition) and of one
+with feedback on the 0.75 m/s belt, and uses their last 10 s. Then where the load falls in the neural cycle (how
+much of each RG-E phase the stance gate of eq. A5 is open, the foot force per RG phase), how far each joint lags its
+CPG's command with the robot suspended (the shipped body and three with less joint damping or quicker valves), and
+the neural model's own cycle when the feedback is on through the whole extensor phase. Last, the body variant the
+fifth session tried: harder and softer joint stops (``PneumaticDesign`` through the env's ``design`` keyword),
+judged by the tests' pace and pronk criteria.
 """
 
 import sys
@@ -18,6 +21,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import gymnasium as gym
+import mujoco
 import numpy as np
 
 import bioloco_gym
@@ -28,6 +32,7 @@ from bioloco_gym.envs.pneumatic_model import (
     LEG_NAMES,
     PneumaticDesign,
     PneumaticTorso,
+    muscle_table,
     standing_torso_height,
 )
 from bioloco_gym.neural.two_level_cpg import IDX, NEURONS
@@ -174,6 +179,74 @@ def stance_alignment(run: dict[str, np.ndarray]) -> None:
         )
 
 
+def standing_on_the_valves(arms: tuple[float, ...] = (0.015, 0.02, 0.025, 0.03)) -> None:
+    """Belt at rest, every valve held at one duty for 5 s: torso height and the weight on the feet (last 2 s).
+
+    The seed (section 2.1): the robot is "slightly suspended", a "weak constraint" that "cannot prevent our robot from
+    falling", the torso hanging ~50 mm lower without the feet on the ground than when it runs; and the muscles' lengths
+    and attachments were chosen "such that the force and the moving range of each joint can be satisfied". So the
+    legs should be able to hold the robot off its strings. Shipped arms 15 mm; the others are ``strong_legs`` in
+    ``scripts/pneumatic_lever_scans.py``.
+    """
+    for arm in arms:
+        design = PneumaticDesign().with_legs(moment_arm=arm)
+        cells = []
+        for duty in (0.0, 0.5, 1.0):
+            env = PneumaticQuadrupedBodyEnv(belt_speed=0.0, design=design)
+            env.reset(seed=0)
+            action = np.full(env.nu, 2.0 * duty - 1.0, dtype=np.float32)
+            heights, feet = [], []
+            for step in range(100):
+                env.step(action)
+                if step >= 60:
+                    heights.append(env.data.body("torso").xpos[2])
+                    feet.append(env.foot_force.sum())
+            lift_mm = (np.mean(heights) - design.hanging_height) * 1e3
+            cells.append(f"duty {duty}: feet {np.mean(feet) / env.weight:.2f} of the weight, {lift_mm:+.0f} mm")
+            env.close()
+        print(f"  arms {arm * 1e3:.0f} mm: " + "; ".join(cells))
+
+
+def stance_muscles_and_leg_length(design: PneumaticDesign | None = None) -> None:
+    """How each leg's stance muscles (Mn2, Mn4, Mn6) move its foot, quasi-statically.
+
+    Each muscle, contracting, turns the joints it crosses in proportion to its moment arms (equal stiffness at every
+    joint, as in the model's equal arms); the foot's displacement per radian of that turn is the leg's kinematics at
+    standing. A leg that steps as the paper's should lengthen (foot down) in stance and shorten in swing (the reverse
+    set, Mn1, Mn3, Mn5).
+    """
+    design = design or PneumaticDesign()
+    env = PneumaticQuadrupedBodyEnv(design=design)
+    env.reset(seed=0)
+    model, data = env.model, env.data
+    stance_muscles = ("prox_extensor", "mid_extensor", "biarticular_extensor")
+    for leg_name, leg in (("LF", design.fore), ("LH", design.hind)):
+        qpos_adr = [model.joint(f"{leg_name}_{joint}").qposadr[0] for joint in leg.joints]
+        site_id = model.site(f"{leg_name}_foot_site").id
+
+        def foot(q: np.ndarray, adr: list[int] = qpos_adr, site: int = site_id) -> np.ndarray:
+            data.qpos[adr] = q
+            mujoco.mj_kinematics(model, data)
+            return data.site_xpos[site, [0, 2]].copy()
+
+        rest = foot(np.zeros(3))
+        jacobian = np.array([(foot(1e-5 * np.eye(3)[j]) - rest) / 1e-5 for j in range(3)])
+        foot(np.zeros(3))
+        moves = {}
+        for muscle, coefs in muscle_table(leg):
+            turn = np.zeros(3)
+            for joint, coef in coefs.items():
+                turn[joint] = -coef / leg.moment_arm  # contracting shortens the muscle: against its coefficient
+            moves[muscle] = turn @ jacobian
+        stance = sum(moves[m] for m in stance_muscles)
+        parts = ", ".join(f"{m} {1e3 * moves[m][1]:+.0f}" for m in stance_muscles)
+        print(
+            f"  {leg_name}: stance set moves the foot {1e3 * stance[0]:+.0f} mm fore-aft and {1e3 * stance[1]:+.0f} mm "
+            f"up per radian (negative = the leg lengthens; {parts})"
+        )
+    env.close()
+
+
 def main() -> None:
     run = record_ticks()
     force, rg, joints = run["force"], run["rg"], run["joints"]
@@ -188,6 +261,14 @@ def main() -> None:
             f"{name}: on the belt {stance.mean():.2f} of the time, {in_extensor:.2f} of it in the RG-E phase; "
             f"joints (rad) in RG-E {q_extensor}, in RG-F {q_flexor}"
         )
+    print(
+        f"torso centre {1e3 * (run['height'].mean() - PneumaticDesign().hanging_height):+.0f} mm above its hanging "
+        f"height (the strings alone; paper: ~50 mm)"
+    )
+    print("standing on the valves (belt at rest, every valve at one duty; height above the hanging height):")
+    standing_on_the_valves()
+    print("the stance muscles and the leg's length (quasi-static, the shipped legs):")
+    stance_muscles_and_leg_length()
     print("foot loops per tenth of the CPG cycle from the RG-E onset (mm; the shipped body):")
     foot_loop(record_ticks(suspended=True), "suspended")
     foot_loop(run, "no feedback, 1.0 m/s belt")

@@ -1,7 +1,7 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
-fore_angles|strings|all] or feedback_gain.
+fore_angles|strings|strong_legs|all] or feedback_gain.
 
-About 2-6 minutes per scan on 2 cores (``all``: ~28). The random searches (``scripts/pneumatic_alignment_search.py``)
+About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
 ``pneumatic_synergy_search.design_claims`` (pronk, pace in seeds 0-3, roll at the pace period, cycle over the CPGs' own,
 strong network, stance share in RG-E), fill-in motor map. Numbers go on the model card ("Legs out of step", "One lever
@@ -21,6 +21,10 @@ at a time").
   feet land 0.2-0.4 cycles off their left-right anti-phase.
 - ``strings``: the string anchors 1.2 and 2.5 m above the torso instead of 0.6 m (a longer pendulum: the quick bodies'
   slow 1.1-1.7 s roll is near the 0.6 m strings' 1.6 s sway) on the shipped body and the two quick ones.
+- ``strong_legs`` (tenth session): legs strong enough to carry the robot (25 and 30 mm arms: with every valve open they
+  hold it off its strings, which the shipped 15 mm legs cannot; ``scripts/pneumatic_diagnosis.py``, "standing on the
+  valves"), with the shipped and a lower damping, with the hind legs' zig-zag on the fore legs, and with a joint range
+  of +-25 deg (the strong legs swing from stop to stop).
 - ``feedback_gain`` (not in ``all``; ~8 minutes): the shipped body over the feedback gains :data:`GAINS`, with the
   strong network over seeds 0-3 as well. The preset's w was chosen on the first body; this is its sweep on the present
   one.
@@ -50,7 +54,7 @@ QUICK_BODIES: dict[str, tuple[PneumaticDesign, float]] = {
     "near-X pacer": (search.design_from(body_values(NEAR_X_PACER)), NEAR_X_PACER["w"]),
 }
 SHIPPED = PneumaticDesign()
-SCANS = ("valves", "damping", "biarticular", "shipped_fore_angles", "fore_angles", "strings")
+SCANS = ("valves", "damping", "biarticular", "shipped_fore_angles", "fore_angles", "strings", "strong_legs")
 #: Feedback gains of the ``feedback_gain`` scan (the preset: 0.03, chosen on the first body).
 GAINS = (0.02, 0.03, 0.05, 0.07, 0.1, 0.15, 0.2, 0.3)
 #: Fore-leg standing angles (deg; scapula, upper arm, forearm): the shipped one first, then the hind legs' zig-zag
@@ -109,6 +113,19 @@ def variants(scan: str) -> list[tuple[str, PneumaticDesign, float | None]]:
             (f"{name}, anchors {height} m up", with_string_height(design, height), w)
             for height in (1.2, 2.5)
             for name, design, w in bodies
+        ]
+    if scan == "strong_legs":
+        strong = [
+            (f"arms {arm * 1e3:.0f} mm, damping {damping}", SHIPPED.with_legs(moment_arm=arm, damping=damping))
+            for arm in (0.025, 0.03)
+            for damping in (1.0, 0.6)
+        ]
+        hind_zig_zag = with_fore_angles(SHIPPED.with_legs(moment_arm=0.025, damping=0.6), FORE_ANGLES_DEG[1])
+        narrow = SHIPPED.with_legs(moment_arm=0.025, joint_range=math.radians(25.0))
+        return [
+            *((label, design, None) for label, design in strong),
+            ("arms 25 mm, damping 0.6, fore legs at (30, -40, 20) deg", hind_zig_zag, None),
+            ("arms 25 mm, damping 1.0, joints +-25 deg", narrow, None),
         ]
     raise SystemExit(f"scan must be one of {sorted(SCANS)} or 'all', got {scan!r}")
 

@@ -112,5 +112,6 @@ def leg_load_correlation(**kwargs) -> list[float]:
 
 def pneumatic_run(seconds: float = 20.0, **kwargs) -> tuple[Rollout, GaitReport]:
     """A ``BioLoco/PneumaticQuadruped-v0`` rollout under its preset and its gait over the last 10 s."""
-    run = preset_run("BioLoco/PneumaticQuadruped-v0", seconds, record=("roll", "load_feedback"), **kwargs)
+    record = ("roll", "load_feedback", "torso_height", "foot_force")
+    run = preset_run("BioLoco/PneumaticQuadruped-v0", seconds, record=record, **kwargs)
     return run, run.gait(window_s=10.0)

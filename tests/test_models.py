@@ -163,3 +163,24 @@ def test_a_design_changes_both_legs_alike():
     assert changed.fore == replace(base.fore, damping=0.3, moment_arm=0.02)
     assert changed.hind == replace(base.hind, damping=0.3, moment_arm=0.02)
     assert (changed.torso, changed.muscle) == (base.torso, base.muscle)
+
+
+@pytest.mark.parametrize("sag", [0.05, 0.075, 0.1])
+def test_on_its_strings_alone_the_pneumatic_torso_hangs_at_the_designs_hanging_height(sag):
+    # The strings' slack is set so that, with no foot on the belt, they hold the torso string_sag below standing
+    # (the paper: ~50 mm below the running height). Contacts off, released there: the torso stays about it (released
+    # from standing it would heave by more than the strings' static stretch, and they would go slack at the top).
+    from bioloco_gym.envs.pneumatic_model import PneumaticDesign
+    from bioloco_gym.envs.pneumatic_model import robot_xml as pneumatic_xml
+
+    design = PneumaticDesign(torso=PneumaticTorso(string_sag=sag))
+    model = load_scene("pneumatic_quadruped", "treadmill", pneumatic_xml(torso=design.torso))
+    model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
+    data = mujoco.MjData(model)
+    data.qpos[2] = design.hanging_height  # the torso's free joint
+    torso = data.body("torso")
+    heights = []
+    for _ in range(4000):
+        mujoco.mj_step(model, data)
+        heights.append(torso.xpos[2])
+    assert np.mean(heights) == pytest.approx(design.hanging_height, abs=0.002)

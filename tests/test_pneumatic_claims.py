@@ -10,7 +10,7 @@ from helpers import LF, LH, RF, RH, is_pace, is_pronk, leg_load_correlation, pne
 
 from bioloco_gym.analysis.gait import GaitReport, gait_report
 from bioloco_gym.bench.rollout import Rollout
-from bioloco_gym.envs.pneumatic_model import FIRST_BODY_DESIGN
+from bioloco_gym.envs.pneumatic_model import FIRST_BODY_DESIGN, PneumaticDesign
 
 #: The CPG's own cycle at the preset drive (paper 0.47 s; tests/test_two_level_cpg.py measures the model).
 OWN_CYCLE_S = 0.471
@@ -176,6 +176,32 @@ def test_the_feet_are_on_the_belt_in_the_extensor_phase(feedback, belt_speed):
     # RG-E leads) can only lengthen a stance that falls there.
     run, _ = pneumatic_run(seconds=30.0, feedback=feedback, belt_speed=belt_speed)
     assert np.all(stance_share_in_extensor_phase(run) > 0.5), stance_share_in_extensor_phase(run)
+
+
+# ---------------------------------------------------------------------------------- the legs carry the body
+def lift_above_hanging_and_feet_share(run: Rollout, seconds: float = 10.0) -> tuple[float, float]:
+    """Mean torso height over the last ``seconds`` above the height at which the strings alone would hold it (m), and
+    the mean share of the weight on the feet (foot switches' force)."""
+    steps = int(seconds / run.step_dt)
+    lift = float(np.mean(run.infos["torso_height"][-steps:])) - PneumaticDesign().hanging_height
+    return lift, float(np.mean(run.infos["foot_force"][-steps:].sum(axis=1)) / run.weight)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (README, pneumatic quadruped): pacing, the torso runs 21-22 mm above its hanging height (paper "
+    "~50 mm) and the feet carry 0.16-0.17 of the weight (seeds 0-3), the strings the rest: no more than limp legs "
+    "resting on their stops carry (0.19); with every valve open the shipped legs hold 0.67 of it (model card, 'Legs "
+    "that carry the robot')",
+)
+def test_the_legs_hold_the_torso_about_50_mm_above_its_hanging_height():
+    # Section 2.1: the robot is "slightly suspended" by a string fore and aft "such that the height of the torso is
+    # approximately 50 mm lower without the legs touching the ground than when the robot usually locomotes. This weak
+    # constraint cannot prevent our robot from falling": the legs, not the strings, carry the body.
+    run, _ = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75)
+    lift, feet_share = lift_above_hanging_and_feet_share(run)
+    assert lift == pytest.approx(0.05, abs=0.02), (lift, feet_share)
+    assert feet_share > 0.5, (lift, feet_share)
 
 
 # ------------------------------------------------------------------------------------------ the load sensor

@@ -24,6 +24,9 @@ Leg load (``info["leg_load"]``, N): the tension of each leg's two-joint extensor
 length, the paper's estimate "from the extension of the two-joint muscle actuator". Foot switch: the touch sensor
 under the foot with seeded Gaussian noise (``grf_noise_n``, 1 N), stance at >= 5 N (eq. A5).
 
+Also in ``info``: ``torso_height`` (m, the torso centre above the belt; for logging, as the paper logs body angles;
+compare ``design.hanging_height``, where the strings alone would hold it).
+
 Reward: the shared terms; ``forward_velocity`` is the speed over the belt. Power (``info["power"]``): the
 pneumatic work of pressurising the muscles, sum over muscles of V dp/dt while the pressure rises (V = 0.15 L, a
 30 mm x 0.25 m muscle), a lower bound on the compressor's work.
@@ -225,6 +228,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
             "foot_force": self.foot_force.copy(),
             "roll": roll,
             "pitch": pitch,
+            "torso_height": float(self.data.xpos[self._torso, 2]),
             "belt_speed": self.treadmill.speed(self.data),
         }
 

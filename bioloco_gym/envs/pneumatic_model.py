@@ -170,6 +170,15 @@ class PneumaticDesign:
     torso: PneumaticTorso = PneumaticTorso()
     muscle: MuscleParams = MuscleParams(fill_tau_s=0.05)
 
+    @property
+    def hanging_height(self) -> float:
+        """Height of the torso centre when the strings alone carry the robot (no foot on the belt), m.
+
+        The strings' slack length is set so (:func:`robot_xml`): ``torso.string_sag`` below the standing height. The
+        paper's torso runs ~50 mm above it ("the torso would hang ~50 mm lower ... if the feet did not touch").
+        """
+        return standing_torso_height(self.fore, self.hind, self.torso) - self.torso.string_sag
+
     def with_legs(self, **changes: Any) -> PneumaticDesign:
         """This design with the same :class:`PneumaticLeg` fields changed in the fore and the hind legs."""
         return replace(self, fore=replace(self.fore, **changes), hind=replace(self.hind, **changes))
