@@ -18,6 +18,9 @@ middle-joint arm 0.1-1 x their distal one), ``near_body_x`` (seed 11; every body
 :data:`BODY_X`, the one body of ``aligned_biarticular`` that pronks, paces and stands in RG-E, with the shipped
 fill-in motor map and w 0.05-0.2) and ``near_body_x_fore_hind`` (seed 13, 150 bodies; within +-10 % of
 :data:`BODY_X`, the hind legs' moment arm 0.7-1.4 x and damping 0.5-2 x the fore legs', fill-in map, w 0.05-0.2).
+``strong_legs`` (seed 15, 160 bodies, tenth session; ~15 minutes): legs strong enough to carry the robot (arms 24-35
+mm), the rest drawn as in ``aligned_biarticular`` with damping 0.05-1.0. Each body also reports, from its pace run,
+how high the torso runs above its hanging height (paper ~50 mm) and the feet's share of the weight.
 ``probe`` (about 3 minutes) looks closer at :data:`NEAR_X_PACER`, the one body of ``near_body_x`` that pronks and
 paces: seeds 0-3 at its own w, other w, and stiffer legs (larger moment arms).
 Numbers go on the model card ("Legs out of step with their CPGs").
@@ -40,6 +43,7 @@ from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
 from pneumatic_synergy_search import BodyClaims, preset_w_claims, pronks_at_own_cycle  # noqa: E402
 from test_pneumatic_claims import (  # noqa: E402
     cpg_cycle_s,
+    lift_above_hanging_and_feet_share,
     roll_period_s,
     stance_share_in_extensor_phase,
 )
@@ -129,9 +133,23 @@ NEAR_X_PACER: dict[str, float] = {
     "biarticular_middle_ratio": 0.5760722663352653,
     "w": 0.12159424805992447,
 }
+# Legs that can carry the robot (tenth session): with arms of 24 mm and more, every valve open holds the robot off its
+# strings (``scripts/pneumatic_diagnosis.py``, "standing on the valves"; the shipped 15 mm legs hold 0.67 of it). The
+# other body values, w and the motor map drawn as in "aligned_biarticular", damping as in "wide".
+REGIONS["strong_legs"] = (
+    15,
+    {
+        **search.RANGES,
+        "moment_arm": (0.024, 0.035, True),
+        "string_sag": (0.03, 0.15, False),
+        "fill_tau_s": (0.01, 0.06, False),
+        "biarticular_middle_ratio": (0.1, 1.0, False),
+        **CONTROL,
+    },
+)
 SAMPLES = 400
 #: Regions drawn with fewer bodies (their runs rarely end early in a fall, so they take longer per body).
-SAMPLES_BY_REGION = {"near_body_x_fore_hind": 150}
+SAMPLES_BY_REGION = {"near_body_x_fore_hind": 150, "strong_legs": 160}
 # Around body X (+-10 %), the hind legs' moment arm and damping drawn apart from the fore legs': in the quick bodies
 # of near_body_x the hind feet land 0.08-0.31 cycles off their fore feet.
 REGIONS["near_body_x_fore_hind"] = (
@@ -170,6 +188,7 @@ def claims(p: dict[str, float]) -> dict[str, Any]:
         pace_phases=np.round(report.relative_phase, 2),
         pace_stance_in_rg_e=np.round(stance_share_in_extensor_phase(run), 2),
         cycle=report.period / own_cycle,
+        lift_and_feet_share=np.round(lift_above_hanging_and_feet_share(run, design), 3),
     )
     return out
 
@@ -237,12 +256,18 @@ def main() -> None:
         f"  cycle >= 1.1 x the CPG's own: {sum(r['cycle'] >= 1.1 for r in standing)}, of them pace "
         f"{sum(r['cycle'] >= 1.1 and r['pace'] for r in standing)}"
     )
+    carried = [r for r in standing if r["lift_and_feet_share"][1] > 0.5]
+    print(
+        f"  pace run, feet carry more than half the weight: {len(carried)} (of them pace "
+        f"{sum(r['pace'] for r in carried)}); torso 30-70 mm above its hanging height: "
+        f"{sum(0.03 <= r['lift_and_feet_share'][0] <= 0.07 for r in standing)}"
+    )
     paced = [(body, r) for body, r in zip(bodies, results, strict=True) if r["pace"]]
     for body, r in paced:
         values = ", ".join(f"{k} {v:.3g}" for k, v in body.items())
         print(
             f"  paces: cycle x{r['cycle']:.2f}, stance in RG-E {r['pace_stance_in_rg_e']}, pronk {r['pronk']} "
-            f"(feet after LF {r['pronk_phases']}); {values}"
+            f"(feet after LF {r['pronk_phases']}), torso lift (m) and feet's share {r['lift_and_feet_share']}; {values}"
         )
     # The seed-0 pace may be luck: every pacer again over seeds 0-3 and with the strong network.
     pacers = [body for body, _ in paced]

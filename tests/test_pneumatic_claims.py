@@ -179,11 +179,13 @@ def test_the_feet_are_on_the_belt_in_the_extensor_phase(feedback, belt_speed):
 
 
 # ---------------------------------------------------------------------------------- the legs carry the body
-def lift_above_hanging_and_feet_share(run: Rollout, seconds: float = 10.0) -> tuple[float, float]:
-    """Mean torso height over the last ``seconds`` above the height at which the strings alone would hold it (m), and
-    the mean share of the weight on the feet (foot switches' force)."""
+def lift_above_hanging_and_feet_share(
+    run: Rollout, design: PneumaticDesign | None = None, seconds: float = 10.0
+) -> tuple[float, float]:
+    """Mean torso height over the last ``seconds`` above the height at which the strings alone would hold it (m; the
+    run's ``design``, default the shipped one), and the mean share of the weight on the feet (foot switches' force)."""
     steps = int(seconds / run.step_dt)
-    lift = float(np.mean(run.infos["torso_height"][-steps:])) - PneumaticDesign().hanging_height
+    lift = float(np.mean(run.infos["torso_height"][-steps:])) - (design or PneumaticDesign()).hanging_height
     return lift, float(np.mean(run.infos["foot_force"][-steps:].sum(axis=1)) / run.weight)
 
 
