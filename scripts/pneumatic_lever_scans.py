@@ -1,5 +1,5 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
-fore_angles|strings|strong_legs|all] or feedback_gain.
+fore_angles|strings|strong_legs|all], feedback_gain or load_gain.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -25,6 +25,10 @@ at a time").
   hold it off its strings, which the shipped 15 mm legs cannot; ``scripts/pneumatic_diagnosis.py``, "standing on the
   valves"), with the shipped and a lower damping, with the hind legs' zig-zag on the fore legs, and with a joint range
   of +-25 deg (the strong legs swing from stop to stop).
+- ``load_gain`` (not in ``all``; tenth session, ~10 minutes): the sigmoid gain k_f of eq. A5 small enough that the
+  sigmoid grades the load instead of switching (the preset's 0.05 saturates it: the load estimate is 121-338 N, the
+  centre 5 N), with the seed's touch-down synergy (k_f 0.003-0.007, w 0.07-0.15) and the fill-in map (k_f
+  0.002-0.01, w 0.03 and 0.1), on the shipped body: weak network over seeds 0-3, strong network in seed 0.
 - ``feedback_gain`` (not in ``all``; ~8 minutes): the shipped body over the feedback gains :data:`GAINS`, with the
   strong network over seeds 0-3 as well. The preset's w was chosen on the first body; this is its sweep on the present
   one.
@@ -44,6 +48,7 @@ import pneumatic_body_search as search  # noqa: E402
 from helpers import is_pace, pneumatic_run  # noqa: E402
 from pneumatic_alignment_search import BODY_X, NEAR_X_PACER, body_values  # noqa: E402
 from pneumatic_synergy_search import BodyClaims, design_claims  # noqa: E402
+from test_pneumatic_claims import OWN_CYCLE_S, roll_period_s  # noqa: E402
 
 from bioloco_gym.envs.pneumatic_model import PneumaticDesign  # noqa: E402
 
@@ -161,10 +166,49 @@ def feedback_gain_scan() -> None:
         )
 
 
+#: (motor map, k_f, w) of the ``load_gain`` scan.
+LOAD_GAIN_RUNS = [
+    *(("paper_touchdown", k_f, w) for k_f in (0.003, 0.005, 0.007) for w in (0.07, 0.1, 0.15)),
+    *(("fill_in", k_f, w) for k_f in (0.002, 0.005, 0.01) for w in (0.03, 0.1)),
+]
+
+
+def graded_feedback_run(motor_map: str, k_f: float, w: float, seed: int, coupling: str) -> str:
+    """One run of the ``load_gain`` scan: the pace run (weak network, 30 s) or the strong test's run (20 s)."""
+    run, report = pneumatic_run(
+        seconds=30.0 if coupling == "weak" else 20.0,
+        seed=seed,
+        feedback=True,
+        belt_speed=0.75,
+        coupling=coupling,
+        motor_map=motor_map,
+        values=(("feedback_gain", w), ("load_gain", k_f)),
+    )
+    paced = bool(is_pace(report) and not run.fallen)
+    roll = "fell" if run.fallen else f"roll period x{roll_period_s(run) / report.period:.1f} of the footfall cycle"
+    return f"{'paces' if paced else 'no pace'} (cycle x{report.period / OWN_CYCLE_S:.2f}, {report.label}; {roll})"
+
+
+def load_gain_scan() -> None:
+    """:data:`LOAD_GAIN_RUNS` on the shipped body: seeds 0-3 of the pace run and the strong network in seed 0."""
+    jobs = [(*run, seed, "weak") for run in LOAD_GAIN_RUNS for seed in range(4)]
+    jobs += [(*run, 0, "strong") for run in LOAD_GAIN_RUNS]
+    with ProcessPoolExecutor(2) as pool:
+        lines = dict(zip(jobs, pool.map(graded_feedback_run, *zip(*jobs, strict=True)), strict=True))
+    for motor_map, k_f, w in LOAD_GAIN_RUNS:
+        print(f"{motor_map}, k_f {k_f}, w {w}:", flush=True)
+        for seed in range(4):
+            print(f"  seed {seed}: {lines[(motor_map, k_f, w, seed, 'weak')]}")
+        print(f"  strong network, seed 0: {lines[(motor_map, k_f, w, 0, 'strong')]}")
+
+
 def main() -> None:
     scan = sys.argv[1] if len(sys.argv) > 1 else "all"
     if scan == "feedback_gain":
         feedback_gain_scan()
+        return
+    if scan == "load_gain":
+        load_gain_scan()
         return
     chosen = SCANS if scan == "all" else (scan,)
     runs = [v for s in chosen for v in variants(s)]

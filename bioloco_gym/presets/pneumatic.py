@@ -9,8 +9,10 @@ _SOURCES = {
     "0.02-2.0 on the first body, where w >= 0.07 failed as the paper's too large a gain did (model card, 'Feedback "
     "gain'); on the present body w 0.02-0.3 pace alike (4 of 4 seeds each) and none lengthens the cycle or stops the "
     "strong network's pace (python scripts/pneumatic_lever_scans.py feedback_gain), so 0.03 stays",
-    "load_gain": "fill-in: the seed does not give k_f; with the muscle-tension load estimate (170-370 N) the sigmoid "
-    "centred at 5 N saturates for any k_f >= 0.01, so k_f has no effect in this model (model card)",
+    "load_gain": "fill-in: the seed does not give k_f; with the muscle-tension load estimate (121-338 N) the sigmoid "
+    "centred at 5 N saturates for any k_f >= 0.01 (tests/test_pneumatic_feedback.py), so at 0.05 it is the stance "
+    "gate alone; a smaller k_f grades the load (0.005: 0.64-0.84) and leaves every verdict of the fill-in map as it "
+    "is (pace in 4 of 4 seeds, cycle x0.97-1.04, python scripts/pneumatic_lever_scans.py load_gain), so 0.05 stays",
 }
 
 PNEUMATIC_WEAK = register_preset(
