@@ -21,6 +21,8 @@ fill-in motor map and w 0.05-0.2) and ``near_body_x_fore_hind`` (seed 13, 150 bo
 ``strong_legs`` (seed 15, 160 bodies, tenth session; ~15 minutes): legs strong enough to carry the robot (arms 24-35
 mm), the rest drawn as in ``aligned_biarticular`` with damping 0.05-1.0. Each body also reports, from its pace run,
 how high the torso runs above its hanging height (paper ~50 mm) and the feet's share of the weight.
+``strong_legs_graded`` (seed 17, 160 bodies): as ``strong_legs``, always with the seed's touch-down synergy and with
+the load sigmoid's gain k_f drawn in 0.002-0.01, where it grades the load instead of switching.
 ``probe`` (about 3 minutes) looks closer at :data:`NEAR_X_PACER`, the one body of ``near_body_x`` that pronks and
 paces: seeds 0-3 at its own w, other w, and stiffer legs (larger moment arms).
 Numbers go on the model card ("Legs out of step with their CPGs").
@@ -50,6 +52,9 @@ from test_pneumatic_claims import (  # noqa: E402
 
 #: Besides the body's seven values: the feedback gain w and the motor map (< 0.5 fill-in, >= 0.5 paper synergy).
 CONTROL: Ranges = {"w": (0.02, 0.3, True), "synergy": (0.0, 1.0, False)}
+#: The load sigmoid's gain k_f, drawn only by the regions that name it (the others keep the preset's 0.05, at which
+#: the sigmoid saturates; model card, "Feedback gain").
+GRADED: Ranges = {"k_f": (0.002, 0.01, True)}
 
 
 def within(values: dict[str, float], fraction: float) -> Ranges:
@@ -63,8 +68,13 @@ def drawn_motor_map(p: dict[str, float]) -> str:
 
 
 def body_values(p: dict[str, float]) -> dict[str, float]:
-    """The body's values of a drawn parameter set (without w and the motor map)."""
-    return {k: v for k, v in p.items() if k not in CONTROL}
+    """The body's values of a drawn parameter set (without w, k_f and the motor map)."""
+    return {k: v for k, v in p.items() if k not in CONTROL and k not in GRADED}
+
+
+def feedback_values(p: dict[str, float]) -> tuple[tuple[str, float], ...]:
+    """The controller values a drawn parameter set replaces in the preset: w, and k_f where the region draws it."""
+    return (("feedback_gain", p["w"]),) + ((("load_gain", p["k_f"]),) if "k_f" in p else ())
 
 
 REGIONS: dict[str, tuple[int, Ranges]] = {
@@ -147,9 +157,15 @@ REGIONS["strong_legs"] = (
         **CONTROL,
     },
 )
+# The same strong legs with the seed's touch-down synergy and a load sigmoid that grades the load (k_f 0.002-0.01): the
+# fullest version of the paper's mechanism this model has, a loaded stance held longer by graded feedback.
+REGIONS["strong_legs_graded"] = (
+    17,
+    {**{k: v for k, v in REGIONS["strong_legs"][1].items() if k != "synergy"}, "synergy": (0.5, 1.0, False), **GRADED},
+)
 SAMPLES = 400
 #: Regions drawn with fewer bodies (their runs rarely end early in a fall, so they take longer per body).
-SAMPLES_BY_REGION = {"near_body_x_fore_hind": 150, "strong_legs": 160}
+SAMPLES_BY_REGION = {"near_body_x_fore_hind": 150, "strong_legs": 160, "strong_legs_graded": 160}
 # Around body X (+-10 %), the hind legs' moment arm and damping drawn apart from the fore legs': in the quick bodies
 # of near_body_x the hind feet land 0.08-0.31 cycles off their fore feet.
 REGIONS["near_body_x_fore_hind"] = (
@@ -180,7 +196,7 @@ def claims(p: dict[str, float]) -> dict[str, Any]:
         belt_speed=0.75,
         design=design,
         motor_map=motor_map,
-        values=(("feedback_gain", p["w"]),),
+        values=feedback_values(p),
     )
     out.update(
         fell=run.fallen,
@@ -195,7 +211,7 @@ def claims(p: dict[str, float]) -> dict[str, Any]:
 
 def seeds_and_strong_network(p: dict[str, float]) -> BodyClaims:
     """``pneumatic_synergy_search.preset_w_claims`` for a drawn body with its own w and motor map."""
-    return preset_w_claims(body_values(p), p["w"], drawn_motor_map(p))
+    return preset_w_claims(body_values(p), p["w"], drawn_motor_map(p), p.get("k_f"))
 
 
 def probe_run(moment_arm: float, w: float | None, seed: int) -> str:

@@ -87,9 +87,12 @@ def pronks_at_own_cycle(run: Rollout, report: GaitReport) -> bool:
     return bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen)
 
 
-def design_claims(design: PneumaticDesign, w: float | None = None, motor_map: str = MAP) -> BodyClaims:
-    """The claims of one body, with the preset's feedback gain or ``w`` (and the synergy unless ``motor_map``)."""
-    values = () if w is None else (("feedback_gain", w),)
+def design_claims(
+    design: PneumaticDesign, w: float | None = None, motor_map: str = MAP, k_f: float | None = None
+) -> BodyClaims:
+    """The claims of one body, with the preset's feedback gain or ``w``, the preset's load sigmoid gain or ``k_f``
+    (and the synergy unless ``motor_map``)."""
+    values = (() if w is None else (("feedback_gain", w),)) + (() if k_f is None else (("load_gain", k_f),))
     run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
     pronk = pronks_at_own_cycle(run, report)
     stance_in_rg_e = [round(float(s), 2) for s in stance_share_in_extensor_phase(run)]
@@ -110,9 +113,11 @@ def design_claims(design: PneumaticDesign, w: float | None = None, motor_map: st
     return BodyClaims(pronk, paces, rolls, cycles, bool(strong.fallen or not is_pace(report)), stance_in_rg_e)
 
 
-def preset_w_claims(p: dict[str, float], w: float | None = None, motor_map: str = MAP) -> BodyClaims:
+def preset_w_claims(
+    p: dict[str, float], w: float | None = None, motor_map: str = MAP, k_f: float | None = None
+) -> BodyClaims:
     """:func:`design_claims` of the body a search draws (``pneumatic_body_search.design_from``)."""
-    return design_claims(search.design_from(p), w, motor_map)
+    return design_claims(search.design_from(p), w, motor_map, k_f)
 
 
 def near_the_shipped_body() -> None:
