@@ -23,6 +23,8 @@ mm), the rest drawn as in ``aligned_biarticular`` with damping 0.05-1.0. Each bo
 how high the torso runs above its hanging height (paper ~50 mm) and the feet's share of the weight.
 ``strong_legs_graded`` (seed 17, 160 bodies): as ``strong_legs``, always with the seed's touch-down synergy and with
 the load sigmoid's gain k_f drawn in 0.002-0.01, where it grades the load instead of switching.
+``strong_probe`` (about 5 minutes) runs the two bodies of ``strong_legs_graded`` that pronk in RG-E and its one pacer
+(:data:`STRONG_PRONKERS`) at three w and two k_f, seeds 0 and 1.
 ``probe`` (about 3 minutes) looks closer at :data:`NEAR_X_PACER`, the one body of ``near_body_x`` that pronks and
 paces: seeds 0-3 at its own w, other w, and stiffer legs (larger moment arms).
 Numbers go on the model card ("Legs out of step with their CPGs").
@@ -44,6 +46,7 @@ from body_search import Ranges, random_bodies  # noqa: E402
 from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
 from pneumatic_synergy_search import BodyClaims, preset_w_claims, pronks_at_own_cycle  # noqa: E402
 from test_pneumatic_claims import (  # noqa: E402
+    OWN_CYCLE_S,
     cpg_cycle_s,
     lift_above_hanging_and_feet_share,
     roll_period_s,
@@ -163,6 +166,16 @@ REGIONS["strong_legs_graded"] = (
     17,
     {**{k: v for k, v in REGIONS["strong_legs"][1].items() if k != "synergy"}, "synergy": (0.5, 1.0, False), **GRADED},
 )
+#: Of region ``strong_legs_graded``, the two bodies that pronk with every foot mostly in RG-E (as the paper's Fig. 8)
+#: and the one that paces in seed 0, values rounded as the search prints them (``strong_probe`` runs them).
+STRONG_PRONKERS: tuple[dict[str, float], ...] = (
+    {"moment_arm": 0.0295, "damping": 0.814, "stop_time_constant": 0.0568, "joint_range_deg": 44.8,
+     "string_stiffness": 338.0, "string_sag": 0.0425, "fill_tau_s": 0.048, "biarticular_middle_ratio": 0.19},
+    {"moment_arm": 0.029, "damping": 0.939, "stop_time_constant": 0.0577, "joint_range_deg": 41.7,
+     "string_stiffness": 352.0, "string_sag": 0.052, "fill_tau_s": 0.0558, "biarticular_middle_ratio": 0.204},
+    {"moment_arm": 0.0276, "damping": 0.882, "stop_time_constant": 0.0784, "joint_range_deg": 33.8,
+     "string_stiffness": 499.0, "string_sag": 0.0456, "fill_tau_s": 0.0451, "biarticular_middle_ratio": 0.234},
+)  # fmt: skip
 SAMPLES = 400
 #: Regions drawn with fewer bodies (their runs rarely end early in a fall, so they take longer per body).
 SAMPLES_BY_REGION = {"near_body_x_fore_hind": 150, "strong_legs": 160, "strong_legs_graded": 160}
@@ -245,10 +258,46 @@ def probe() -> None:
             print(line)
 
 
+def strong_probe_run(body: int, w: float, k_f: float, seed: int) -> str:
+    """One pace run (feedback, 0.75 m/s, 30 s, the seed's synergy) of :data:`STRONG_PRONKERS` ``[body]``; its
+    footfall cycle over the network's own (the same network in every body)."""
+    run, report = pneumatic_run(
+        seconds=30.0,
+        seed=seed,
+        feedback=True,
+        belt_speed=0.75,
+        design=search.design_from(STRONG_PRONKERS[body]),
+        motor_map="paper_touchdown",
+        values=(("feedback_gain", w), ("load_gain", k_f)),
+    )
+    return (
+        f"body {body}, w {w}, k_f {k_f}, seed {seed}: pace {is_pace(report) and not run.fallen}, fell {run.fallen}, "
+        f"feet after LF {np.round(report.relative_phase, 2)}, cycle x{report.period / OWN_CYCLE_S:.2f}, "
+        f"stance in RG-E {np.round(stance_share_in_extensor_phase(run), 2)}"
+    )
+
+
+def strong_probe() -> None:
+    """:data:`STRONG_PRONKERS` at w 0.03 / 0.07 / 0.15 and k_f 0.004 (graded) / 0.05 (saturated), seeds 0 and 1."""
+    jobs = [
+        (body, w, k_f, seed)
+        for body in range(len(STRONG_PRONKERS))
+        for w in (0.03, 0.07, 0.15)
+        for k_f in (0.004, 0.05)
+        for seed in (0, 1)
+    ]
+    with ProcessPoolExecutor(2) as pool:
+        for line in pool.map(strong_probe_run, *zip(*jobs, strict=True)):
+            print(line, flush=True)
+
+
 def main() -> None:
     region = sys.argv[1] if len(sys.argv) > 1 else "aligned"
     if region == "probe":
         probe()
+        return
+    if region == "strong_probe":
+        strong_probe()
         return
     if region not in REGIONS:
         raise SystemExit(f"region must be one of {sorted(REGIONS)} or 'probe', got {region!r}")
@@ -278,6 +327,13 @@ def main() -> None:
         f"{sum(r['pace'] for r in carried)}); torso 30-70 mm above its hanging height: "
         f"{sum(0.03 <= r['lift_and_feet_share'][0] <= 0.07 for r in standing)}"
     )
+    for body, r in zip(bodies, results, strict=True):
+        if r["pronk"] and min(r["pronk_stance_in_rg_e"]) > 0.5:
+            values = ", ".join(f"{k} {v:.3g}" for k, v in body.items())
+            print(
+                f"  pronks in RG-E {r['pronk_stance_in_rg_e']}; pace run: fell {r['fell']}, feet after LF "
+                f"{r['pace_phases']}, cycle x{r['cycle']:.2f}; {values}"
+            )
     paced = [(body, r) for body, r in zip(bodies, results, strict=True) if r["pace"]]
     for body, r in paced:
         values = ", ".join(f"{k} {v:.3g}" for k, v in body.items())
