@@ -23,6 +23,8 @@ mm), the rest drawn as in ``aligned_biarticular`` with damping 0.05-1.0. Each bo
 how high the torso runs above its hanging height (paper ~50 mm) and the feet's share of the weight.
 ``strong_legs_graded`` (seed 17, 160 bodies): as ``strong_legs``, always with the seed's touch-down synergy and with
 the load sigmoid's gain k_f drawn in 0.002-0.01, where it grades the load instead of switching.
+``near_strong_pronkers`` (seed 19, 120 bodies): around them, each body value between 0.9 x the smallest and 1.1 x the
+largest of the three, the synergy, w 0.03-0.2, k_f 0.002-0.05.
 ``strong_probe`` (about 5 minutes) runs the two bodies of ``strong_legs_graded`` that pronk in RG-E and its one pacer
 (:data:`STRONG_PRONKERS`) at three w and two k_f, seeds 0 and 1.
 ``probe`` (about 3 minutes) looks closer at :data:`NEAR_X_PACER`, the one body of ``near_body_x`` that pronks and
@@ -176,9 +178,28 @@ STRONG_PRONKERS: tuple[dict[str, float], ...] = (
     {"moment_arm": 0.0276, "damping": 0.882, "stop_time_constant": 0.0784, "joint_range_deg": 33.8,
      "string_stiffness": 499.0, "string_sag": 0.0456, "fill_tau_s": 0.0451, "biarticular_middle_ratio": 0.234},
 )  # fmt: skip
+# Around STRONG_PRONKERS: every body value between 0.9 x the three bodies' smallest and 1.1 x their largest, the
+# seed's synergy, w 0.03-0.2 and k_f 0.002-0.05 (graded to saturated).
+REGIONS["near_strong_pronkers"] = (
+    19,
+    {
+        **{
+            k: (0.9 * min(b[k] for b in STRONG_PRONKERS), 1.1 * max(b[k] for b in STRONG_PRONKERS), False)
+            for k in STRONG_PRONKERS[0]
+        },
+        "w": (0.03, 0.2, True),
+        "synergy": (0.5, 1.0, False),
+        "k_f": (0.002, 0.05, True),
+    },
+)
 SAMPLES = 400
 #: Regions drawn with fewer bodies (their runs rarely end early in a fall, so they take longer per body).
-SAMPLES_BY_REGION = {"near_body_x_fore_hind": 150, "strong_legs": 160, "strong_legs_graded": 160}
+SAMPLES_BY_REGION = {
+    "near_body_x_fore_hind": 150,
+    "strong_legs": 160,
+    "strong_legs_graded": 160,
+    "near_strong_pronkers": 120,
+}
 # Around body X (+-10 %), the hind legs' moment arm and damping drawn apart from the fore legs': in the quick bodies
 # of near_body_x the hind feet land 0.08-0.31 cycles off their fore feet.
 REGIONS["near_body_x_fore_hind"] = (
