@@ -46,7 +46,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
 from body_search import Ranges, random_bodies  # noqa: E402
 from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
-from pneumatic_synergy_search import BodyClaims, preset_w_claims, pronks_at_own_cycle  # noqa: E402
+from pneumatic_synergy_search import BodyClaims, feedback_values, preset_w_claims, pronks_at_own_cycle  # noqa: E402
 from test_pneumatic_claims import (  # noqa: E402
     OWN_CYCLE_S,
     cpg_cycle_s,
@@ -75,11 +75,6 @@ def drawn_motor_map(p: dict[str, float]) -> str:
 def body_values(p: dict[str, float]) -> dict[str, float]:
     """The body's values of a drawn parameter set (without w, k_f and the motor map)."""
     return {k: v for k, v in p.items() if k not in CONTROL and k not in GRADED}
-
-
-def feedback_values(p: dict[str, float]) -> tuple[tuple[str, float], ...]:
-    """The controller values a drawn parameter set replaces in the preset: w, and k_f where the region draws it."""
-    return (("feedback_gain", p["w"]),) + ((("load_gain", p["k_f"]),) if "k_f" in p else ())
 
 
 REGIONS: dict[str, tuple[int, Ranges]] = {
@@ -166,6 +161,8 @@ REGIONS["strong_legs"] = (
 # fullest version of the paper's mechanism this model has, a loaded stance held longer by graded feedback.
 REGIONS["strong_legs_graded"] = (
     17,
+    # (synergy re-inserted last, not overwritten in place: the draw follows the key order, and the search's numbers
+    # were drawn in this one)
     {**{k: v for k, v in REGIONS["strong_legs"][1].items() if k != "synergy"}, "synergy": (0.5, 1.0, False), **GRADED},
 )
 #: Of region ``strong_legs_graded``, the two bodies that pronk with every foot mostly in RG-E (as the paper's Fig. 8)
@@ -230,7 +227,7 @@ def claims(p: dict[str, float]) -> dict[str, Any]:
         belt_speed=0.75,
         design=design,
         motor_map=motor_map,
-        values=feedback_values(p),
+        values=feedback_values(p["w"], p.get("k_f")),  # k_f only where the region draws it
     )
     out.update(
         fell=run.fallen,
@@ -258,7 +255,7 @@ def probe_run(moment_arm: float, w: float | None, seed: int) -> str:
             f"{np.round(report.relative_phase, 2)}, footfall cycle {report.period:.3f} s (CPGs {cpg_cycle_s(run):.3f})"
         )
     run, report = pneumatic_run(
-        seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design, values=(("feedback_gain", w),)
+        seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, design=design, values=feedback_values(w)
     )
     return (
         f"arms {moment_arm * 1e3:.1f} mm, w {w:.3g}, seed {seed}: fell {run.fallen}, pace {is_pace(report)}, feet "
@@ -289,7 +286,7 @@ def strong_probe_run(body: int, w: float, k_f: float, seed: int) -> str:
         belt_speed=0.75,
         design=search.design_from(STRONG_PRONKERS[body]),
         motor_map="paper_touchdown",
-        values=(("feedback_gain", w), ("load_gain", k_f)),
+        values=feedback_values(w, k_f),
     )
     return (
         f"body {body}, w {w}, k_f {k_f}, seed {seed}: pace {is_pace(report) and not run.fallen}, fell {run.fallen}, "
@@ -310,6 +307,11 @@ def strong_probe() -> None:
     with ProcessPoolExecutor(2) as pool:
         for line in pool.map(strong_probe_run, *zip(*jobs, strict=True)):
             print(line, flush=True)
+
+
+def described(body: dict[str, float]) -> str:
+    """A drawn parameter set as the search prints it (3 significant digits, as :data:`STRONG_PRONKERS` records)."""
+    return ", ".join(f"{k} {v:.3g}" for k, v in body.items())
 
 
 def main() -> None:
@@ -350,17 +352,16 @@ def main() -> None:
     )
     for body, r in zip(bodies, results, strict=True):
         if r["pronk"] and min(r["pronk_stance_in_rg_e"]) > 0.5:
-            values = ", ".join(f"{k} {v:.3g}" for k, v in body.items())
             print(
                 f"  pronks in RG-E {r['pronk_stance_in_rg_e']}; pace run: fell {r['fell']}, feet after LF "
-                f"{r['pace_phases']}, cycle x{r['cycle']:.2f}; {values}"
+                f"{r['pace_phases']}, cycle x{r['cycle']:.2f}; {described(body)}"
             )
     paced = [(body, r) for body, r in zip(bodies, results, strict=True) if r["pace"]]
     for body, r in paced:
-        values = ", ".join(f"{k} {v:.3g}" for k, v in body.items())
         print(
             f"  paces: cycle x{r['cycle']:.2f}, stance in RG-E {r['pace_stance_in_rg_e']}, pronk {r['pronk']} "
-            f"(feet after LF {r['pronk_phases']}), torso lift (m) and feet's share {r['lift_and_feet_share']}; {values}"
+            f"(feet after LF {r['pronk_phases']}), torso lift (m) and feet's share {r['lift_and_feet_share']}; "
+            f"{described(body)}"
         )
     # The seed-0 pace may be luck: every pacer again over seeds 0-3 and with the strong network.
     pacers = [body for body, _ in paced]

@@ -197,10 +197,10 @@ def standing_on_the_valves(arms: tuple[float, ...] = (0.015, 0.02, 0.025, 0.03))
             action = np.full(env.nu, 2.0 * duty - 1.0, dtype=np.float32)
             heights, feet = [], []
             for step in range(100):
-                env.step(action)
+                info = env.step(action)[4]
                 if step >= 60:
-                    heights.append(env.data.body("torso").xpos[2])
-                    feet.append(env.foot_force.sum())
+                    heights.append(info["torso_height"])
+                    feet.append(info["foot_force"].sum())
             lift_mm = (np.mean(heights) - design.hanging_height) * 1e3
             cells.append(f"duty {duty}: feet {np.mean(feet) / env.weight:.2f} of the weight, {lift_mm:+.0f} mm")
             env.close()

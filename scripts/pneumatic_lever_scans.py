@@ -47,7 +47,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
 from helpers import is_pace, pneumatic_run  # noqa: E402
 from pneumatic_alignment_search import BODY_X, NEAR_X_PACER, body_values  # noqa: E402
-from pneumatic_synergy_search import BodyClaims, design_claims  # noqa: E402
+from pneumatic_synergy_search import BodyClaims, design_claims, feedback_values  # noqa: E402
 from test_pneumatic_claims import OWN_CYCLE_S, roll_period_s  # noqa: E402
 
 from bioloco_gym.envs.pneumatic_model import PneumaticDesign  # noqa: E402
@@ -143,9 +143,7 @@ def claims_of(variant: tuple[str, PneumaticDesign, float | None]) -> BodyClaims:
 def strong_network_fails(w: float, seed: int) -> bool:
     """The strong-coupling test's run (20 s, feedback, 0.75 m/s) on the shipped body at ``w`` and ``seed``: fell or
     no pace."""
-    run, report = pneumatic_run(
-        feedback=True, belt_speed=0.75, coupling="strong", seed=seed, values=(("feedback_gain", w),)
-    )
+    run, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong", seed=seed, values=feedback_values(w))
     return bool(run.fallen or not is_pace(report))
 
 
@@ -182,7 +180,7 @@ def graded_feedback_run(motor_map: str, k_f: float, w: float, seed: int, couplin
         belt_speed=0.75,
         coupling=coupling,
         motor_map=motor_map,
-        values=(("feedback_gain", w), ("load_gain", k_f)),
+        values=feedback_values(w, k_f),
     )
     paced = bool(is_pace(report) and not run.fallen)
     roll = "fell" if run.fallen else f"roll period x{roll_period_s(run) / report.period:.1f} of the footfall cycle"

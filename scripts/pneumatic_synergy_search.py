@@ -87,12 +87,18 @@ def pronks_at_own_cycle(run: Rollout, report: GaitReport) -> bool:
     return bool(is_pronk(report) and abs(report.period / OWN_CYCLE_S - 1.0) <= 0.1 and not run.fallen)
 
 
+def feedback_values(w: float | None = None, k_f: float | None = None) -> tuple[tuple[str, float], ...]:
+    """The preset values a run replaces (``pneumatic_run(values=...)``): the feedback gain w and the load sigmoid's
+    gain k_f, each only where given."""
+    return (() if w is None else (("feedback_gain", w),)) + (() if k_f is None else (("load_gain", k_f),))
+
+
 def design_claims(
     design: PneumaticDesign, w: float | None = None, motor_map: str = MAP, k_f: float | None = None
 ) -> BodyClaims:
     """The claims of one body, with the preset's feedback gain or ``w``, the preset's load sigmoid gain or ``k_f``
     (and the synergy unless ``motor_map``)."""
-    values = (() if w is None else (("feedback_gain", w),)) + (() if k_f is None else (("load_gain", k_f),))
+    values = feedback_values(w, k_f)
     run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
     pronk = pronks_at_own_cycle(run, report)
     stance_in_rg_e = [round(float(s), 2) for s in stance_share_in_extensor_phase(run)]
