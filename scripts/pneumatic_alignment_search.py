@@ -175,6 +175,22 @@ STRONG_PRONKERS: tuple[dict[str, float], ...] = (
     {"moment_arm": 0.0276, "damping": 0.882, "stop_time_constant": 0.0784, "joint_range_deg": 33.8,
      "string_stiffness": 499.0, "string_sag": 0.0456, "fill_tau_s": 0.0451, "biarticular_middle_ratio": 0.234},
 )  # fmt: skip
+#: Of region ``near_strong_pronkers``, three pacers (seed 0) whose legs carry the body (feet 0.42-0.55 of the weight,
+#: torso 53-61 mm above its hanging height) and whose strong network fails, with their drawn w and k_f (the seed's
+#: synergy); without feedback the first two keep their fore and hind pairs 0.07-0.08 cycles apart, the third 0.31.
+#: Values rounded as the search prints them (with them the third no longer paces in seed 0).
+#: ``scripts/pneumatic_lever_scans.py lean`` looks at their roll.
+STRONG_PACERS: dict[str, dict[str, float]] = {
+    "strong pacer, strings 374 N/m": {"moment_arm": 0.0309, "damping": 0.896, "stop_time_constant": 0.082,
+        "joint_range_deg": 34.5, "string_stiffness": 374.0, "string_sag": 0.0385, "fill_tau_s": 0.0462,
+        "biarticular_middle_ratio": 0.183, "w": 0.125, "k_f": 0.00264},
+    "strong pacer, strings 334 N/m": {"moment_arm": 0.0252, "damping": 0.892, "stop_time_constant": 0.0777,
+        "joint_range_deg": 40.6, "string_stiffness": 334.0, "string_sag": 0.0451, "fill_tau_s": 0.051,
+        "biarticular_middle_ratio": 0.187, "w": 0.172, "k_f": 0.0471},
+    "strong pacer, strings 489 N/m": {"moment_arm": 0.0266, "damping": 0.925, "stop_time_constant": 0.0746,
+        "joint_range_deg": 30.8, "string_stiffness": 489.0, "string_sag": 0.045, "fill_tau_s": 0.0479,
+        "biarticular_middle_ratio": 0.252, "w": 0.096, "k_f": 0.0465},
+}  # fmt: skip
 # Around STRONG_PRONKERS: every body value between 0.9 x the three bodies' smallest and 1.1 x their largest, the
 # seed's synergy, w 0.03-0.2 and k_f 0.002-0.05 (graded to saturated).
 REGIONS["near_strong_pronkers"] = (

@@ -1,5 +1,5 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
-fore_angles|strings|strong_legs|all], feedback_gain or load_gain.
+fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain or lean.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -25,6 +25,16 @@ at a time").
   hold it off its strings, which the shipped 15 mm legs cannot; ``scripts/pneumatic_diagnosis.py``, "standing on the
   valves"), with the shipped and a lower damping, with the hind legs' zig-zag on the fore legs, and with a joint range
   of +-25 deg (the strong legs swing from stop to stop).
+- ``muscle_length`` (eleventh session): shorter muscles on the shipped 15 mm arms (standing lengths x0.6 / 0.4 / 0.28
+  of 0.25 m and 0.30 m), with the shipped and a lower damping. A radian of joint rotation then contracts a muscle more
+  (arm over relaxed length: 0.051 per rad shipped, 0.18 at x0.28, where the +-45 deg range spans the 34 % contraction
+  limit, as the seed's "the force and the moving range of each joint can be satisfied" suggests), so a pressurised pair
+  holds its joint stiffer at the same peak torque: the legs carry more of the weight without stronger muscles.
+- ``lean`` (not in ``all``; eleventh session, ~3 minutes): what the torso's roll is made of, seeds 0 and 1 of the pace
+  run: its standard deviation, the period of its strongest oscillation, its amplitude at the pace cycle and below it
+  (a slow lean), and the feet's share of the weight, for the shipped body, shorter muscles and
+  :data:`~pneumatic_alignment_search.STRONG_PACERS`, each with the strings at the centre of the torso's ends
+  (shipped) and split over its corners (``PneumaticTorso.string_ends="corners"``, which adds a roll stiffness).
 - ``load_gain`` (not in ``all``; tenth session, ~10 minutes): the sigmoid gain k_f of eq. A5 small enough that the
   sigmoid grades the load instead of switching (the preset's 0.05 saturates it: the load estimate is 121-338 N, the
   centre 5 N), with the seed's touch-down synergy (k_f 0.003-0.007, w 0.07-0.15) and the fill-in map (k_f
@@ -42,14 +52,18 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
 from helpers import is_pace, pneumatic_run  # noqa: E402
-from pneumatic_alignment_search import BODY_X, NEAR_X_PACER, body_values  # noqa: E402
+from pneumatic_alignment_search import BODY_X, NEAR_X_PACER, STRONG_PACERS, body_values  # noqa: E402
 from pneumatic_synergy_search import BodyClaims, design_claims, feedback_values  # noqa: E402
-from test_pneumatic_claims import OWN_CYCLE_S, roll_period_s  # noqa: E402
+from test_pneumatic_claims import OWN_CYCLE_S, lift_above_hanging_and_feet_share, roll_period_s  # noqa: E402
 
+from bioloco_gym.analysis.gait import GaitReport  # noqa: E402
+from bioloco_gym.bench.rollout import Rollout  # noqa: E402
 from bioloco_gym.envs.pneumatic_model import PneumaticDesign  # noqa: E402
 
 #: The quick bodies and the feedback gain each is run with (body X paced with the fill-in map at w 0.1 in a scratch
@@ -59,7 +73,18 @@ QUICK_BODIES: dict[str, tuple[PneumaticDesign, float]] = {
     "near-X pacer": (search.design_from(body_values(NEAR_X_PACER)), NEAR_X_PACER["w"]),
 }
 SHIPPED = PneumaticDesign()
-SCANS = ("valves", "damping", "biarticular", "shipped_fore_angles", "fore_angles", "strings", "strong_legs")
+SCANS = (
+    "valves",
+    "damping",
+    "biarticular",
+    "shipped_fore_angles",
+    "fore_angles",
+    "strings",
+    "strong_legs",
+    "muscle_length",
+)
+#: The shipped muscles' standing lengths (single-joint, two-joint), m; ``muscle_length`` scales both.
+SHIPPED_MUSCLE_LENGTHS = SHIPPED.fore.muscle_lengths
 #: Feedback gains of the ``feedback_gain`` scan (the preset: 0.03, chosen on the first body).
 GAINS = (0.02, 0.03, 0.05, 0.07, 0.1, 0.15, 0.2, 0.3)
 #: Fore-leg standing angles (deg; scapula, upper arm, forearm): the shipped one first, then the hind legs' zig-zag
@@ -82,6 +107,12 @@ def with_fore_angles(design: PneumaticDesign, degrees: tuple[float, float, float
 
 def with_string_height(design: PneumaticDesign, height: float) -> PneumaticDesign:
     return replace(design, torso=replace(design.torso, string_height=height))
+
+
+def with_muscles_scaled(design: PneumaticDesign, scale: float, **leg_changes: float) -> PneumaticDesign:
+    """``design`` with every muscle's standing length times ``scale`` (and other leg fields changed)."""
+    single_joint, two_joint = SHIPPED_MUSCLE_LENGTHS
+    return design.with_legs(muscle_lengths=(single_joint * scale, two_joint * scale), **leg_changes)
 
 
 def variants(scan: str) -> list[tuple[str, PneumaticDesign, float | None]]:
@@ -132,6 +163,11 @@ def variants(scan: str) -> list[tuple[str, PneumaticDesign, float | None]]:
             ("arms 25 mm, damping 0.6, fore legs at (30, -40, 20) deg", hind_zig_zag, None),
             ("arms 25 mm, damping 1.0, joints +-25 deg", narrow, None),
         ]
+    if scan == "muscle_length":
+        return [
+            (f"muscles x{scale}, damping {damping}", with_muscles_scaled(SHIPPED, scale, damping=damping), None)
+            for scale, damping in ((0.6, 1.0), (0.4, 1.0), (0.28, 1.0), (0.6, 0.6), (0.4, 0.5), (0.28, 0.3))
+        ]
     raise SystemExit(f"scan must be one of {sorted(SCANS)} or 'all', got {scan!r}")
 
 
@@ -171,17 +207,31 @@ LOAD_GAIN_RUNS = [
 ]
 
 
-def graded_feedback_run(motor_map: str, k_f: float, w: float, seed: int, coupling: str) -> str:
-    """One run of the ``load_gain`` scan: the pace run (weak network, 30 s) or the strong test's run (20 s)."""
-    run, report = pneumatic_run(
-        seconds=30.0 if coupling == "weak" else 20.0,
+def belt_run(
+    seed: int,
+    w: float | None,
+    k_f: float | None,
+    motor_map: str,
+    design: PneumaticDesign | None = None,
+    coupling: str = "weak",
+    seconds: float = 30.0,
+) -> tuple[Rollout, GaitReport]:
+    """A run with feedback on the pace tests' 0.75 m/s belt (w and k_f None: the preset's)."""
+    return pneumatic_run(
+        seconds=seconds,
         seed=seed,
         feedback=True,
         belt_speed=0.75,
         coupling=coupling,
+        design=design,
         motor_map=motor_map,
         values=feedback_values(w, k_f),
     )
+
+
+def graded_feedback_run(motor_map: str, k_f: float, w: float, seed: int, coupling: str) -> str:
+    """One run of the ``load_gain`` scan: the pace run (weak network, 30 s) or the strong test's run (20 s)."""
+    run, report = belt_run(seed, w, k_f, motor_map, coupling=coupling, seconds=30.0 if coupling == "weak" else 20.0)
     paced = bool(is_pace(report) and not run.fallen)
     roll = "fell" if run.fallen else f"roll period x{roll_period_s(run) / report.period:.1f} of the footfall cycle"
     return f"{'paces' if paced else 'no pace'} (cycle x{report.period / OWN_CYCLE_S:.2f}, {report.label}; {roll})"
@@ -200,8 +250,57 @@ def load_gain_scan() -> None:
         print(f"  strong network, seed 0: {lines[(motor_map, k_f, w, 0, 'strong')]}")
 
 
+#: (label, body, motor map, w, k_f) of the ``lean`` scan; None keeps the preset's value.
+LEAN_BODIES: list[tuple[str, PneumaticDesign, str, float | None, float | None]] = [
+    ("shipped body", SHIPPED, "fill_in", None, None),
+    ("muscles x0.4", with_muscles_scaled(SHIPPED, 0.4), "fill_in", None, None),
+    ("muscles x0.28, damping 0.3", with_muscles_scaled(SHIPPED, 0.28, damping=0.3), "fill_in", None, None),
+    *(
+        (name, search.design_from(body_values(p)), "paper_touchdown", p["w"], p["k_f"])
+        for name, p in STRONG_PACERS.items()
+    ),
+]
+
+
+def roll_make_up(
+    label: str, design: PneumaticDesign, motor_map: str, w: float | None, k_f: float | None, seed: int
+) -> str:
+    """One pace run (feedback, 0.75 m/s, 30 s): the roll over the last 10 s and the weight on the feet."""
+    run, report = belt_run(seed, w, k_f, motor_map, design)
+    roll = np.degrees(run.infos["roll"][-200:])
+    amplitude = 2.0 * np.abs(np.fft.rfft(roll - roll.mean())) / len(roll)  # deg, per frequency bin
+    freq = np.fft.rfftfreq(len(roll), run.step_dt)
+    cycle = report.period
+    pace_band = (freq > 0.9 / cycle) & (freq < 1.1 / cycle)
+    slow = (freq > 0.0) & (freq < 0.7 / cycle)
+    _, feet = lift_above_hanging_and_feet_share(run, design)
+    return (
+        f"{label}, strings at the {design.torso.string_ends}, seed {seed}: "
+        f"{'fell' if run.fallen else ('paces' if is_pace(report) else 'no pace')}, cycle {cycle:.3f} s; roll sd "
+        f"{roll.std():.1f} deg, strongest at {roll_period_s(run):.2f} s, largest amplitude at the pace cycle "
+        f"{amplitude[pace_band].max() if pace_band.any() else 0.0:.1f} deg and below it "
+        f"{amplitude[slow].max():.1f} deg; feet {feet:.2f} of the weight"
+    )
+
+
+def lean_scan() -> None:
+    """:data:`LEAN_BODIES` with centre and corner strings, seeds 0 and 1 (see the module docstring)."""
+    jobs = [
+        (label, replace(design, torso=replace(design.torso, string_ends=ends)), motor_map, w, k_f, seed)
+        for label, design, motor_map, w, k_f in LEAN_BODIES
+        for ends in ("centre", "corners")
+        for seed in (0, 1)
+    ]
+    with ProcessPoolExecutor(2) as pool:
+        for line in pool.map(roll_make_up, *zip(*jobs, strict=True)):
+            print(line, flush=True)
+
+
 def main() -> None:
     scan = sys.argv[1] if len(sys.argv) > 1 else "all"
+    if scan == "lean":
+        lean_scan()
+        return
     if scan == "feedback_gain":
         feedback_gain_scan()
         return

@@ -165,22 +165,81 @@ def test_a_design_changes_both_legs_alike():
     assert (changed.torso, changed.muscle) == (base.torso, base.muscle)
 
 
-@pytest.mark.parametrize("sag", [0.05, 0.075, 0.1])
-def test_on_its_strings_alone_the_pneumatic_torso_hangs_at_the_designs_hanging_height(sag):
-    # The strings' slack is set so that, with no foot on the belt, they hold the torso string_sag below standing
-    # (the paper: ~50 mm below the running height). Contacts off, released there: the torso stays about it (released
-    # from standing it would heave by more than the strings' static stretch, and they would go slack at the top).
+def hanging_pneumatic_robot(torso: PneumaticTorso) -> tuple[mujoco.MjModel, mujoco.MjData]:
+    """The pneumatic robot on its strings alone (contacts off), its torso at the design's hanging height."""
     from bioloco_gym.envs.pneumatic_model import PneumaticDesign
     from bioloco_gym.envs.pneumatic_model import robot_xml as pneumatic_xml
 
-    design = PneumaticDesign(torso=PneumaticTorso(string_sag=sag))
-    model = load_scene("pneumatic_quadruped", "treadmill", pneumatic_xml(torso=design.torso))
+    design = PneumaticDesign(torso=torso)
+    model = load_scene("pneumatic_quadruped", "treadmill", pneumatic_xml(torso=torso))
     model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
     data = mujoco.MjData(model)
     data.qpos[2] = design.hanging_height  # the torso's free joint
+    return model, data
+
+
+@pytest.mark.parametrize("ends", ["centre", "corners"])
+@pytest.mark.parametrize("sag", [0.05, 0.075, 0.1])
+def test_on_its_strings_alone_the_pneumatic_torso_hangs_at_the_designs_hanging_height(sag, ends):
+    # The strings' slack is set so that, with no foot on the belt, they hold the torso string_sag below standing
+    # (the paper: ~50 mm below the running height). Contacts off, released there: the torso stays about it (released
+    # from standing it would heave by more than the strings' static stretch, and they would go slack at the top).
+    # Split over the corners, the same stiffness carries the same weight.
+    from bioloco_gym.envs.pneumatic_model import PneumaticDesign
+
+    torso_design = PneumaticTorso(string_sag=sag, string_ends=ends)
+    model, data = hanging_pneumatic_robot(torso_design)
+    assert sum(model.tendon(i).name.startswith("string_") for i in range(model.ntendon)) == (
+        2 if ends == "centre" else 4
+    )
     torso = data.body("torso")
     heights = []
     for _ in range(4000):
         mujoco.mj_step(model, data)
         heights.append(torso.xpos[2])
-    assert np.mean(heights) == pytest.approx(design.hanging_height, abs=0.002)
+    assert np.mean(heights) == pytest.approx(PneumaticDesign(torso=torso_design).hanging_height, abs=0.002)
+
+
+def test_corner_strings_hold_the_hanging_torso_against_roll():
+    # Rolled by 10 deg on its strings alone and let go, the torso hung at the centre of its ends swings back only
+    # under the pendulum of the strings' attachment above its centre of mass; on corner strings the tension difference
+    # between the sides adds a roll stiffness of ~2 k (w/2)^2 (~25 N m/rad at 700 N/m), so it swings back through
+    # level about twice as soon (a quarter of a period; the stiffness ~4 x).
+    def seconds_to_level(ends: str) -> float:
+        model, data = hanging_pneumatic_robot(PneumaticTorso(string_ends=ends))
+        mujoco.mju_axisAngle2Quat(data.qpos[3:7], np.array([1.0, 0.0, 0.0]), np.radians(10.0))
+        while data.qpos[4] > 0.0 and data.time < 2.0:  # the quaternion's x: the sign of the roll
+            mujoco.mj_step(model, data)
+        return float(data.time)
+
+    centre, corners = seconds_to_level("centre"), seconds_to_level("corners")
+    assert corners < 0.7 * centre < 1.0, (centre, corners)
+
+
+def test_bad_string_ends_raise_naming_the_choices():
+    with pytest.raises(ValueError, match="centre.*corners"):
+        PneumaticTorso(string_ends="sides")
+
+
+def test_shorter_pneumatic_muscles_contract_more_per_radian_and_hold_the_robot_up():
+    # With the moment arm fixed, a joint turn contracts a muscle by arm / relaxed length per radian: at 0.4 x the
+    # standing lengths 2.5 x as much, so a pressurised antagonist pair holds its joint stiffer. Belt at rest, every
+    # valve open for 5 s: the shipped legs carry two thirds of the weight, the shorter ones all of it.
+    from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
+    from bioloco_gym.envs.pneumatic_model import PneumaticDesign, standing_lengths
+
+    shipped = PneumaticDesign()
+    short = shipped.with_legs(muscle_lengths=(0.1, 0.12))
+    assert standing_lengths(short.fore) == pytest.approx([0.1 if i < 4 else 0.12 for i in range(6)])
+
+    def feet_share(design: PneumaticDesign) -> float:
+        env = PneumaticQuadrupedBodyEnv(belt_speed=0.0, design=design)
+        env.reset(seed=0)
+        forces = [env.step(np.ones(env.nu, dtype=np.float32))[4]["foot_force"].sum() for _ in range(100)]
+        share = float(np.mean(forces[60:])) / env.weight
+        env.close()
+        return share
+
+    assert feet_share(shipped) < 0.75 < 0.95 < feet_share(short)
+    with pytest.raises(ValueError, match="muscle lengths"):
+        replace(HIND_LEG, muscle_lengths=(0.0, 0.3))

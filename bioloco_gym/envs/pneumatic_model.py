@@ -22,10 +22,13 @@ from typing import Any
 
 from bioloco_gym.envs.mjcf import mjcf_header
 from bioloco_gym.envs.pneumatics import MuscleParams
+from bioloco_gym.validation import require_choice
 
 LEG_NAMES: tuple[str, ...] = ("LF", "RF", "LH", "RH")
 #: Radius of the spherical feet (m).
 FOOT_RADIUS = 0.02
+#: Where the suspension strings hold the torso (:class:`PneumaticTorso`), the model card's first.
+STRING_ENDS = ("centre", "corners")
 #: Muscles of a leg, in motoneuron order Mn1..Mn6 (controllers.md 1.4).
 MUSCLE_NAMES: tuple[str, ...] = (
     "prox_flexor",
@@ -56,6 +59,10 @@ class PneumaticLeg:
         straight_stop: Margin (rad) short of straight at which the middle and distal joints stop extending
             (:data:`STRAIGHT_STOP` in the model card's legs), or None for the symmetric ``joint_range`` alone, which
             lets a joint that stands bent by less than the range (the fore elbow: 35 deg) extend past straight.
+        muscle_lengths: Standing length of the single-joint and of the two-joint muscles (m; the seed gives them only
+            in its Fig. 3a). With the moment arm they set how far a radian of joint rotation contracts a muscle
+            (arm / relaxed length), so how stiff a pressurised pair holds its joint and whether the 34 % contraction
+            limit falls inside the joint's range (model card, "Legs that carry the robot").
     """
 
     joints: tuple[str, str, str]
@@ -68,10 +75,16 @@ class PneumaticLeg:
     stop_time_constant: float = 0.03
     biarticular_middle_ratio: float = 1.0
     straight_stop: float | None = None
+    muscle_lengths: tuple[float, float] = (0.25, 0.30)
 
     def __post_init__(self) -> None:
-        if min(*self.lengths, *self.masses, self.moment_arm, self.stop_time_constant) <= 0 or self.damping < 0:
-            raise ValueError("leg lengths, masses, moment arm and stop time constant must be positive, damping >= 0")
+        if (
+            min(*self.lengths, *self.masses, *self.muscle_lengths, self.moment_arm, self.stop_time_constant) <= 0
+            or self.damping < 0
+        ):
+            raise ValueError(
+                "leg lengths, masses, muscle lengths, moment arm and stop time constant must be positive, damping >= 0"
+            )
         if not 0.0 <= self.biarticular_middle_ratio <= 2.0:
             raise ValueError(f"biarticular_middle_ratio must lie in [0, 2], got {self.biarticular_middle_ratio}")
         if not 0.0 < self.joint_range < math.pi / 2:
@@ -136,6 +149,10 @@ class PneumaticTorso:
         string_sag: How far below the standing height the strings alone would hold the torso (the paper: ~50 mm
             below the running height; model card choice 7).
         string_height: Height of the string anchors above the torso's running position.
+        string_ends: Where the strings hold the torso: ``"centre"``, one string on the middle of its front and one on
+            its rear edge (the seed: "an elastic string on each end of the front and rear"); ``"corners"``, the same
+            stiffness split between the two top corners of each end (a bridle), which adds a roll stiffness of about
+            2 x string_stiffness x (half the width)^2 (model card, "Legs that carry the robot").
     """
 
     size: tuple[float, float, float] = (0.52, 0.28, 0.08)
@@ -143,12 +160,14 @@ class PneumaticTorso:
     string_stiffness: float = 700.0
     string_sag: float = 0.075
     string_height: float = 0.6
+    string_ends: str = "centre"
 
     def __post_init__(self) -> None:
         if self.mass <= 0 or min(self.size) <= 0 or self.string_stiffness <= 0 or self.string_height <= 0:
             raise ValueError("the torso needs a positive mass, size, string stiffness and string height")
         if self.string_sag < 0:
             raise ValueError(f"string_sag must be >= 0, got {self.string_sag}")
+        require_choice("string_ends", self.string_ends, STRING_ENDS)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -251,7 +270,8 @@ def muscle_rest_lengths(leg: PneumaticLeg, standing_contraction: float = 0.15) -
 
 def standing_lengths(leg: PneumaticLeg) -> tuple[float, ...]:
     """Muscle length in the standing posture (the tendon's reference; tendon length adds sum(coef q))."""
-    return tuple(0.25 if len(coefs) == 1 else 0.30 for _, coefs in muscle_table(leg))
+    single_joint, two_joint = leg.muscle_lengths
+    return tuple(single_joint if len(coefs) == 1 else two_joint for _, coefs in muscle_table(leg))
 
 
 def standing_torso_height(
@@ -299,6 +319,11 @@ def robot_xml(
     weight = 9.81 * (torso.mass + 2 * sum(fore.masses) + 2 * sum(hind.masses) + 0.08)
     ends = [("front", lx - 0.02, 0.0), ("rear", -(lx - 0.02), 0.0)]
     lift, stiffness = 0.0, torso.string_stiffness
+    if torso.string_ends == "corners" and not suspended:
+        # Each end's string split over its two top corners, half the stiffness each: the same heave stiffness and
+        # carried weight, plus a roll stiffness.
+        ends = [(f"{e}_{side}", x, y) for e, x, _ in ends for side, y in (("left", ly - 0.02), ("right", -(ly - 0.02)))]
+        stiffness = 0.5 * torso.string_stiffness
     if suspended:
         # Lifted 15 cm so the feet swing in the air, on four stiff corner strings (a harness, 10x the running
         # strings): with the feet off the belt nothing else would stop the swinging legs from rocking the torso
