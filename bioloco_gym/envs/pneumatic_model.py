@@ -318,18 +318,17 @@ def robot_xml(
     # strings alone (no foot on the belt) hold the torso string_sag below its standing height.
     weight = 9.81 * (torso.mass + 2 * sum(fore.masses) + 2 * sum(hind.masses) + 0.08)
     ends = [("front", lx - 0.02, 0.0), ("rear", -(lx - 0.02), 0.0)]
+    corners = [(f"{e}_{side}", x, y) for e, x, _ in ends for side, y in (("left", ly - 0.02), ("right", -(ly - 0.02)))]
     lift, stiffness = 0.0, torso.string_stiffness
     if torso.string_ends == "corners" and not suspended:
         # Each end's string split over its two top corners, half the stiffness each: the same heave stiffness and
         # carried weight, plus a roll stiffness.
-        ends = [(f"{e}_{side}", x, y) for e, x, _ in ends for side, y in (("left", ly - 0.02), ("right", -(ly - 0.02)))]
-        stiffness = 0.5 * torso.string_stiffness
+        ends, stiffness = corners, 0.5 * torso.string_stiffness
     if suspended:
         # Lifted 15 cm so the feet swing in the air, on four stiff corner strings (a harness, 10x the running
         # strings): with the feet off the belt nothing else would stop the swinging legs from rocking the torso
         # about the line of two centre strings (measured: pitched 40 deg within 2 s on the running strings).
-        lift, stiffness = 0.15, 10.0 * torso.string_stiffness
-        ends = [(f"{e}_{side}", x, y) for e, x, _ in ends for side, y in (("left", ly - 0.02), ("right", -(ly - 0.02)))]
+        lift, stiffness, ends = 0.15, 10.0 * torso.string_stiffness, corners
     stretch = weight / (len(ends) * stiffness)
     hang = torso.string_height + torso.string_sag  # anchor-to-torso distance when hanging on the strings
     slack = hang - stretch - lift
