@@ -179,7 +179,7 @@ def claims_of(variant: tuple[str, PneumaticDesign, float | None]) -> BodyClaims:
 def strong_network_fails(w: float, seed: int) -> bool:
     """The strong-coupling test's run (20 s, feedback, 0.75 m/s) on the shipped body at ``w`` and ``seed``: fell or
     no pace."""
-    run, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong", seed=seed, values=feedback_values(w))
+    run, report = belt_run(seed, w, None, "fill_in", coupling="strong", seconds=20.0)
     return bool(run.fallen or not is_pace(report))
 
 
