@@ -1,5 +1,5 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
-fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain or lean.
+fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean or feet.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -32,9 +32,16 @@ at a time").
   holds its joint stiffer at the same peak torque: the legs carry more of the weight without stronger muscles.
 - ``lean`` (not in ``all``; eleventh session, ~3 minutes): what the torso's roll is made of, seeds 0 and 1 of the pace
   run: its standard deviation, the period of its strongest oscillation, its amplitude at the pace cycle and below it
-  (a slow lean), and the feet's share of the weight, for the shipped body, shorter muscles and
+  (a slow lean), the feet's share of the weight and the extensor phases the load feedback held past 1.5 x their
+  median (twelfth session: a held phase keeps one leg extended, the paper's prolonged stance), for the shipped
+  body, shorter muscles and
   :data:`~pneumatic_alignment_search.STRONG_PACERS`, each with the strings at the centre of the torso's ends
   (shipped) and split over its corners (``PneumaticTorso.string_ends="corners"``, which adds a roll stiffness).
+- ``feet`` (not in ``all``; twelfth session, ~6 minutes): feet with a sole, a sideways capsule 60 or 120 mm long
+  between its 20 mm end caps (``PneumaticLeg.foot_width``; the shipped foot is a 20 mm sphere), on the ``lean``
+  scan's bodies but the x0.28 muscles: the same roll make-up, seeds 0-1; then every claim of the shipped body and the
+  three :data:`~pneumatic_alignment_search.STRONG_PACERS` on 120 mm feet (the 489 N/m pacer on 160 mm too). A leg
+  with pitch joints only stands on a line of feet when one side is up; a sole gives the standing side a roll support.
 - ``load_gain`` (not in ``all``; tenth session, ~10 minutes): the sigmoid gain k_f of eq. A5 small enough that the
   sigmoid grades the load instead of switching (the preset's 0.05 saturates it: the load estimate is 121-338 N, the
   centre 5 N), with the seed's touch-down synergy (k_f 0.003-0.007, w 0.07-0.15) and the fill-in map (k_f
@@ -64,6 +71,7 @@ from test_pneumatic_claims import OWN_CYCLE_S, lift_above_hanging_and_feet_share
 
 from bioloco_gym.analysis.gait import GaitReport  # noqa: E402
 from bioloco_gym.bench.rollout import Rollout  # noqa: E402
+from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N  # noqa: E402
 from bioloco_gym.envs.pneumatic_model import PneumaticDesign  # noqa: E402
 
 #: The quick bodies and the feedback gain each is run with (body X paced with the fill-in map at w 0.1 in a scratch
@@ -262,11 +270,35 @@ LEAN_BODIES: list[tuple[str, PneumaticDesign, str, float | None, float | None]] 
 ]
 
 
+def held_extensor_phases(run: Rollout, seconds: float = 25.0) -> tuple[float, float, float]:
+    """Extensor phases (f(RG-E) > f(RG-F)) the load feedback held: over the last ``seconds``, all legs pooled.
+
+    Returns the share of extensor phases longer than 1.5 x their median, the longest phase (s), and the share of
+    env steps the foot is on the belt (>= 5 N) within those long phases (NaN without any). Resolution: one env step.
+    """
+    window = slice(-int(round(seconds / run.step_dt)), None)
+    extensor = run.cpg[window, :, 1] > run.cpg[window, :, 0]
+    on_belt = run.infos["foot_force"][window] >= STANCE_FORCE_N
+    steps = len(extensor)
+    durations, standing = [], []
+    for leg in range(extensor.shape[1]):
+        edges = np.diff(np.concatenate([[0], extensor[:, leg].astype(int), [0]]))
+        for start, end in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True):
+            if start > 0 and end < steps:  # whole phases only
+                durations.append((end - start) * run.step_dt)
+                standing.append(on_belt[start:end, leg].mean())
+    held = np.asarray(durations) > 1.5 * np.median(durations)
+    on_belt_held = float(np.mean(np.asarray(standing)[held])) if held.any() else math.nan
+    return float(held.mean()), float(max(durations)), on_belt_held
+
+
 def roll_make_up(
     label: str, design: PneumaticDesign, motor_map: str, w: float | None, k_f: float | None, seed: int
 ) -> str:
-    """One pace run (feedback, 0.75 m/s, 30 s): the roll over the last 10 s and the weight on the feet."""
+    """One pace run (feedback, 0.75 m/s, 30 s): the roll over the last 10 s, the weight on the feet and the
+    extensor phases the feedback held (:func:`held_extensor_phases`)."""
     run, report = belt_run(seed, w, k_f, motor_map, design)
+    held, longest, held_on_belt = held_extensor_phases(run)
     roll = np.degrees(run.infos["roll"][-200:])
     amplitude = 2.0 * np.abs(np.fft.rfft(roll - roll.mean())) / len(roll)  # deg, per frequency bin
     freq = np.fft.rfftfreq(len(roll), run.step_dt)
@@ -279,7 +311,8 @@ def roll_make_up(
         f"{'fell' if run.fallen else ('paces' if is_pace(report) else 'no pace')}, cycle {cycle:.3f} s; roll sd "
         f"{roll.std():.1f} deg, strongest at {roll_period_s(run):.2f} s, largest amplitude at the pace cycle "
         f"{amplitude[pace_band].max() if pace_band.any() else 0.0:.1f} deg and below it "
-        f"{amplitude[slow].max():.1f} deg; feet {feet:.2f} of the weight"
+        f"{amplitude[slow].max():.1f} deg; feet {feet:.2f} of the weight; extensor phases held past 1.5 x their "
+        f"median {held:.2f} (longest {longest:.2f} s; foot on the belt in them {held_on_belt:.2f})"
     )
 
 
@@ -296,10 +329,52 @@ def lean_scan() -> None:
             print(line, flush=True)
 
 
+#: Lateral foot lengths (m) of the ``feet`` scan, beyond the 20 mm end caps (0: the shipped spheres).
+FOOT_WIDTHS = (0.06, 0.12)
+#: (label, body, motor map, w, k_f, foot width) whose every claim the ``feet`` scan checks.
+WIDE_FOOT_CLAIMS = [
+    ("shipped body", SHIPPED, "fill_in", None, None, 0.12),
+    *(
+        (name, search.design_from(body_values(p)), "paper_touchdown", p["w"], p["k_f"], width)
+        for name, p in STRONG_PACERS.items()
+        for width in ((0.12, 0.16) if name.endswith("489 N/m") else (0.12,))
+    ),
+]
+
+
+def feet_scan() -> None:
+    """Feet with a sole: the lean scan's roll make-up over :data:`FOOT_WIDTHS` (seeds 0-1), then every claim of
+    :data:`WIDE_FOOT_CLAIMS` (see the module docstring)."""
+    jobs = [
+        (f"{label}, feet {1000 * width:.0f} mm wide", design.with_legs(foot_width=width), motor_map, w, k_f, seed)
+        for label, design, motor_map, w, k_f in LEAN_BODIES
+        if "x0.28" not in label
+        for width in FOOT_WIDTHS
+        for seed in (0, 1)
+    ]
+    with ProcessPoolExecutor(2) as pool:
+        for line in pool.map(roll_make_up, *zip(*jobs, strict=True)):
+            print(line, flush=True)
+        designs = [design.with_legs(foot_width=width) for _, design, _, _, _, width in WIDE_FOOT_CLAIMS]
+        maps, gains, load_gains = ([run[i] for run in WIDE_FOOT_CLAIMS] for i in (2, 3, 4))
+        for (label, *_, width), c in zip(
+            WIDE_FOOT_CLAIMS, pool.map(design_claims, designs, gains, maps, load_gains), strict=True
+        ):
+            print(
+                f"{label}, feet {1000 * width:.0f} mm wide: pronk {c.pronk}, stance in RG-E {c.stance_in_rg_e}; pace "
+                f"in {c.paces} of 4 seeds, roll at the pace period in {c.rolls}, cycles x{c.cycles}, strong network "
+                f"{'fails' if c.strong_fails else 'paces'}",
+                flush=True,
+            )
+
+
 def main() -> None:
     scan = sys.argv[1] if len(sys.argv) > 1 else "all"
     if scan == "lean":
         lean_scan()
+        return
+    if scan == "feet":
+        feet_scan()
         return
     if scan == "feedback_gain":
         feedback_gain_scan()

@@ -216,6 +216,33 @@ def test_corner_strings_hold_the_hanging_torso_against_roll():
     assert corners < 0.7 * centre < 1.0, (centre, corners)
 
 
+def test_a_pneumatic_foot_with_a_sole_holds_the_standing_torso_against_roll():
+    # Legs with pitch joints only roll with the torso, so a foot's shape is all that resists a roll at the ground
+    # besides the spread of the legs. Belt at rest, every valve open, then 3 N m of roll on the torso for 1 s: on the
+    # shipped 20 mm spheres the torso rolls ~10 deg, on feet 120 mm long sideways (a capsule) under half a degree.
+    # The foot switch's site encloses either foot, so it reads the same weight.
+    from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
+    from bioloco_gym.envs.pneumatic_model import PneumaticDesign
+
+    def roll_under_torque(foot_width: float) -> tuple[float, float]:
+        env = PneumaticQuadrupedBodyEnv(belt_speed=0.0, design=PneumaticDesign().with_legs(foot_width=foot_width))
+        env.reset(seed=0)
+        open_valves = np.ones(env.nu, dtype=np.float32)
+        for _ in range(40):
+            info = env.step(open_valves)[4]
+        share = float(info["foot_force"].sum()) / env.weight
+        env.data.body("torso").xfrc_applied[3] = 3.0
+        roll = max(abs(env.step(open_valves)[4]["roll"]) for _ in range(20))
+        env.close()
+        return float(np.degrees(roll)), share
+
+    (sphere_roll, sphere_share), (sole_roll, sole_share) = roll_under_torque(0.0), roll_under_torque(0.12)
+    assert sole_roll < 0.2 * sphere_roll, (sphere_roll, sole_roll)
+    assert sole_share == pytest.approx(sphere_share, abs=0.05)
+    with pytest.raises(ValueError, match="foot_width"):
+        replace(HIND_LEG, foot_width=-0.01)
+
+
 def test_bad_string_ends_raise_naming_the_choices():
     with pytest.raises(ValueError, match="centre.*corners"):
         PneumaticTorso(string_ends="sides")

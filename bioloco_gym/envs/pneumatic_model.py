@@ -63,6 +63,10 @@ class PneumaticLeg:
             in its Fig. 3a). With the moment arm they set how far a radian of joint rotation contracts a muscle
             (arm / relaxed length), so how stiff a pressurised pair holds its joint and whether the 34 % contraction
             limit falls inside the joint's range (model card, "Legs that carry the robot").
+        foot_width: Lateral length of the foot (m) beyond its round end caps: 0 is the model card's 20 mm sphere;
+            a positive width makes the foot a sideways capsule of the same radius, a sole that resists the torso's
+            roll while the foot stands (pitch joints only, so the foot rolls with the torso; the seed describes
+            no foot shape).
     """
 
     joints: tuple[str, str, str]
@@ -76,6 +80,7 @@ class PneumaticLeg:
     biarticular_middle_ratio: float = 1.0
     straight_stop: float | None = None
     muscle_lengths: tuple[float, float] = (0.25, 0.30)
+    foot_width: float = 0.0
 
     def __post_init__(self) -> None:
         if (
@@ -85,6 +90,8 @@ class PneumaticLeg:
             raise ValueError(
                 "leg lengths, masses, muscle lengths, moment arm and stop time constant must be positive, damping >= 0"
             )
+        if self.foot_width < 0:
+            raise ValueError(f"foot_width must be >= 0 m, got {self.foot_width}")
         if not 0.0 <= self.biarticular_middle_ratio <= 2.0:
             raise ValueError(f"biarticular_middle_ratio must lie in [0, 2], got {self.biarticular_middle_ratio}")
         if not 0.0 < self.joint_range < math.pi / 2:
@@ -253,9 +260,17 @@ def _leg_xml(name: str, leg: PneumaticLeg, x: float, y: float, z: float) -> str:
         )
         px, pz = ex, ez
         indent += "  "
+    if leg.foot_width > 0:  # a sideways capsule; the touch site encloses it as the sphere's site does the sphere
+        half = leg.foot_width / 2
+        ends = f'fromto="{px:.5f} {-half:.5f} {pz:.5f} {px:.5f} {half:.5f} {pz:.5f}"'
+        foot = f'type="capsule" size="{FOOT_RADIUS}" {ends}'
+        site = f'type="capsule" {ends} size="0.024"'
+    else:
+        foot = f'type="sphere" size="{FOOT_RADIUS}" pos="{px:.5f} 0 {pz:.5f}"'
+        site = f'type="sphere" pos="{px:.5f} 0 {pz:.5f}" size="0.024"'
     parts.append(
-        f'{indent}<geom name="{name}_foot" class="foot" type="sphere" size="{FOOT_RADIUS}" pos="{px:.5f} 0 {pz:.5f}" mass="0.02"/>\n'
-        f'{indent}<site name="{name}_foot_site" type="sphere" pos="{px:.5f} 0 {pz:.5f}" size="0.024" rgba="0 0 0 0"/>'
+        f'{indent}<geom name="{name}_foot" class="foot" {foot} mass="0.02"/>\n'
+        f'{indent}<site name="{name}_foot_site" {site} rgba="0 0 0 0"/>'
     )
     for _ in leg.joints:
         indent = indent[:-2]
