@@ -342,6 +342,18 @@ WIDE_FOOT_CLAIMS = [
 ]
 
 
+def wide_foot_claims(
+    label: str, design: PneumaticDesign, motor_map: str, w: float | None, k_f: float | None, width: float
+) -> str:
+    """Every claim of one body on feet with a sole ``width`` long (one row of :data:`WIDE_FOOT_CLAIMS`)."""
+    c = design_claims(design.with_legs(foot_width=width), w, motor_map, k_f)
+    return (
+        f"{label}, feet {1000 * width:.0f} mm wide: pronk {c.pronk}, stance in RG-E {c.stance_in_rg_e}; pace in "
+        f"{c.paces} of 4 seeds, roll at the pace period in {c.rolls}, cycles x{c.cycles}, strong network "
+        f"{'fails' if c.strong_fails else 'paces'}"
+    )
+
+
 def feet_scan() -> None:
     """Feet with a sole: the lean scan's roll make-up over :data:`FOOT_WIDTHS` (seeds 0-1), then every claim of
     :data:`WIDE_FOOT_CLAIMS` (see the module docstring)."""
@@ -355,17 +367,8 @@ def feet_scan() -> None:
     with ProcessPoolExecutor(2) as pool:
         for line in pool.map(roll_make_up, *zip(*jobs, strict=True)):
             print(line, flush=True)
-        designs = [design.with_legs(foot_width=width) for _, design, _, _, _, width in WIDE_FOOT_CLAIMS]
-        maps, gains, load_gains = ([run[i] for run in WIDE_FOOT_CLAIMS] for i in (2, 3, 4))
-        for (label, *_, width), c in zip(
-            WIDE_FOOT_CLAIMS, pool.map(design_claims, designs, gains, maps, load_gains), strict=True
-        ):
-            print(
-                f"{label}, feet {1000 * width:.0f} mm wide: pronk {c.pronk}, stance in RG-E {c.stance_in_rg_e}; pace "
-                f"in {c.paces} of 4 seeds, roll at the pace period in {c.rolls}, cycles x{c.cycles}, strong network "
-                f"{'fails' if c.strong_fails else 'paces'}",
-                flush=True,
-            )
+        for line in pool.map(wide_foot_claims, *zip(*WIDE_FOOT_CLAIMS, strict=True)):
+            print(line, flush=True)
 
 
 def main() -> None:

@@ -178,6 +178,16 @@ def hanging_pneumatic_robot(torso: PneumaticTorso) -> tuple[mujoco.MjModel, mujo
     return model, data
 
 
+def standing_on_open_valves(design, steps: int):
+    """The pneumatic body env on a belt at rest with every valve open for ``steps`` env steps, and their infos."""
+    from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
+
+    env = PneumaticQuadrupedBodyEnv(belt_speed=0.0, design=design)
+    env.reset(seed=0)
+    open_valves = np.ones(env.nu, dtype=np.float32)
+    return env, [env.step(open_valves)[4] for _ in range(steps)]
+
+
 @pytest.mark.parametrize("ends", ["centre", "corners"])
 @pytest.mark.parametrize("sag", [0.05, 0.075, 0.1])
 def test_on_its_strings_alone_the_pneumatic_torso_hangs_at_the_designs_hanging_height(sag, ends):
@@ -221,18 +231,13 @@ def test_a_pneumatic_foot_with_a_sole_holds_the_standing_torso_against_roll():
     # besides the spread of the legs. Belt at rest, every valve open, then 3 N m of roll on the torso for 1 s: on the
     # shipped 20 mm spheres the torso rolls ~10 deg, on feet 120 mm long sideways (a capsule) under half a degree.
     # The foot switch's site encloses either foot, so it reads the same weight.
-    from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
     from bioloco_gym.envs.pneumatic_model import PneumaticDesign
 
     def roll_under_torque(foot_width: float) -> tuple[float, float]:
-        env = PneumaticQuadrupedBodyEnv(belt_speed=0.0, design=PneumaticDesign().with_legs(foot_width=foot_width))
-        env.reset(seed=0)
-        open_valves = np.ones(env.nu, dtype=np.float32)
-        for _ in range(40):
-            info = env.step(open_valves)[4]
-        share = float(info["foot_force"].sum()) / env.weight
+        env, infos = standing_on_open_valves(PneumaticDesign().with_legs(foot_width=foot_width), steps=40)
+        share = float(infos[-1]["foot_force"].sum()) / env.weight
         env.data.body("torso").xfrc_applied[3] = 3.0
-        roll = max(abs(env.step(open_valves)[4]["roll"]) for _ in range(20))
+        roll = max(abs(env.step(np.ones(env.nu, dtype=np.float32))[4]["roll"]) for _ in range(20))
         env.close()
         return float(np.degrees(roll)), share
 
@@ -252,7 +257,6 @@ def test_shorter_pneumatic_muscles_contract_more_per_radian_and_hold_the_robot_u
     # With the moment arm fixed, a joint turn contracts a muscle by arm / relaxed length per radian: at 0.4 x the
     # standing lengths 2.5 x as much, so a pressurised antagonist pair holds its joint stiffer. Belt at rest, every
     # valve open for 5 s: the shipped legs carry two thirds of the weight, the shorter ones all of it.
-    from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
     from bioloco_gym.envs.pneumatic_model import PneumaticDesign, standing_lengths
 
     shipped = PneumaticDesign()
@@ -260,10 +264,8 @@ def test_shorter_pneumatic_muscles_contract_more_per_radian_and_hold_the_robot_u
     assert standing_lengths(short.fore) == pytest.approx([0.1 if i < 4 else 0.12 for i in range(6)])
 
     def feet_share(design: PneumaticDesign) -> float:
-        env = PneumaticQuadrupedBodyEnv(belt_speed=0.0, design=design)
-        env.reset(seed=0)
-        forces = [env.step(np.ones(env.nu, dtype=np.float32))[4]["foot_force"].sum() for _ in range(100)]
-        share = float(np.mean(forces[60:])) / env.weight
+        env, infos = standing_on_open_valves(design, steps=100)
+        share = float(np.mean([info["foot_force"].sum() for info in infos[60:]])) / env.weight
         env.close()
         return share
 
