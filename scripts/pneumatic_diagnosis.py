@@ -11,7 +11,9 @@ every 2 ms control tick of a 20 s run without feedback on the 1.0 m/s belt (the 
 with feedback on the 0.75 m/s belt, and uses their last 10 s. Then where the load falls in the neural cycle (how
 much of each RG-E phase the stance gate of eq. A5 is open, the foot force per RG phase), how far each joint lags its
 CPG's command with the robot suspended (the shipped body and three with less joint damping or quicker valves), and
-the neural model's own cycle when the feedback is on through the whole extensor phase. Last, the body variant the
+the neural model's own cycle when the feedback is on through the whole extensor phase, only in its first four fifths
+or only from its last fifth on, and how often the gate is open in the last fifth of the robot's extensor phases
+(thirteenth session: only a load still on there lengthens the cycle). Last, the body variant the
 fifth session tried: harder and softer joint stops (``PneumaticDesign`` through the env's ``design`` keyword),
 judged by the tests' pace and pronk criteria.
 """
@@ -40,7 +42,7 @@ from bioloco_gym.neural.two_level_cpg import IDX, NEURONS
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
 from test_pneumatic_claims import OWN_CYCLE_S, PACE_SEEDS  # noqa: E402
-from test_two_level_cpg import gated_feedback_run, period_ms  # noqa: E402
+from test_two_level_cpg import extensor_phase_ms, gated_feedback_run, period_ms  # noqa: E402
 from test_two_level_cpg import run as network_alone  # noqa: E402
 
 
@@ -50,7 +52,12 @@ def record_ticks(
     belt_speed: float = 1.0,
     suspended: bool = False,
     design: PneumaticDesign | None = None,
+    motor_map: str = "fill_in",
+    values: dict[str, float] | None = None,
+    seed: int = 0,
+    keep_s: float = 10.0,
 ) -> dict[str, np.ndarray]:
+    """Every control tick of one run under the preset (``values`` replace some of its parameters), last ``keep_s``."""
     env = gym.make(
         "BioLoco/PneumaticQuadruped-v0",
         max_episode_steps=10**6,
@@ -58,14 +65,27 @@ def record_ticks(
         belt_speed=belt_speed,
         suspended=suspended,
         design=design or PneumaticDesign(),
+        motor_map=motor_map,
     )
     policy = bioloco_gym.hand_tuned(env)
-    env.reset(seed=0)
+    if values:
+        physical = {**policy.preset.values, **values}
+        policy.action = env.get_wrapper_attr("params").to_action(physical).astype(np.float32)
+    env.reset(seed=seed)
     body = env.unwrapped
     assert isinstance(body, PneumaticQuadrupedBodyEnv)
     torso = body.data.body("torso")
     controller = env.get_wrapper_attr("cpg_info")
-    rows: dict[str, list[np.ndarray]] = {"force": [], "rg": [], "joints": [], "height": [], "load": [], "feet": []}
+    controller_info = env.get_wrapper_attr("controller_info")
+    rows: dict[str, list[np.ndarray]] = {
+        "force": [],
+        "rg": [],
+        "joints": [],
+        "height": [],
+        "load": [],
+        "feet": [],
+        "gate": [],
+    }
     feet = [body.data.site(f"{leg}_foot_site") for leg in LEG_NAMES]
     tick = body.tick
 
@@ -76,16 +96,20 @@ def record_ticks(
         rows["joints"].append(body.data.qpos[7:19].copy())
         rows["height"].append(np.array(torso.xpos[2]))
         rows["load"].append(body.leg_load.copy())
+        rows["gate"].append(controller_info()["load_feedback"])  # eq. A5's sigmoid where the stance gate is open
         to_torso = torso.xmat.reshape(3, 3).T  # world -> torso frame: the foot's path as the leg draws it
         rows["feet"].append(np.array([to_torso @ (foot.xpos - torso.xpos) for foot in feet]))
 
     body.tick = recorded  # type: ignore[method-assign]  # an instance attribute, for this run only
+    fell = False
     for _ in range(int(seconds / body.dt)):
         if env.step(policy.action)[2]:
+            fell = True
             break
     env.close()
-    keep = int(10.0 / body.tick_dt)
-    out = {k: np.array(v)[-keep:] for k, v in rows.items()}
+    out = {"fell": np.array(fell)}
+    keep = int(keep_s / body.tick_dt)
+    out |= {k: np.array(v)[-keep:] for k, v in rows.items()}
     out["weight"] = np.array(body.weight)
     out["joint_limit"] = np.array(FORE_LEG.joint_range)
     # Heave frequency of the torso on its strings: two strings in parallel, the whole robot's mass.
@@ -107,12 +131,37 @@ def motoneurons_alone(drive: float = 1.9) -> None:
 
 
 def lengthening_alone(drive: float = 1.9) -> None:
-    """The neural model's cycle when the load feedback is on through the whole extensor phase (an ideal stance)."""
-    own = period_ms(gated_feedback_run(0.0, drive=drive)[0])
+    """The neural model's cycle when the load feedback is on through the whole extensor phase (an ideal stance), only
+    in its first four fifths (a foot that lifts before its CPG switches) and only from its last fifth on (a foot that
+    lands late and stays until the switch); the fifths are of the phase's length without feedback."""
+    own = gated_feedback_run(0.0, drive=drive)
+    own_ms = period_ms(own[0])
+    extensor_ms = extensor_phase_ms(*own)
+    windows = {"whole phase": (0.0, np.inf), "first 4/5": (0.0, 0.8), "last fifth on": (0.8, np.inf)}
     for gain in (0.03, 0.05, 0.07, 0.1):
-        period = period_ms(gated_feedback_run(gain, drive=drive)[0])
-        shown = "no rhythm (held in stance)" if period is None else f"{period:.0f} ms, x{period / own:.2f}"
-        print(f"  w {gain}: {shown} (own cycle {own:.0f} ms)")
+        shown = []
+        for label, window in windows.items():
+            period = period_ms(gated_feedback_run(gain, drive=drive, window=window, extensor_ms=extensor_ms)[0])
+            shown.append(f"{label} {'held in stance' if period is None else f'x{period / own_ms:.2f}'}")
+        print(f"  w {gain}: {'; '.join(shown)} (own cycle {own_ms:.0f} ms)")
+
+
+def gate_at_extensor_end(run: dict[str, np.ndarray], last: float = 0.2) -> tuple[float, float]:
+    """Share of ticks with the eq. A5 gate open (foot switch on while RG-E leads, sigmoid > 0.5) in the last
+    ``last`` of each whole extensor phase and in the rest of it, all legs pooled (a :func:`record_ticks` run).
+
+    Only a load still on at the end of the phase lengthens the cycle (:func:`lengthening_alone`)."""
+    extensor = run["rg"][:, :, 1] > run["rg"][:, :, 0]
+    gate = run["gate"] > 0.5
+    at_end, before = [], []
+    for leg in range(extensor.shape[1]):
+        edges = np.diff(np.concatenate([[0], extensor[:, leg].astype(int), [0]]))
+        for start, end in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True):
+            if start > 0 and end < len(extensor):  # whole phases only
+                cut = start + int(round((1.0 - last) * (end - start)))
+                at_end.append(gate[cut:end, leg].mean())
+                before.append(gate[start:cut, leg].mean())
+    return float(np.mean(at_end)), float(np.mean(before))
 
 
 def joint_lag_suspended(design: PneumaticDesign) -> list[float]:
@@ -293,12 +342,14 @@ def main() -> None:
     )
     print("with feedback, where the load falls in the neural cycle (the gate of eq. A5 needs the foot on the belt):")
     stance_alignment(fed)
+    at_end, before = gate_at_extensor_end(fed)
+    print(f"  gate open in the last fifth of the extensor phases {at_end:.2f}, in their first four fifths {before:.2f}")
     print("suspended, each joint's lag behind its CPG's extensor command (cycles; LF then LH, proximal to distal):")
     print(f"  shipped body: {joint_lag_suspended(PneumaticDesign())}")
     for damping, tau in ((0.3, None), (0.1, None), (0.1, 0.015)):
         valves = "" if tau is None else f", valves tau {tau * 1000:.0f} ms"
         print(f"  damping {damping}{valves}: {joint_lag_suspended(quicker_legs(damping, tau))}")
-    print("neural model alone, feedback on through the whole extensor phase (preset drive 1.9):")
+    print("neural model alone, feedback on through the extensor phase or part of it (preset drive 1.9):")
     lengthening_alone()
     print(f"joint stops (joint-limit time constant; model card {FORE_LEG.stop_time_constant} s, 0.02 s hardest):")
     for stop in (0.02, 0.05, 0.1, 0.2):

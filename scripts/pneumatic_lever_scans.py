@@ -1,5 +1,5 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
-fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean or feet.
+fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet or gate_timing.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -42,6 +42,11 @@ at a time").
   scan's bodies but the x0.28 muscles: the same roll make-up, seeds 0-1; then every claim of the shipped body and the
   three :data:`~pneumatic_alignment_search.STRONG_PACERS` on 120 mm feet (the 489 N/m pacer on 160 mm too). A leg
   with pitch joints only stands on a line of feet when one side is up; a sole gives the standing side a roll support.
+- ``gate_timing`` (not in ``all``; thirteenth session, ~1.5 minutes): where in the extensor phase the eq. A5 gate is
+  open, every 2 ms tick of the pace run (seeds 0-1) of the shipped body, the two quick bodies and the three
+  :data:`~pneumatic_alignment_search.STRONG_PACERS` (the 489 N/m one on 160 mm soles too): its share of the last fifth
+  of each extensor phase and of the first four fifths, and the CPG cycle. In the neural model alone only a load still on
+  in the last fifth lengthens the cycle (``tests/test_two_level_cpg.py``; ``scripts/pneumatic_diagnosis.py``).
 - ``load_gain`` (not in ``all``; tenth session, ~10 minutes): the sigmoid gain k_f of eq. A5 small enough that the
   sigmoid grades the load instead of switching (the preset's 0.05 saturates it: the load estimate is 121-338 N, the
   centre 5 N), with the seed's touch-down synergy (k_f 0.003-0.007, w 0.07-0.15) and the fill-in map (k_f
@@ -66,8 +71,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
 from helpers import is_pace, pneumatic_run  # noqa: E402
 from pneumatic_alignment_search import BODY_X, NEAR_X_PACER, STRONG_PACERS, body_values  # noqa: E402
+from pneumatic_diagnosis import TICK_S, gate_at_extensor_end, record_ticks  # noqa: E402
 from pneumatic_synergy_search import BodyClaims, design_claims, feedback_values  # noqa: E402
 from test_pneumatic_claims import OWN_CYCLE_S, lift_above_hanging_and_feet_share, roll_period_s  # noqa: E402
+from test_two_level_cpg import period_ms  # noqa: E402
 
 from bioloco_gym.analysis.gait import GaitReport  # noqa: E402
 from bioloco_gym.bench.rollout import Rollout  # noqa: E402
@@ -258,15 +265,18 @@ def load_gain_scan() -> None:
         print(f"  strong network, seed 0: {lines[(motor_map, k_f, w, 0, 'strong')]}")
 
 
-#: (label, body, motor map, w, k_f) of the ``lean`` scan; None keeps the preset's value.
-LEAN_BODIES: list[tuple[str, PneumaticDesign, str, float | None, float | None]] = [
+#: A scan's run: (label, body, motor map, w, k_f); None keeps the preset's value.
+BodyRun = tuple[str, PneumaticDesign, str, float | None, float | None]
+#: The :data:`~pneumatic_alignment_search.STRONG_PACERS`, each with the seed's synergy and its own drawn w and k_f.
+STRONG_PACER_RUNS: list[BodyRun] = [
+    (name, search.design_from(body_values(p)), "paper_touchdown", p["w"], p["k_f"]) for name, p in STRONG_PACERS.items()
+]
+#: The runs of the ``lean`` scan.
+LEAN_BODIES: list[BodyRun] = [
     ("shipped body", SHIPPED, "fill_in", None, None),
     ("muscles x0.4", with_muscles_scaled(SHIPPED, 0.4), "fill_in", None, None),
     ("muscles x0.28, damping 0.3", with_muscles_scaled(SHIPPED, 0.28, damping=0.3), "fill_in", None, None),
-    *(
-        (name, search.design_from(body_values(p)), "paper_touchdown", p["w"], p["k_f"])
-        for name, p in STRONG_PACERS.items()
-    ),
+    *STRONG_PACER_RUNS,
 ]
 
 
@@ -335,9 +345,9 @@ FOOT_WIDTHS = (0.06, 0.12)
 WIDE_FOOT_CLAIMS = [
     ("shipped body", SHIPPED, "fill_in", None, None, 0.12),
     *(
-        (name, search.design_from(body_values(p)), "paper_touchdown", p["w"], p["k_f"], width)
-        for name, p in STRONG_PACERS.items()
-        for width in ((0.12, 0.16) if name.endswith("489 N/m") else (0.12,))
+        (*run, width)
+        for run in STRONG_PACER_RUNS
+        for width in ((0.12, 0.16) if run[0].endswith("489 N/m") else (0.12,))
     ),
 ]
 
@@ -371,6 +381,49 @@ def feet_scan() -> None:
             print(line, flush=True)
 
 
+#: The runs of the ``gate_timing`` scan.
+GATE_TIMING_BODIES: list[BodyRun] = [
+    ("shipped body", SHIPPED, "fill_in", None, None),
+    *((name, design, "fill_in", w, None) for name, (design, w) in QUICK_BODIES.items()),
+    *STRONG_PACER_RUNS,
+    *(
+        (f"{name}, feet 160 mm wide", design.with_legs(foot_width=0.16), motor_map, w, k_f)
+        for name, design, motor_map, w, k_f in STRONG_PACER_RUNS
+        if name.endswith("489 N/m")
+    ),
+]
+
+
+def gate_timing(
+    label: str, design: PneumaticDesign, motor_map: str, w: float | None, k_f: float | None, seed: int
+) -> str:
+    """One pace run (feedback, 0.75 m/s, 30 s) recorded every tick: the eq. A5 gate at the end of the extensor phases
+    and before it (:func:`~pneumatic_diagnosis.gate_at_extensor_end`, last 10 s) and LF's CPG cycle."""
+    run = record_ticks(
+        seconds=30.0,
+        feedback=True,
+        belt_speed=0.75,
+        design=design,
+        motor_map=motor_map,
+        values=dict(feedback_values(w, k_f)),
+        seed=seed,
+    )
+    at_end, before = gate_at_extensor_end(run)
+    cycle = period_ms(run["rg"][:, 0, 1]) * TICK_S  # period_ms counts samples: here 2 ms ticks
+    return (
+        f"{label}, seed {seed}: {'fell, ' if run['fell'] else ''}CPG cycle {cycle:.3f} s (x{cycle / OWN_CYCLE_S:.2f} "
+        f"of its own); gate open in the last fifth of the extensor phases {at_end:.2f}, before it {before:.2f}"
+    )
+
+
+def gate_timing_scan() -> None:
+    """:data:`GATE_TIMING_BODIES`, seeds 0 and 1 (see the module docstring)."""
+    jobs = [(*body, seed) for body in GATE_TIMING_BODIES for seed in (0, 1)]
+    with ProcessPoolExecutor(2) as pool:
+        for line in pool.map(gate_timing, *zip(*jobs, strict=True)):
+            print(line, flush=True)
+
+
 def main() -> None:
     scan = sys.argv[1] if len(sys.argv) > 1 else "all"
     if scan == "lean":
@@ -378,6 +431,9 @@ def main() -> None:
         return
     if scan == "feet":
         feet_scan()
+        return
+    if scan == "gate_timing":
+        gate_timing_scan()
         return
     if scan == "feedback_gain":
         feedback_gain_scan()

@@ -131,8 +131,10 @@ def test_the_body_leans_onto_the_side_whose_legs_stand(seed):
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (README, pneumatic quadruped): with feedback the footfall cycle is 0.495 s against the "
-    "CPG's own 0.472 s (+5 %; paper 0.47 -> 0.58 s, +23 %); the leg-load estimate does not rise in stance, and "
-    "no feedback gain up to 2.0 lengthens the cycle (model card, 'Feedback gain')",
+    "CPG's own 0.472 s (+5 %; paper 0.47 -> 0.58 s, +23 %); the feet leave the belt before their CPG ends its "
+    "extensor phase (the eq. A5 gate is open in none of the ticks of its last fifth, where alone a load lengthens the "
+    "neural cycle: test_two_level_cpg), so no feedback gain up to 2.0 lengthens the cycle (model card, 'Feedback "
+    "gain', 'Where the load falls')",
 )
 def test_with_feedback_the_cycle_lengthens_by_at_least_10_percent():
     _, report = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75)

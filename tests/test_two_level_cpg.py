@@ -81,18 +81,30 @@ def test_given_outputs_give_the_same_step():
     assert not np.array_equal(plain.v, state.v)
 
 
-def gated_feedback_run(gain, ms=10000, drive=1.4):
-    """Leg load fed back while the extensor leads (stance), as the robot's stance-gated load signal."""
+def gated_feedback_run(gain, ms=10000, drive=1.4, window=(0.0, np.inf), extensor_ms=1.0):
+    """Leg load fed back while the extensor leads (stance), as the robot's stance-gated load signal.
+
+    ``window`` limits the load to part of each extensor phase: from ``window[0]`` to ``window[1]`` x ``extensor_ms``
+    after the phase's onset (ms; the default: the whole phase), as a foot that lands late or lifts early.
+    """
     params = TwoLevelParams(drive=drive, feedback_gain=gain)
     state = two_level_initial_state(1)
     ext, flex = [], []
+    since_onset = 0  # ms into the current extensor phase
     for _ in range(ms):
         out = population_output(state.v, params.neuron)[0]
-        stance = np.array([float(out[IDX["RG_E"]] > out[IDX["RG_F"]])])
-        state = two_level_step(state, params, feedback=stance)
+        extensor = out[IDX["RG_E"]] > out[IDX["RG_F"]]
+        since_onset = since_onset + 1 if extensor else 0
+        loaded = extensor and window[0] * extensor_ms <= since_onset < window[1] * extensor_ms
+        state = two_level_step(state, params, feedback=np.array([float(loaded)]))
         ext.append(out[IDX["RG_E"]])
         flex.append(out[IDX["RG_F"]])
     return np.array(ext[3000:]), np.array(flex[3000:])
+
+
+def extensor_phase_ms(extensor, flexor):
+    """Mean length (ms) of an extensor phase (RG-E leading) of a 1 ms trace."""
+    return float(np.mean(extensor > flexor)) * period_ms(extensor)
 
 
 def test_leg_load_feedback_lengthens_stance_and_cycle_and_too_much_stops_it():
@@ -166,3 +178,16 @@ def test_pf_neurons_burst_in_order_td_st_lf_sw():
 def test_pf_stance_and_swing_start_after_the_transition_bursts():
     bursts, _ = _pf_bursts()
     assert bursts["PF_St"][0] > bursts["PF_Td"][0] and bursts["PF_Sw"][0] > bursts["PF_Lo"][0], bursts
+
+
+def test_load_feedback_lengthens_the_cycle_only_if_it_lasts_to_the_end_of_the_extensor_phase():
+    # Eq. A5 inhibits RG-F, which ends the extensor phase by escaping from In-E's inhibition: only a load still on
+    # when RG-F is about to escape delays the switch (the paper's prolonged stance). A load that is gone before
+    # then (a foot that lifts before its CPG switches) leaves the cycle as it is, or shortens it. At the preset's
+    # drive 1.9; the robot's cycle gap is measured against this (scripts/pneumatic_lever_scans.py gate_timing).
+    own = gated_feedback_run(0.0, drive=1.9)
+    extensor_ms = extensor_phase_ms(*own)
+    early = gated_feedback_run(0.07, drive=1.9, window=(0.0, 0.8), extensor_ms=extensor_ms)[0]
+    late = gated_feedback_run(0.07, drive=1.9, window=(0.8, np.inf), extensor_ms=extensor_ms)[0]
+    assert period_ms(early) <= period_ms(own[0])
+    assert period_ms(late) >= 1.2 * period_ms(own[0])
