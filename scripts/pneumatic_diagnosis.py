@@ -27,6 +27,7 @@ import mujoco
 import numpy as np
 
 import bioloco_gym
+from bioloco_gym.analysis.oscillators import true_runs
 from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
 from bioloco_gym.envs.pneumatic_model import (
     FORE_LEG,
@@ -155,12 +156,10 @@ def gate_at_extensor_end(run: dict[str, np.ndarray], last: float = 0.2) -> tuple
     gate = run["gate"] > 0.5
     at_end, before = [], []
     for leg in range(extensor.shape[1]):
-        edges = np.diff(np.concatenate([[0], extensor[:, leg].astype(int), [0]]))
-        for start, end in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True):
-            if start > 0 and end < len(extensor):  # whole phases only
-                cut = start + int(round((1.0 - last) * (end - start)))
-                at_end.append(gate[cut:end, leg].mean())
-                before.append(gate[start:cut, leg].mean())
+        for start, end in true_runs(extensor[:, leg]):
+            cut = start + int(round((1.0 - last) * (end - start)))
+            at_end.append(gate[cut:end, leg].mean())
+            before.append(gate[start:cut, leg].mean())
     return float(np.mean(at_end)), float(np.mean(before))
 
 

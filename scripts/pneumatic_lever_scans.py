@@ -77,6 +77,8 @@ from test_pneumatic_claims import OWN_CYCLE_S, lift_above_hanging_and_feet_share
 from test_two_level_cpg import period_ms  # noqa: E402
 
 from bioloco_gym.analysis.gait import GaitReport  # noqa: E402
+from bioloco_gym.analysis.oscillators import cycle_averages, true_runs  # noqa: E402
+from bioloco_gym.analysis.plots import cycle_profiles  # noqa: E402
 from bioloco_gym.bench.rollout import Rollout  # noqa: E402
 from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N  # noqa: E402
 from bioloco_gym.envs.pneumatic_model import PneumaticDesign  # noqa: E402
@@ -289,14 +291,11 @@ def held_extensor_phases(run: Rollout, seconds: float = 25.0) -> tuple[float, fl
     window = slice(-int(round(seconds / run.step_dt)), None)
     extensor = run.cpg[window, :, 1] > run.cpg[window, :, 0]
     on_belt = run.infos["foot_force"][window] >= STANCE_FORCE_N
-    steps = len(extensor)
     durations, standing = [], []
     for leg in range(extensor.shape[1]):
-        edges = np.diff(np.concatenate([[0], extensor[:, leg].astype(int), [0]]))
-        for start, end in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True):
-            if start > 0 and end < steps:  # whole phases only
-                durations.append((end - start) * run.step_dt)
-                standing.append(on_belt[start:end, leg].mean())
+        for start, end in true_runs(extensor[:, leg]):
+            durations.append((end - start) * run.step_dt)
+            standing.append(on_belt[start:end, leg].mean())
     held = np.asarray(durations) > 1.5 * np.median(durations)
     on_belt_held = float(np.mean(np.asarray(standing)[held])) if held.any() else math.nan
     return float(held.mean()), float(max(durations)), on_belt_held
@@ -394,11 +393,17 @@ GATE_TIMING_BODIES: list[BodyRun] = [
 ]
 
 
+#: The figure the ``gate_timing`` scan writes (seed 0 of the shipped body and of the 489 N/m pacer on soles).
+GATE_TIMING_FIGURE = Path(__file__).resolve().parents[1] / "docs" / "pneumatic_gate_timing.png"
+
+
 def gate_timing(
     label: str, design: PneumaticDesign, motor_map: str, w: float | None, k_f: float | None, seed: int
-) -> str:
-    """One pace run (feedback, 0.75 m/s, 30 s) recorded every tick: the eq. A5 gate at the end of the extensor phases
-    and before it (:func:`~pneumatic_diagnosis.gate_at_extensor_end`, last 10 s) and LF's CPG cycle."""
+) -> tuple[str, np.ndarray, np.ndarray, float]:
+    """One pace run (feedback, 0.75 m/s, 30 s) recorded every tick: a line with the eq. A5 gate at the end of the
+    extensor phases and before it (:func:`~pneumatic_diagnosis.gate_at_extensor_end`, last 10 s) and LF's CPG cycle;
+    the foot switch and the open gate per twentieth of the CPG cycle from the RG-E onset, (legs, 20) each; and the
+    extensor phase's mean share of the cycle."""
     run = record_ticks(
         seconds=30.0,
         feedback=True,
@@ -410,18 +415,42 @@ def gate_timing(
     )
     at_end, before = gate_at_extensor_end(run)
     cycle = period_ms(run["rg"][:, 0, 1]) * TICK_S  # period_ms counts samples: here 2 ms ticks
-    return (
+    extensor = run["rg"][:, :, 1] > run["rg"][:, :, 0]
+    line = (
         f"{label}, seed {seed}: {'fell, ' if run['fell'] else ''}CPG cycle {cycle:.3f} s (x{cycle / OWN_CYCLE_S:.2f} "
         f"of its own); gate open in the last fifth of the extensor phases {at_end:.2f}, before it {before:.2f}"
     )
+    on_belt = cycle_averages(run["force"] >= STANCE_FORCE_N, extensor)
+    gate = cycle_averages(run["gate"] > 0.5, extensor)
+    return line, on_belt, gate, float(extensor.mean())
 
 
 def gate_timing_scan() -> None:
-    """:data:`GATE_TIMING_BODIES`, seeds 0 and 1 (see the module docstring)."""
+    """:data:`GATE_TIMING_BODIES`, seeds 0 and 1 (see the module docstring), and :data:`GATE_TIMING_FIGURE`."""
     jobs = [(*body, seed) for body in GATE_TIMING_BODIES for seed in (0, 1)]
     with ProcessPoolExecutor(2) as pool:
-        for line in pool.map(gate_timing, *zip(*jobs, strict=True)):
-            print(line, flush=True)
+        results = list(pool.map(gate_timing, *zip(*jobs, strict=True)))
+    for line, *_ in results:
+        print(line, flush=True)
+    shown = {"shipped body": GATE_TIMING_BODIES[0][0], "489 N/m pacer on soles": GATE_TIMING_BODIES[-1][0]}
+    by_label = {job[0]: result for job, result in zip(jobs, results, strict=True) if job[-1] == 0}
+    panels: dict[str, dict[str, np.ndarray]] = {}
+    for legs, rows in (("fore legs", slice(0, 2)), ("hind legs", slice(2, 4))):
+        panels[legs] = {}
+        for name, label in shown.items():
+            _, on_belt, gate, _ = by_label[label]
+            panels[legs][f"{name}: foot on the belt"] = on_belt[rows].mean(axis=0)
+            panels[legs][f"{name}: eq. A5 gate open"] = gate[rows].mean(axis=0)
+    extensor_share = float(np.mean([by_label[label][3] for label in shown.values()]))
+    path = cycle_profiles(
+        panels,
+        GATE_TIMING_FIGURE,
+        ylabel="share of the cycles",
+        shade_until=extensor_share,
+        shade_label="RG-E leads (mean)",
+        title="pace run, seed 0, last 10 s: cycles from each CPG's RG-E onset",
+    )
+    print(f"wrote {path}")
 
 
 def main() -> None:

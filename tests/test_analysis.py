@@ -5,7 +5,7 @@ import pytest
 
 from bioloco_gym.analysis.energy import specific_resistance
 from bioloco_gym.analysis.gait import circular_distance, gait_report, leading_touchdowns, touchdowns
-from bioloco_gym.analysis.oscillators import oscillator_phases, phase_differences
+from bioloco_gym.analysis.oscillators import cycle_averages, oscillator_phases, phase_differences, true_runs
 
 DT = 0.005
 PERIOD = 1.0
@@ -121,6 +121,15 @@ def test_plots_are_deterministic(tmp_path, suffix):
     assert a.read_bytes() == b.read_bytes() and a.stat().st_size > 1000
 
 
+def test_cycle_profiles_plot_one_panel_per_entry(tmp_path):
+    from bioloco_gym.analysis.plots import cycle_profiles
+
+    panels = {"fore": {"a": np.linspace(0, 1, 20), "b": np.ones(20)}, "hind": {"a": np.zeros(20)}}
+    a = cycle_profiles(panels, tmp_path / "a.png", ylabel="share", shade_until=0.5, shade_label="RG-E")
+    b = cycle_profiles(panels, tmp_path / "b.png", ylabel="share", shade_until=0.5, shade_label="RG-E")
+    assert a.read_bytes() == b.read_bytes() and a.stat().st_size > 1000
+
+
 def test_leading_touchdowns_drop_trailing_scuffs_and_keep_steps():
     # A biped stepping once a second; the right foot also brushes the ground 0.3 s after its lift-off, while its
     # leg is still behind the hip (forward for the first half of each stride, from touchdown on).
@@ -137,3 +146,22 @@ def test_leading_touchdowns_drop_trailing_scuffs_and_keep_steps():
     assert np.median(np.diff(steps[1])) * DT == pytest.approx(PERIOD, abs=DT)
     # A leg that never gets ahead of its hip takes no steps.
     assert len(leading_touchdowns(c, np.zeros_like(forward))[0]) == 0
+
+
+def test_true_runs_finds_whole_runs_and_drops_cut_ones():
+    mask = np.array([1, 1, 0, 1, 1, 1, 0, 0, 1, 0, 1], bool)
+    assert true_runs(mask) == [(3, 6), (8, 9)]
+    assert true_runs(mask, whole_only=False) == [(0, 2), (3, 6), (8, 9), (10, 11)]
+    with pytest.raises(ValueError):
+        true_runs(np.zeros((3, 2), bool))
+
+
+def test_cycle_averages_lock_a_signal_to_its_cycle():
+    # Cycles of 40 samples starting at each rising edge of a 50 % square wave; the signal is on in the second
+    # quarter of leg 0's cycle and in the last quarter of leg 1's, whose cycle starts 10 samples later.
+    t = np.arange(400)
+    start = np.stack([(t % 40) < 20, ((t - 10) % 40) < 20], axis=1)
+    signal = np.stack([(t % 40 >= 10) & (t % 40 < 20), (t - 10) % 40 >= 30], axis=1)
+    profile = cycle_averages(signal, start, bins=4)
+    np.testing.assert_allclose(profile, [[0, 1, 0, 0], [0, 0, 0, 1]])
+    assert np.isnan(cycle_averages(signal[:30], start[:30], bins=4)).all()  # no whole cycle

@@ -22,3 +22,50 @@ def phase_differences(phases: np.ndarray, reference: int = 0) -> np.ndarray:
     """Phase of every oscillator after the reference one, cycles in [0, 1), per time step: (T, n)."""
     phases = np.asarray(phases, dtype=float)
     return np.mod(phases[:, reference : reference + 1] - phases, 1.0)
+
+
+def true_runs(mask: np.ndarray, *, whole_only: bool = True) -> list[tuple[int, int]]:
+    """``(start, end)`` index pairs (end exclusive) of the runs of True in a 1-D boolean series.
+
+    E.g. the extensor phases ``f(RG-E) > f(RG-F)`` of one CPG. ``whole_only`` drops a run cut by either end of the
+    series.
+    """
+    mask = np.asarray(mask, dtype=bool)
+    if mask.ndim != 1:
+        raise ValueError(f"mask must be 1-D, got shape {mask.shape}")
+    edges = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
+    runs = zip(np.flatnonzero(edges == 1).tolist(), np.flatnonzero(edges == -1).tolist(), strict=True)
+    return [(s, e) for s, e in runs if not whole_only or (s > 0 and e < len(mask))]
+
+
+def cycle_averages(signal: np.ndarray, cycle_start: np.ndarray, bins: int = 20) -> np.ndarray:
+    """Phase-locked average of a signal over oscillator cycles.
+
+    Per column, the signal's mean in each of ``bins`` equal parts of every whole cycle, the cycles running from one
+    rising edge of ``cycle_start`` to the next (e.g. from each extensor-phase onset: the foot switch per tenth of the
+    cycle shows where a leg stands in its CPG's rhythm).
+
+    Args:
+        signal: (T, n) float or bool, e.g. the foot switch of n legs.
+        cycle_start: (T, n) bool whose rising edges start the cycles.
+        bins: parts per cycle.
+
+    Returns:
+        (n, bins); NaN in a column with fewer than two rising edges.
+    """
+    signal = np.asarray(signal, dtype=float)
+    cycle_start = np.asarray(cycle_start, dtype=bool)
+    if signal.shape != cycle_start.shape or signal.ndim != 2:
+        raise ValueError(f"signal and cycle_start must be one (T, n) shape, got {signal.shape}, {cycle_start.shape}")
+    out = np.full((signal.shape[1], bins), np.nan)
+    for col in range(signal.shape[1]):
+        onsets = [s for s, _ in true_runs(cycle_start[:, col], whole_only=False) if s > 0]
+        if len(onsets) < 2:
+            continue
+        sums, counts = np.zeros(bins), np.zeros(bins)
+        for start, end in zip(onsets[:-1], onsets[1:], strict=True):
+            part = (np.arange(end - start) * bins) // (end - start)
+            np.add.at(sums, part, signal[start:end, col])
+            np.add.at(counts, part, 1.0)
+        out[col] = sums / np.maximum(counts, 1.0)
+    return out

@@ -1,4 +1,4 @@
-"""Figures as in the seed papers: gait diagram (stance bars per leg), phase convergence, oscillator outputs.
+"""Figures as in the seed papers: gait diagram, phase convergence, oscillator outputs, cycle-averaged signals.
 
 Output files are deterministic (fixed DPI and metadata) so that reports can be diffed.
 """
@@ -16,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from bioloco_gym.analysis.gait import debounce  # noqa: E402
+from bioloco_gym.analysis.oscillators import true_runs  # noqa: E402
 
 _METADATA = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
 
@@ -55,9 +56,7 @@ def gait_diagram(
     t = np.arange(len(c)) * dt
     fig, ax = plt.subplots(figsize=(8, 0.45 * len(leg_names) + 1.0))
     for row, _name in enumerate(leg_names):
-        stance = c[:, row].astype(np.int8)
-        edges = np.flatnonzero(np.diff(np.concatenate([[0], stance, [0]])))
-        bars = [(t[s], (e - s) * dt) for s, e in zip(edges[::2], edges[1::2], strict=True)]
+        bars = [(t[s], (e - s) * dt) for s, e in true_runs(c[:, row], whole_only=False)]
         ax.broken_barh(bars, (row - 0.4, 0.8), facecolors="black")
     ax.set_yticks(range(len(leg_names)), list(leg_names))
     ax.invert_yaxis()
@@ -90,3 +89,36 @@ def oscillator_outputs(
     for leg, name in enumerate(leg_names):
         ax.plot(t, outputs[:, leg, 0], lw=1, label=name)
     return _finish_time_plot(fig, ax, "CPG output o1", title or "oscillator outputs", path)
+
+
+def cycle_profiles(
+    panels: dict[str, dict[str, np.ndarray]],
+    path: str | Path,
+    *,
+    ylabel: str,
+    shade_until: float | None = None,
+    shade_label: str = "",
+    title: str = "",
+) -> Path:
+    """Signals averaged over the oscillator cycle (:func:`~bioloco_gym.analysis.oscillators.cycle_averages`).
+
+    One panel per entry of ``panels``, one line per ``(label, (bins,) profile)`` in it; the x axis is the phase of the
+    cycle (0-1). ``shade_until`` shades the start of the cycle up to that phase (e.g. the extensor phase).
+    """
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.8), sharey=True, squeeze=False)
+    for ax, (panel, lines) in zip(axes[0], panels.items(), strict=True):
+        if shade_until is not None:
+            ax.axvspan(0.0, shade_until, color="0.9", label=shade_label or None)
+        for label, profile in lines.items():
+            bins = len(profile)
+            ax.step((np.arange(bins) + 0.5) / bins, profile, where="mid", label=label)
+        ax.set_xlim(0, 1)
+        ax.set_xlabel("phase of the cycle")
+        ax.set_title(panel, fontsize=10)
+    axes[0, 0].set_ylabel(ylabel)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(3, len(labels)), fontsize=7, frameon=False)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0.0, 0.06 + 0.04 * ((len(labels) - 1) // 3), 1.0, 1.0))  # room for the legend below
+    return _save(fig, path)
