@@ -1,5 +1,6 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
-fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet or gate_timing.
+fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet, gate_timing or
+loaded_stance.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -42,11 +43,18 @@ at a time").
   scan's bodies but the x0.28 muscles: the same roll make-up, seeds 0-1; then every claim of the shipped body and the
   three :data:`~pneumatic_alignment_search.STRONG_PACERS` on 120 mm feet (the 489 N/m pacer on 160 mm too). A leg
   with pitch joints only stands on a line of feet when one side is up; a sole gives the standing side a roll support.
-- ``gate_timing`` (not in ``all``; thirteenth session, ~1.5 minutes): where in the extensor phase the eq. A5 gate is
+- ``gate_timing`` (not in ``all``; thirteenth session, ~2 minutes): where in the extensor phase the eq. A5 gate is
   open, every 2 ms tick of the pace run (seeds 0-1) of the shipped body, the two quick bodies and the three
-  :data:`~pneumatic_alignment_search.STRONG_PACERS` (the 489 N/m one on 160 mm soles too): its share of the last fifth
-  of each extensor phase and of the first four fifths, and the CPG cycle. In the neural model alone only a load still on
-  in the last fifth lengthens the cycle (``tests/test_two_level_cpg.py``; ``scripts/pneumatic_diagnosis.py``).
+  :data:`~pneumatic_alignment_search.STRONG_PACERS` (the 489 N/m one on 160 mm soles too) and
+  ``LOADED_STANCE_DESIGN`` (with the seed's synergy; and with its feet's contact hard): its share of the last fifth of
+  each extensor phase and of the first four fifths, and the CPG cycle. It draws ``docs/pneumatic_gate_timing.png``.
+  In the neural model alone only a load still on in the last fifth lengthens the cycle (``tests/test_two_level_cpg.py``;
+  ``scripts/pneumatic_diagnosis.py``).
+- ``loaded_stance`` (not in ``all``; thirteenth session, ~3 minutes): ``LOADED_STANCE_DESIGN``, the option body whose
+  feet stay on the belt into the end of their extensor phase (160 mm soles with a damped contact,
+  ``PneumaticLeg.foot_contact``; legs a quarter of the way to the 489 N/m strong pacer), with the seed's synergy: every
+  claim at the preset's w and at 0.046, each pace run's gait, cycle, roll, torso height, the feet's share of the weight
+  and lean, and the load estimate. Model card, "Where the load falls in the extensor phase".
 - ``load_gain`` (not in ``all``; tenth session, ~10 minutes): the sigmoid gain k_f of eq. A5 small enough that the
   sigmoid grades the load instead of switching (the preset's 0.05 saturates it: the load estimate is 121-338 N, the
   centre 5 N), with the seed's touch-down synergy (k_f 0.003-0.007, w 0.07-0.15) and the fill-in map (k_f
@@ -69,11 +77,16 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import pneumatic_body_search as search  # noqa: E402
-from helpers import is_pace, pneumatic_run  # noqa: E402
+from helpers import is_pace, leg_load_correlation, pneumatic_run  # noqa: E402
 from pneumatic_alignment_search import BODY_X, NEAR_X_PACER, STRONG_PACERS, body_values  # noqa: E402
 from pneumatic_diagnosis import TICK_S, gate_at_extensor_end, record_ticks  # noqa: E402
 from pneumatic_synergy_search import BodyClaims, design_claims, feedback_values  # noqa: E402
-from test_pneumatic_claims import OWN_CYCLE_S, lift_above_hanging_and_feet_share, roll_period_s  # noqa: E402
+from test_pneumatic_claims import (  # noqa: E402
+    OWN_CYCLE_S,
+    lean_onto_stance,
+    lift_above_hanging_and_feet_share,
+    roll_period_s,
+)
 from test_two_level_cpg import period_ms  # noqa: E402
 
 from bioloco_gym.analysis.gait import GaitReport  # noqa: E402
@@ -81,7 +94,7 @@ from bioloco_gym.analysis.oscillators import cycle_averages, true_runs  # noqa: 
 from bioloco_gym.analysis.plots import cycle_profiles  # noqa: E402
 from bioloco_gym.bench.rollout import Rollout  # noqa: E402
 from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N  # noqa: E402
-from bioloco_gym.envs.pneumatic_model import PneumaticDesign  # noqa: E402
+from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign  # noqa: E402
 
 #: The quick bodies and the feedback gain each is run with (body X paced with the fill-in map at w 0.1 in a scratch
 #: run of the seventh session; NEAR_X_PACER carries its own drawn w).
@@ -390,10 +403,18 @@ GATE_TIMING_BODIES: list[BodyRun] = [
         for name, design, motor_map, w, k_f in STRONG_PACER_RUNS
         if name.endswith("489 N/m")
     ),
+    ("loaded-stance body", LOADED_STANCE_DESIGN, "paper_touchdown", None, None),
+    (
+        "loaded-stance body, hard foot contact",
+        LOADED_STANCE_DESIGN.with_legs(foot_contact=None),
+        "paper_touchdown",
+        None,
+        None,
+    ),
 ]
 
 
-#: The figure the ``gate_timing`` scan writes (seed 0 of the shipped body and of the 489 N/m pacer on soles).
+#: The figure the ``gate_timing`` scan writes (seed 0 of the shipped body and of the loaded-stance body).
 GATE_TIMING_FIGURE = Path(__file__).resolve().parents[1] / "docs" / "pneumatic_gate_timing.png"
 
 
@@ -432,16 +453,16 @@ def gate_timing_scan() -> None:
         results = list(pool.map(gate_timing, *zip(*jobs, strict=True)))
     for line, *_ in results:
         print(line, flush=True)
-    shown = {"shipped body": GATE_TIMING_BODIES[0][0], "489 N/m pacer on soles": GATE_TIMING_BODIES[-1][0]}
+    shown = ("shipped body", "loaded-stance body")
     by_label = {job[0]: result for job, result in zip(jobs, results, strict=True) if job[-1] == 0}
     panels: dict[str, dict[str, np.ndarray]] = {}
     for legs, rows in (("fore legs", slice(0, 2)), ("hind legs", slice(2, 4))):
         panels[legs] = {}
-        for name, label in shown.items():
+        for label in shown:
             _, on_belt, gate, _ = by_label[label]
-            panels[legs][f"{name}: foot on the belt"] = on_belt[rows].mean(axis=0)
-            panels[legs][f"{name}: eq. A5 gate open"] = gate[rows].mean(axis=0)
-    extensor_share = float(np.mean([by_label[label][3] for label in shown.values()]))
+            panels[legs][f"{label}: foot on the belt"] = on_belt[rows].mean(axis=0)
+            panels[legs][f"{label}: eq. A5 gate open"] = gate[rows].mean(axis=0)
+    extensor_share = float(np.mean([by_label[label][3] for label in shown]))
     path = cycle_profiles(
         panels,
         GATE_TIMING_FIGURE,
@@ -451,6 +472,39 @@ def gate_timing_scan() -> None:
         title="pace run, seed 0, last 10 s: cycles from each CPG's RG-E onset",
     )
     print(f"wrote {path}")
+
+
+def loaded_stance_pace(seed: int) -> str:
+    """One pace run of ``LOADED_STANCE_DESIGN`` (seed's synergy, preset, 0.75 m/s, 30 s): gait, cycle, roll, the
+    torso's height above its hanging height, the feet's share of the weight and the lean onto the standing side."""
+    run, report = belt_run(seed, None, None, "paper_touchdown", LOADED_STANCE_DESIGN)
+    lift, feet = lift_above_hanging_and_feet_share(run, LOADED_STANCE_DESIGN)
+    return (
+        f"loaded-stance body, seed {seed}: {'fell' if run.fallen else report.label}, RF, LH, RH after LF "
+        f"{np.round(report.relative_phase[1:], 2)}, cycle {report.period:.3f} s (x{report.period / OWN_CYCLE_S:.2f}), "
+        f"roll period {roll_period_s(run):.3f} s; torso {1000 * lift:.0f} mm above its hanging height, feet "
+        f"{feet:.2f} of the weight; lean onto the standing side {lean_onto_stance(run):+.2f}"
+    )
+
+
+def loaded_stance_scan() -> None:
+    """``LOADED_STANCE_DESIGN`` (see the module docstring): every claim at w 0.03 (the preset) and 0.046, the pace
+    runs' make-up over seeds 0-3, the load estimate and the strong network."""
+    gains = (None, 0.046)
+    with ProcessPoolExecutor(2) as pool:
+        claims = list(pool.map(design_claims, [LOADED_STANCE_DESIGN] * 2, gains, ["paper_touchdown"] * 2))
+        paces = list(pool.map(loaded_stance_pace, range(4)))
+    for w, c in zip(gains, claims, strict=True):
+        print(
+            f"loaded-stance body, w {w or 'of the preset'}: pronk {c.pronk}, stance in RG-E {c.stance_in_rg_e}; "
+            f"pace in {c.paces} of 4 seeds, roll at the pace period in {c.rolls}, cycles x{c.cycles}, strong network "
+            f"{'fails' if c.strong_fails else 'paces'}",
+            flush=True,
+        )
+    for line in paces:
+        print(line)
+    correlation = leg_load_correlation(design=LOADED_STANCE_DESIGN, motor_map="paper_touchdown")
+    print(f"loaded-stance body: load estimate against the foot force, per leg {np.round(correlation, 2)}")
 
 
 def main() -> None:
@@ -463,6 +517,9 @@ def main() -> None:
         return
     if scan == "gate_timing":
         gate_timing_scan()
+        return
+    if scan == "loaded_stance":
+        loaded_stance_scan()
         return
     if scan == "feedback_gain":
         feedback_gain_scan()

@@ -248,6 +248,35 @@ def test_a_pneumatic_foot_with_a_sole_holds_the_standing_torso_against_roll():
         replace(HIND_LEG, foot_width=-0.01)
 
 
+def test_a_damped_pneumatic_foot_contact_gets_its_solref_and_softens_the_landing():
+    # PneumaticLeg.foot_contact: the foot-belt contact takes exactly the given solref (the foot has contact priority,
+    # so MuJoCo does not average it with the belt's), and a larger damping ratio lowers the landing's peak force.
+    import mujoco
+
+    from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
+    from bioloco_gym.envs.pneumatic_model import PneumaticDesign, robot_xml
+
+    assert "priority" not in robot_xml()  # the default foot: MuJoCo's own contact, the XML as before
+
+    def landing(contact):
+        env = PneumaticQuadrupedBodyEnv(belt_speed=0.0, design=PneumaticDesign().with_legs(foot_contact=contact))
+        env.reset(seed=0)
+        env.data.qpos[2] += 0.03  # dropped from 3 cm
+        mujoco.mj_forward(env.model, env.data)
+        half_open = np.full(env.nu, 0.5, dtype=np.float32)
+        peak = max(float(env.step(half_open)[4]["foot_force"].max()) for _ in range(10))
+        solrefs = {tuple(np.round(c.solref, 6)) for c in env.data.contact[: env.data.ncon]}
+        env.close()
+        return peak, solrefs
+
+    hard_peak, hard_solrefs = landing(None)
+    damped_peak, damped_solrefs = landing((0.02, 2.0))
+    assert hard_solrefs == {(0.02, 1.0)} and damped_solrefs == {(0.02, 2.0)}
+    assert damped_peak < 0.95 * hard_peak, (hard_peak, damped_peak)
+    with pytest.raises(ValueError, match="foot_contact"):
+        replace(HIND_LEG, foot_contact=(0.02, 0.0))
+
+
 def test_bad_string_ends_raise_naming_the_choices():
     with pytest.raises(ValueError, match="centre.*corners"):
         PneumaticTorso(string_ends="sides")

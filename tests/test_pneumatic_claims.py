@@ -10,7 +10,7 @@ from helpers import LF, LH, RF, RH, is_pace, is_pronk, leg_load_correlation, pne
 
 from bioloco_gym.analysis.gait import GaitReport, gait_report
 from bioloco_gym.bench.rollout import Rollout
-from bioloco_gym.envs.pneumatic_model import FIRST_BODY_DESIGN, PneumaticDesign
+from bioloco_gym.envs.pneumatic_model import FIRST_BODY_DESIGN, LOADED_STANCE_DESIGN, PneumaticDesign
 
 #: The CPG's own cycle at the preset drive (paper 0.47 s; tests/test_two_level_cpg.py measures the model).
 OWN_CYCLE_S = 0.471
@@ -229,3 +229,41 @@ def test_with_the_papers_touch_down_synergy_the_load_estimate_rises_with_the_loa
     # estimate runs against the load. Same body, preset and belt.
     paper, fill_in = leg_load_correlation(motor_map="paper_touchdown"), leg_load_correlation(motor_map="fill_in")
     assert min(paper) > 0.1 and max(fill_in) < -0.1, (paper, fill_in)
+
+
+# --------------------------------------------------------------- legs whose feet stay loaded (an option)
+def loaded_stance_run(seconds: float = 20.0, **kwargs) -> tuple[Rollout, GaitReport]:
+    """A run of ``LOADED_STANCE_DESIGN`` with the seed's touch-down synergy, under the preset."""
+    return pneumatic_run(seconds=seconds, design=LOADED_STANCE_DESIGN, motor_map="paper_touchdown", **kwargs)
+
+
+def test_on_loaded_stance_legs_the_pronk_turns_into_a_pace_with_the_papers_lengthened_cycle():
+    # The paper's whole sequence (sections 3.1-3.2) in the option body whose feet stay on the belt into the end of
+    # their extensor phase, where eq. A5 can hold the stance (model card, "Where the load falls in the extensor
+    # phase"): without feedback a pronk at the CPG's cycle; with it a pace whose cycle is >= 10 % longer (paper
+    # 0.47 -> 0.58 s; measured x1.11-1.12 in seeds 0-3) and whose roll has the pace period.
+    without, pronk = loaded_stance_run(feedback=False, belt_speed=1.0)
+    own_cycle = cpg_cycle_s(without)
+    assert is_pronk(pronk) and pronk.period == pytest.approx(own_cycle, rel=0.1), pronk
+    run, report = loaded_stance_run(seconds=30.0, feedback=True, belt_speed=0.75)
+    assert not run.fallen and is_pace(report), report
+    assert report.period >= 1.1 * own_cycle, (report.period, own_cycle)
+    assert roll_period_s(run) == pytest.approx(report.period, rel=0.1)
+    # Here the legs carry the body as the seed's (section 2.1): the torso runs ~50 mm above its hanging height
+    # (measured 55-56 mm, feet 0.52-0.56 of the weight; the shipped body: 21-22 mm, 0.16-0.17).
+    lift, feet_share = lift_above_hanging_and_feet_share(run, LOADED_STANCE_DESIGN)
+    assert lift == pytest.approx(0.05, abs=0.02) and feet_share > 0.5, (lift, feet_share)
+    # Mechanism off, same belt: no pace, and the feet keep the CPG's own cycle.
+    _, unfed = loaded_stance_run(seconds=30.0, feedback=False, belt_speed=0.75)
+    assert not is_pace(unfed) and unfed.period < 1.05 * own_cycle, unfed
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (model card, 'Where the load falls in the extensor phase'): on the loaded-stance legs the roll "
+    "runs against the standing side, correlation -0.79 to -0.81 (seeds 0-3; the shipped body +0.57-0.62): legs that "
+    "carry the body push their side up while they stand",
+)
+def test_on_loaded_stance_legs_the_body_leans_onto_the_side_whose_legs_stand():
+    run, _ = loaded_stance_run(seconds=30.0, feedback=True, belt_speed=0.75)
+    assert lean_onto_stance(run) > 0.4

@@ -67,6 +67,11 @@ class PneumaticLeg:
             a positive width makes the foot a sideways capsule of the same radius, a sole that resists the torso's
             roll while the foot stands (pitch joints only, so the foot rolls with the torso; the seed describes
             no foot shape).
+        foot_contact: MuJoCo ``solref`` of the foot's contact with the belt, (time constant s, damping ratio), or
+            None for MuJoCo's default (0.02, 1), a hard foot. A larger ratio damps the foot's bounce, a longer time
+            constant lets it sink further: a rubber pad (model card, "Where the load falls in the extensor phase").
+            The foot geom then takes contact priority, so the contact gets exactly this ``solref`` (MuJoCo would
+            otherwise average it with the belt's); friction and ``condim`` are the foot's either way.
     """
 
     joints: tuple[str, str, str]
@@ -81,6 +86,7 @@ class PneumaticLeg:
     straight_stop: float | None = None
     muscle_lengths: tuple[float, float] = (0.25, 0.30)
     foot_width: float = 0.0
+    foot_contact: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
         if (
@@ -92,6 +98,10 @@ class PneumaticLeg:
             )
         if self.foot_width < 0:
             raise ValueError(f"foot_width must be >= 0 m, got {self.foot_width}")
+        if self.foot_contact is not None and (len(self.foot_contact) != 2 or min(self.foot_contact) <= 0):
+            raise ValueError(
+                f"foot_contact must be (time constant s, damping ratio), both > 0, or None, got {self.foot_contact}"
+            )
         if not 0.0 <= self.biarticular_middle_ratio <= 2.0:
             raise ValueError(f"biarticular_middle_ratio must lie in [0, 2], got {self.biarticular_middle_ratio}")
         if not 0.0 < self.joint_range < math.pi / 2:
@@ -221,6 +231,40 @@ FIRST_BODY_DESIGN = PneumaticDesign(
 )
 
 
+#: Legs that stand on a sole with a damped contact (thirteenth session; model card, "Where the load falls in the
+#: extensor phase"): the shipped legs a quarter of the way towards the 489 N/m strong pacer of
+#: ``scripts/pneumatic_alignment_search.py`` (arms 18 mm, damping 0.98, stops 0.041 s, +-41.5 deg, two-joint middle
+#: arm ratio 0.81, valves 49.5 ms), strings 700 N/m relaxed 60 mm below standing, and 160 mm sideways soles whose
+#: contact is damped (solref 0.02 s, ratio 1.5; a rubber pad). Run with ``motor_map="paper_touchdown"`` (the seed's
+#: synergy), the feet stay on the belt into the end of their extensor phase, so the load feedback lengthens the
+#: cycle as in the paper while the pronk and the pace hold. An option for studies, not the default: the soles are wider
+#: than the robot's feet are likely to be, and the strong network still paces (model card).
+LOADED_STANCE_DESIGN = PneumaticDesign(
+    fore=replace(
+        FORE_LEG,
+        moment_arm=0.018,
+        damping=0.98,
+        stop_time_constant=0.041,
+        joint_range=math.radians(41.5),
+        biarticular_middle_ratio=0.81,
+        foot_width=0.16,
+        foot_contact=(0.02, 1.5),
+    ),
+    hind=replace(
+        HIND_LEG,
+        moment_arm=0.018,
+        damping=0.98,
+        stop_time_constant=0.041,
+        joint_range=math.radians(41.5),
+        biarticular_middle_ratio=0.81,
+        foot_width=0.16,
+        foot_contact=(0.02, 1.5),
+    ),
+    torso=PneumaticTorso(string_stiffness=700.0, string_sag=0.06),
+    muscle=MuscleParams(fill_tau_s=0.0495),
+)
+
+
 def muscle_table(leg: PneumaticLeg) -> list[tuple[str, dict[int, float]]]:
     """(muscle name, {joint index: tendon coefficient}) in Mn order; +r lengthens with extension (a flexor).
 
@@ -268,6 +312,8 @@ def _leg_xml(name: str, leg: PneumaticLeg, x: float, y: float, z: float) -> str:
     else:
         foot = f'type="sphere" size="{FOOT_RADIUS}" pos="{px:.5f} 0 {pz:.5f}"'
         site = f'type="sphere" pos="{px:.5f} 0 {pz:.5f}" size="0.024"'
+    if leg.foot_contact is not None:
+        foot += f' solref="{leg.foot_contact[0]} {leg.foot_contact[1]}" priority="1"'
     parts.append(
         f'{indent}<geom name="{name}_foot" class="foot" {foot} mass="0.02"/>\n'
         f'{indent}<site name="{name}_foot_site" {site} rgba="0 0 0 0"/>'
