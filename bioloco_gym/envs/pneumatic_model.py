@@ -240,28 +240,16 @@ FIRST_BODY_DESIGN = PneumaticDesign(
 #: cycle as in the paper while the pronk and the pace hold. An option for studies, not the default: the soles are wider
 #: than the robot's feet are likely to be, and the strong network still paces (model card).
 LOADED_STANCE_DESIGN = PneumaticDesign(
-    fore=replace(
-        FORE_LEG,
-        moment_arm=0.018,
-        damping=0.98,
-        stop_time_constant=0.041,
-        joint_range=math.radians(41.5),
-        biarticular_middle_ratio=0.81,
-        foot_width=0.16,
-        foot_contact=(0.02, 1.5),
-    ),
-    hind=replace(
-        HIND_LEG,
-        moment_arm=0.018,
-        damping=0.98,
-        stop_time_constant=0.041,
-        joint_range=math.radians(41.5),
-        biarticular_middle_ratio=0.81,
-        foot_width=0.16,
-        foot_contact=(0.02, 1.5),
-    ),
     torso=PneumaticTorso(string_stiffness=700.0, string_sag=0.06),
     muscle=MuscleParams(fill_tau_s=0.0495),
+).with_legs(
+    moment_arm=0.018,
+    damping=0.98,
+    stop_time_constant=0.041,
+    joint_range=math.radians(41.5),
+    biarticular_middle_ratio=0.81,
+    foot_width=0.16,
+    foot_contact=(0.02, 1.5),
 )
 
 
