@@ -26,7 +26,6 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
-import bioloco_gym
 from bioloco_gym.analysis.oscillators import true_runs
 from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
 from bioloco_gym.envs.pneumatic_model import (
@@ -41,7 +40,7 @@ from bioloco_gym.envs.pneumatic_model import (
 from bioloco_gym.neural.two_level_cpg import IDX, NEURONS
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
+from helpers import is_pace, is_pronk, pneumatic_run, preset_policy  # noqa: E402
 from test_pneumatic_claims import OWN_CYCLE_S, PACE_SEEDS  # noqa: E402
 from test_two_level_cpg import extensor_phase_ms, gated_feedback_run, period_ms  # noqa: E402
 from test_two_level_cpg import run as network_alone  # noqa: E402
@@ -54,7 +53,7 @@ def record_ticks(
     suspended: bool = False,
     design: PneumaticDesign | None = None,
     motor_map: str = "fill_in",
-    values: dict[str, float] | None = None,
+    values: tuple[tuple[str, float], ...] = (),
     seed: int = 0,
     keep_s: float = 10.0,
 ) -> dict[str, np.ndarray]:
@@ -68,10 +67,7 @@ def record_ticks(
         design=design or PneumaticDesign(),
         motor_map=motor_map,
     )
-    policy = bioloco_gym.hand_tuned(env)
-    if values:
-        physical = {**policy.preset.values, **values}
-        policy.action = env.get_wrapper_attr("params").to_action(physical).astype(np.float32)
+    policy = preset_policy(env, values)
     env.reset(seed=seed)
     body = env.unwrapped
     assert isinstance(body, PneumaticQuadrupedBodyEnv)

@@ -431,7 +431,7 @@ def gate_timing(
         belt_speed=0.75,
         design=design,
         motor_map=motor_map,
-        values=dict(feedback_values(w, k_f)),
+        values=feedback_values(w, k_f),
         seed=seed,
     )
     at_end, before = gate_at_extensor_end(run)

@@ -10,6 +10,7 @@ import numpy as np
 import bioloco_gym
 from bioloco_gym.analysis.gait import GaitReport, circular_distance
 from bioloco_gym.bench.rollout import Rollout, rollout
+from bioloco_gym.policies import HandTunedPolicy
 
 #: Pairs of leg indices.
 PAIRS = tuple[tuple[int, int], ...]
@@ -27,13 +28,18 @@ def preset_run(
     """A rollout of a controller env under its preset (some parameter ``values`` replaced), cached across tests."""
     env = gym.make(env_id, max_episode_steps=10**6, **kwargs)
     try:
-        policy = bioloco_gym.hand_tuned(env)
-        if values:
-            physical = {**policy.preset.values, **dict(values)}
-            policy.action = env.get_wrapper_attr("params").to_action(physical).astype(np.float32)
-        return rollout(env, policy, seconds, seed=seed, record=record)
+        return rollout(env, preset_policy(env, values), seconds, seed=seed, record=record)
     finally:
         env.close()
+
+
+def preset_policy(env: gym.Env, values: tuple[tuple[str, float], ...] = ()) -> HandTunedPolicy:
+    """The env's preset (``bioloco_gym.hand_tuned``) with some parameter ``values`` replaced."""
+    policy = bioloco_gym.hand_tuned(env)
+    if values:
+        physical = {**policy.preset.values, **dict(values)}
+        policy.action = env.get_wrapper_attr("params").to_action(physical).astype(np.float32)
+    return policy
 
 
 def lilibot_run(seconds: float = 20.0, seed: int = 0, **kwargs) -> tuple[Rollout, GaitReport]:
