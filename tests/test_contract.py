@@ -4,6 +4,7 @@ import pickle
 import warnings
 
 import gymnasium as gym
+import mujoco
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env as gym_check_env
@@ -197,6 +198,30 @@ def test_every_env_takes_a_design_value_of_its_own_robot(env_id):
     assert same.model.nbody == body.model.nbody and np.array_equal(same.model.body_mass, body.model.body_mass)
     with pytest.raises(ValueError, match=design.__name__):
         gym.make(env_id, design={"mass": 1.0})
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
+def test_reset_noise_scale_disturbs_the_start_by_the_seed_and_only_within_its_bounds(env_id):
+    # A symmetric model stays exactly symmetric unless something breaks it; the start disturbance is the
+    # imperfect robot. It moves hinge angles and joint velocities by at most the scale, repeats with the seed,
+    # and leaves the default start untouched.
+    plain = body_of(gym.make(env_id))
+    plain.reset(seed=0)
+    start_qpos, start_qvel = plain.data.qpos.copy(), plain.data.qvel.copy()
+    scale = 0.01
+    env = gym.make(env_id, reset_noise_scale=scale)
+    body = body_of(env)
+    env.reset(seed=4)
+    qpos, qvel = body.data.qpos.copy(), body.data.qvel.copy()
+    hinges = body.model.jnt_qposadr[body.model.jnt_type == mujoco.mjtJoint.mjJNT_HINGE]
+    assert np.abs(qpos - start_qpos).max() <= scale + 1e-12 and np.abs(qvel - start_qvel).max() <= scale + 1e-12
+    assert np.abs(qpos[hinges] - start_qpos[hinges]).min() > 0  # every hinge moved (a draw of exactly 0 aside)
+    env.reset(seed=4)
+    np.testing.assert_array_equal(body.data.qpos, qpos)
+    env.reset(seed=5)
+    assert not np.array_equal(body.data.qpos, qpos)
+    with pytest.raises(ValueError, match="reset_noise_scale"):
+        gym.make(env_id, reset_noise_scale=-0.1)
 
 
 @pytest.mark.parametrize("env_id", ALL_IDS)

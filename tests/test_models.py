@@ -215,15 +215,19 @@ def test_corner_strings_hold_the_hanging_torso_against_roll():
     # under the pendulum of the strings' attachment above its centre of mass; on corner strings the tension difference
     # between the sides adds a roll stiffness of ~2 k (w/2)^2 (~25 N m/rad at 700 N/m), so it swings back through
     # level about twice as soon (a quarter of a period; the stiffness ~4 x).
-    def seconds_to_level(ends: str) -> float:
-        model, data = hanging_pneumatic_robot(PneumaticTorso(string_ends=ends))
+    # Halfway out (string_spread 0.5) the stiffness is a quarter of the corners', so the swing back takes longer.
+    def seconds_to_level(ends: str, spread: float = 1.0) -> float:
+        model, data = hanging_pneumatic_robot(PneumaticTorso(string_ends=ends, string_spread=spread))
         mujoco.mju_axisAngle2Quat(data.qpos[3:7], np.array([1.0, 0.0, 0.0]), np.radians(10.0))
         while data.qpos[4] > 0.0 and data.time < 2.0:  # the quaternion's x: the sign of the roll
             mujoco.mj_step(model, data)
         return float(data.time)
 
-    centre, corners = seconds_to_level("centre"), seconds_to_level("corners")
+    centre, corners, halfway = seconds_to_level("centre"), seconds_to_level("corners"), seconds_to_level("corners", 0.5)
     assert corners < 0.7 * centre < 1.0, (centre, corners)
+    assert corners < halfway < centre, (centre, halfway, corners)
+    with pytest.raises(ValueError, match="string_spread"):
+        PneumaticTorso(string_ends="corners", string_spread=1.5)
 
 
 def test_a_pneumatic_foot_with_a_sole_holds_the_standing_torso_against_roll():

@@ -35,7 +35,8 @@ def test_without_feedback_the_four_cpgs_stay_in_phase_and_the_feet_keep_their_cy
 
 
 def test_without_feedback_the_robot_pronks():
-    # Section 3.1: the CPGs exactly in phase, the four feet touch down together (within 0.1 cycles).
+    # Section 3.1: the CPGs exactly in phase, the four feet touch down together (within 0.1 cycles). From the exact,
+    # symmetric start only: a disturbed start breaks the pronk up (the strict xfail under "from a disturbed start").
     _, report = pneumatic_run(feedback=False, belt_speed=1.0)
     assert is_pronk(report), report
     # Mechanism off: with the load feedback on, the same belt gives no pronk (the feedback moves the CPGs apart).
@@ -267,3 +268,65 @@ def test_on_loaded_stance_legs_the_pronk_turns_into_a_pace_with_the_papers_lengt
 def test_on_loaded_stance_legs_the_body_leans_onto_the_side_whose_legs_stand():
     run, _ = loaded_stance_run(seconds=30.0, feedback=True, belt_speed=0.75)
     assert lean_onto_stance(run) > 0.4
+
+
+# ------------------------------------------------------------------------------- from a disturbed start
+#: The start disturbance of the claims below (``reset_noise_scale``): every joint angle off by up to 0.01 rad, every
+#: joint and torso velocity by up to 0.01 rad/s or m/s. The model is built left-right symmetric and, undisturbed,
+#: stays exactly so; a real robot is not (model card, "A disturbed start").
+DISTURBANCE = 0.01
+
+
+@pytest.mark.parametrize("seed", PACE_SEEDS)
+def test_from_a_disturbed_start_the_pace_still_emerges_with_feedback(seed):
+    # Measured (seeds 0-3): the pace's phases 0.49-0.50, 0.94-0.95, 0.43-0.44 after LF, cycle 0.478-0.492 s.
+    run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75, reset_noise_scale=DISTURBANCE)
+    assert not run.fallen and is_pace(report), report
+    # Mechanism off: the same disturbance without the load feedback gives no pace.
+    _, without = pneumatic_run(seconds=30.0, seed=seed, feedback=False, belt_speed=0.75, reset_noise_scale=DISTURBANCE)
+    assert not is_pace(without), without
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (model card, 'A disturbed start'): from a disturbed start the shipped body's pace holds on "
+    "average (above) but its strides spread 0.14-0.17 cycles in 6 of 8 runs (seeds 0-3, disturbances 0.003 and 0.01; "
+    "label irregular), where the undisturbed pace spreads 0.11-0.12",
+)
+def test_from_a_disturbed_start_the_pace_is_steady_stride_by_stride():
+    _, report = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75, reset_noise_scale=DISTURBANCE)
+    assert report.label == "pace", report
+
+
+def body_roll_sd_deg(run: Rollout, seconds: float = 10.0) -> float:
+    """Standard deviation of the body roll over the last ``seconds`` (deg)."""
+    return float(np.degrees(np.std(run.infos["roll"][-int(seconds / run.step_dt) :])))
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (README, pneumatic quadruped; model card, 'A disturbed start'): the pronk's symmetric state "
+    "is unstable in roll. From a disturbed start the shipped body rolls at about twice the pronk's period "
+    "(0.91-0.95 s against 0.47 s, sd 8.3 deg) and its strides spread 0.16-0.22 cycles (seeds 0-3; the mean phases "
+    "stay within 0.1); the loaded-stance body rolls 9-12 deg and falls in 2 of 8 runs. Undisturbed, the exactly "
+    "symmetric simulation holds the pronk until rounding errors have grown, ~22 s",
+)
+@pytest.mark.parametrize("body", ["shipped", "loaded_stance"])
+def test_from_a_disturbed_start_the_pronk_holds_stride_by_stride_with_the_body_level(body):
+    # Section 3.1: without feedback the robot "steadily runs with a pronk". On the loaded-stance legs the roll
+    # reaches sd 9-12 deg and 2 of 8 runs (seeds 0-3, disturbances 0.003 and 0.01) fall.
+    design = {"design": LOADED_STANCE_DESIGN, "motor_map": "paper_touchdown"} if body == "loaded_stance" else {}
+    run, report = pneumatic_run(seconds=30.0, feedback=False, belt_speed=1.0, reset_noise_scale=DISTURBANCE, **design)
+    assert not run.fallen and report.label == "pronk" and body_roll_sd_deg(run) < 3.0, (report, body_roll_sd_deg(run))
+
+
+def test_on_loaded_stance_legs_a_disturbed_start_settles_into_a_steady_pace_with_the_lengthened_cycle():
+    # The option body's pace does not wait for rounding errors: measured (seeds 0-3) stride by stride a pace from
+    # 2.5-4.3 s, strides within 0.03 cycles, cycle 0.524-0.529 s (x1.11-1.12 of the CPG's own), roll sd 1.3-1.5 deg.
+    run, report = loaded_stance_run(seconds=30.0, feedback=True, belt_speed=0.75, reset_noise_scale=DISTURBANCE)
+    assert not run.fallen and report.label == "pace", report
+    assert report.converged_at is not None and report.converged_at < 8.0, report
+    assert report.period >= 1.1 * OWN_CYCLE_S, report
+    # Mechanism off: without the load feedback the same start gives no pace.
+    _, without = loaded_stance_run(seconds=30.0, feedback=False, belt_speed=0.75, reset_noise_scale=DISTURBANCE)
+    assert not is_pace(without), without

@@ -57,6 +57,10 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
 
     Subclasses provide the model XML, sensors, observation, reward terms and termination. Actions are
     normalised actuator commands in [-1, 1] mapped linearly onto the actuators' ``ctrlrange``.
+
+    ``reset_noise_scale`` (every body env's keyword, default 0): at each reset, every hinge angle moves by up to
+    that many rad and every hinge and free-joint velocity by up to that many rad/s or m/s (uniform, drawn from the
+    env's seeded generator, so ``reset(seed)`` repeats it). 0 keeps the exact standing start of the env card.
     """
 
     metadata: dict[str, Any] = {  # noqa: RUF012  (gymnasium declares it as an instance attribute)
@@ -101,7 +105,11 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         camera: str = "track",
         render_size: tuple[int, int] = (480, 640),
         robot_actuators: int | None = None,
+        reset_noise_scale: float = 0.0,
     ) -> None:
+        if not (np.isfinite(reset_noise_scale) and reset_noise_scale >= 0):
+            raise ValueError(f"reset_noise_scale must be a finite number >= 0, got {reset_noise_scale}")
+        self.reset_noise_scale = float(reset_noise_scale)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
         if target_speed is not None and not np.isfinite(target_speed):
@@ -130,6 +138,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self.action_space = spaces.Box(-1.0, 1.0, (self.nu,), dtype=np.float32)
         self._init_qpos = self.data.qpos.copy()
         self._init_qvel = self.data.qvel.copy()
+        self._disturbed_qpos, self._disturbed_qvel = _hinge_and_free_coordinates(model)
 
         n_samples = clock.samples_per_tick * clock.ticks_per_step
         self._sampled_adr = np.zeros(0, dtype=int)
@@ -350,6 +359,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         mujoco.mj_resetData(self.model, self.data)
         self.data.qpos[:] = self._init_qpos
         self.data.qvel[:] = self._init_qvel
+        if self.reset_noise_scale > 0:
+            self._disturb_start()
         self._unstable = False
         self._reset_robot()
         mujoco.mj_forward(self.model, self.data)
@@ -368,6 +379,18 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         info["power"] = 0.0
         info["physics_unstable"] = False
         return obs, info
+
+    def _disturb_start(self) -> None:
+        """Add the seeded start disturbance of ``reset_noise_scale`` (see :func:`_hinge_and_free_coordinates`).
+
+        A robot built left-right symmetric stays exactly symmetric in simulation, which no real robot is: a gait
+        whose symmetric state is unstable would then hold only until rounding errors grow. A small random start
+        (uniform in +-scale on the hinge angles, rad, and on the velocities of the hinge and free joints, rad/s
+        and m/s) is the imperfect robot; the draw comes from the env's generator, so ``reset(seed)`` repeats it.
+        """
+        scale, rng = self.reset_noise_scale, self.np_random
+        self.data.qpos[self._disturbed_qpos] += rng.uniform(-scale, scale, len(self._disturbed_qpos))
+        self.data.qvel[self._disturbed_qvel] += rng.uniform(-scale, scale, len(self._disturbed_qvel))
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         ctrl = self.command_from_action(action)
@@ -413,6 +436,19 @@ def roll_pitch(quat: np.ndarray) -> tuple[float, float]:
     roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
     pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
     return roll, pitch
+
+
+def _hinge_and_free_coordinates(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
+    """The coordinates a start disturbance moves: hinge angles (qpos), and hinge and free-joint velocities (qvel).
+
+    Slide joints are left alone: in these scenes they are the planar robot's frame guides (DACBOT) and treadmill
+    belts, whose start the scene sets.
+    """
+    hinge = np.flatnonzero(model.jnt_type == mujoco.mjtJoint.mjJNT_HINGE)
+    free = np.flatnonzero(model.jnt_type == mujoco.mjtJoint.mjJNT_FREE)
+    qpos = model.jnt_qposadr[hinge]
+    qvel = np.concatenate([model.jnt_dofadr[hinge], *(model.jnt_dofadr[j] + np.arange(6) for j in free)])
+    return qpos.astype(int), np.sort(qvel).astype(int)
 
 
 BodyT = TypeVar("BodyT", bound=MujocoBodyEnv)

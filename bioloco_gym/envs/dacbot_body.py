@@ -31,7 +31,8 @@ Arguments: ``terrain`` (``"treadmill"``, the only scene), ``belt_speed`` (m/s, o
 keyframes), ``added_mass`` ((left, right) kg on
 the lower legs), ``elastic_band`` ((left, right) N/m on the upper legs), ``contact_threshold_n`` (foot switch),
 ``design`` (a :class:`~bioloco_gym.envs.dacbot_model.DacbotDesign`: legs, frame and motors for a study of the body;
-default the model card's), ``target_speed``, ``render_mode``.
+default the model card's), ``target_speed``, ``render_mode``, ``reset_noise_scale`` (a seeded start
+disturbance, see :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start).
 
 Analysis entries of ``info`` (ground truth, not sensors): ``foot_slip`` (each foot's speed over the belt, m/s) and
 ``foot_reach`` (each foot's fore-aft position relative to its hip, m).
@@ -84,6 +85,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         design: DacbotDesign | None = None,
         target_speed: float | None = None,
         render_mode: str | None = None,
+        reset_noise_scale: float = 0.0,
     ) -> None:
         require_choice("terrain", terrain, TERRAINS)
         if contact_threshold_n <= 0:
@@ -100,6 +102,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
             render_mode=render_mode,
             target_speed=target_speed,
             robot_actuators=4,
+            reset_noise_scale=reset_noise_scale,
         )
         self.treadmill = Treadmill(model, self.belt)
 

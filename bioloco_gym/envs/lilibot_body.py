@@ -26,7 +26,8 @@ Reward (weights in ``MujocoBodyEnv.reward_weights``, shared by every robot): ``f
 over ground) x 1; ``power`` (P / (m g), m/s) x -0.01; ``fall`` (1 on the step the robot falls) x -1; with
 ``target_speed`` set, ``speed_tracking`` = -|v - v_target| x 2. Each term is in ``info["reward_<term>"]``.
 
-Starting state: standing posture (all joints 0) with the feet 2 mm above the ground; nothing random.
+Starting state: standing posture (all joints 0) with the feet 2 mm above the ground; nothing random unless
+``reset_noise_scale`` is set.
 Randomness enters only through the foot force sensor noise (``grf_noise_n``, seeded by ``reset(seed)``),
 which stands for the real robot's sensor noise and breaks the left-right symmetry (modelling notes).
 
@@ -43,7 +44,8 @@ Arguments: ``leg_config`` (``all_elbow``, ``all_knee``, ``outward``, ``inward``)
 ``tilt_plane``), ``tilt_schedule`` (keyframes ``(t, pitch_deg, roll_deg)``), ``payload_kg`` (0-1.25),
 ``grf_noise_n`` (N, standard deviation), ``design`` (a :class:`~bioloco_gym.envs.lilibot_model.LilibotDesign`:
 legs, trunk and servos for a study of the body; default the model card's), ``target_speed`` (m/s or None),
-``render_mode``.
+``render_mode``, ``reset_noise_scale`` (a seeded start disturbance,
+see :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start).
 
 Version history: v0, first release.
 """
@@ -101,6 +103,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         design: LilibotDesign | None = None,
         target_speed: float | None = None,
         render_mode: str | None = None,
+        reset_noise_scale: float = 0.0,
     ) -> None:
         self.design = instance_or_default("design", design, LilibotDesign)
         require_choice("terrain", terrain, TERRAINS)
@@ -122,6 +125,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
             clock=Clock(substeps_per_sample=2, samples_per_tick=5, ticks_per_step=2),
             render_mode=render_mode,
             target_speed=target_speed,
+            reset_noise_scale=reset_noise_scale,
         )
 
         def ids(kind: mujoco.mjtObj, names: Sequence[str]) -> np.ndarray:

@@ -31,7 +31,8 @@ Reward: the shared terms; ``forward_velocity`` is the speed over the belt. Power
 pneumatic work of pressurising the muscles, sum over muscles of V dp/dt while the pressure rises (V = 0.15 L, a
 30 mm x 0.25 m muscle), a lower bound on the compressor's work.
 
-Starting state: standing, all muscles vented, belt at rest (it ramps to its speed over 2 s). Episode end: torso
+Starting state: standing, all muscles vented, belt at rest (it ramps to its speed over 2 s); exactly left-right
+symmetric unless ``reset_noise_scale`` is set (model card, "A disturbed start"). Episode end: torso
 centre below 0.2 m or tilted over 45 degrees; unstable physics. Clocks: physics 1 ms (implicitfast); foot
 switches sampled every 2 ms; control tick 2 ms (the paper's sampling time); env step 25 ticks = 50 ms (one valve
 window).
@@ -39,7 +40,8 @@ window).
 Arguments: ``terrain`` (``"treadmill"``, the only scene), ``belt_speed`` (m/s or keyframes; 1.0 = the paper's
 pronk), ``suspended`` (strings shortened by 15 cm so the feet cannot touch), ``grf_noise_n``, ``design`` (a
 :class:`~bioloco_gym.envs.pneumatic_model.PneumaticDesign`: legs, joint stops, torso, strings and muscles for a study of
-the body; default the model card's), ``target_speed``, ``render_mode``.
+the body; default the model card's), ``target_speed``, ``render_mode``, ``reset_noise_scale`` (a seeded start
+disturbance, see :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start).
 
 Version history: v0, first release; before the first tagged release its default body changed once (sixth
 session: the body search of the model card; the earlier body is ``pneumatic_model.FIRST_BODY_DESIGN``).
@@ -93,6 +95,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
         design: PneumaticDesign | None = None,
         target_speed: float | None = None,
         render_mode: str | None = None,
+        reset_noise_scale: float = 0.0,
     ) -> None:
         require_choice("terrain", terrain, TERRAINS)
         self.design = instance_or_default("design", design, PneumaticDesign)
@@ -112,6 +115,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
             clock=Clock(substeps_per_sample=2, samples_per_tick=1, ticks_per_step=25),
             render_mode=render_mode,
             target_speed=target_speed,
+            reset_noise_scale=reset_noise_scale,
             robot_actuators=n_muscles,
         )
         self.treadmill = Treadmill(model, self.belt)

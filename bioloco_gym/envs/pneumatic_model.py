@@ -170,6 +170,8 @@ class PneumaticTorso:
             its rear edge (the seed: "an elastic string on each end of the front and rear"); ``"corners"``, the same
             stiffness split between the two top corners of each end (a bridle), which adds a roll stiffness of about
             2 x string_stiffness x (half the width)^2 (model card, "Legs that carry the robot").
+        string_spread: With ``"corners"``: how far out the two points of each end sit, as a share of the way from
+            the midline to the corner (1 = the corners, 0.5 = halfway); the roll stiffness scales with its square.
     """
 
     size: tuple[float, float, float] = (0.52, 0.28, 0.08)
@@ -178,6 +180,7 @@ class PneumaticTorso:
     string_sag: float = 0.075
     string_height: float = 0.6
     string_ends: str = "centre"
+    string_spread: float = 1.0
 
     def __post_init__(self) -> None:
         if self.mass <= 0 or min(self.size) <= 0 or self.string_stiffness <= 0 or self.string_height <= 0:
@@ -185,6 +188,8 @@ class PneumaticTorso:
         if self.string_sag < 0:
             raise ValueError(f"string_sag must be >= 0, got {self.string_sag}")
         require_choice("string_ends", self.string_ends, STRING_ENDS)
+        if not 0.0 <= self.string_spread <= 1.0:
+            raise ValueError(f"string_spread must lie in [0, 1], got {self.string_spread}")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -370,9 +375,10 @@ def robot_xml(
     corners = [(f"{e}_{side}", x, y) for e, x, _ in ends for side, y in (("left", ly - 0.02), ("right", -(ly - 0.02)))]
     lift, stiffness = 0.0, torso.string_stiffness
     if torso.string_ends == "corners" and not suspended:
-        # Each end's string split over its two top corners, half the stiffness each: the same heave stiffness and
-        # carried weight, plus a roll stiffness.
-        ends, stiffness = corners, 0.5 * torso.string_stiffness
+        # Each end's string split over two points of its top edge, half the stiffness each: the same heave stiffness
+        # and carried weight, plus a roll stiffness that grows with the square of their spread.
+        ends = [(end, x, torso.string_spread * y) for end, x, y in corners]
+        stiffness = 0.5 * torso.string_stiffness
     if suspended:
         # Lifted 15 cm so the feet swing in the air, on four stiff corner strings (a harness, 10x the running
         # strings): with the feet off the belt nothing else would stop the swinging legs from rocking the torso

@@ -1,0 +1,93 @@
+"""The pronk and the pace from a disturbed start: python scripts/pneumatic_disturbed_start.py [quick].
+
+The model is built left-right symmetric, and an undisturbed run stays exactly symmetric until rounding errors grow.
+This script starts every run a little off (``reset_noise_scale``: joint angles by up to the scale in rad, joint and
+torso velocities by up to it in rad/s or m/s; seeded) and prints, per body, disturbance, seed and feedback state: the
+gait label stride by stride, the mean phases after LF, the largest stride spread, the footfall cycle, the roll's
+standard deviation and the period of its strongest oscillation over the last 10 s, and when the phases settled.
+
+Bodies: the shipped one; ``LOADED_STANCE_DESIGN`` with the seed's synergy; the shipped legs on strings split over two
+points of each end (``PneumaticTorso(string_ends="corners", string_spread=...)``, a roll stiffness growing with the
+spread squared); the loaded-stance legs on corner strings. Runs of 30 s; the pronk at 1.0 m/s without feedback, the
+pace at 0.75 m/s with it. About 6 minutes on 2 cores (``quick``: seed 0 only, ~2 minutes). Numbers go on the model
+card ("A disturbed start") and into the xfail reasons of ``tests/test_pneumatic_claims.py``.
+"""
+
+from __future__ import annotations
+
+import itertools
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
+from test_pneumatic_claims import body_roll_sd_deg  # noqa: E402
+
+from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign, PneumaticTorso  # noqa: E402
+
+LOADED = {"design": LOADED_STANCE_DESIGN, "motor_map": "paper_touchdown"}
+BODIES: dict[str, dict[str, Any]] = {
+    "shipped": {},
+    "loaded-stance": LOADED,
+    **{
+        f"shipped, corner strings at {spread:.0%}": {
+            "design": PneumaticDesign(torso=PneumaticTorso(string_ends="corners", string_spread=spread))
+        }
+        for spread in (0.5, 0.6, 0.7, 1.0)
+    },
+    "loaded-stance, corner strings": {
+        **LOADED,
+        "design": replace(LOADED_STANCE_DESIGN, torso=replace(LOADED_STANCE_DESIGN.torso, string_ends="corners")),
+    },
+}
+DISTURBANCES = (0.003, 0.01)
+
+
+def roll_period_s(roll: np.ndarray, dt: float) -> float:
+    """Period of the strongest oscillation of ``roll`` (FFT peak, DC excluded), s."""
+    spectrum = np.abs(np.fft.rfft(roll - roll.mean()))
+    freq = np.fft.rfftfreq(len(roll), dt)
+    return float(1.0 / freq[1 + np.argmax(spectrum[1:])])
+
+
+def one_run(job: tuple[str, float, int, bool]) -> str:
+    body, scale, seed, feedback = job
+    run, report = pneumatic_run(
+        seconds=30.0,
+        seed=seed,
+        feedback=feedback,
+        belt_speed=0.75 if feedback else 1.0,
+        reset_noise_scale=scale,
+        **BODIES[body],
+    )
+    claim = f"pace {is_pace(report)}" if feedback else f"pronk {is_pronk(report)}"
+    settled = "-" if report.converged_at is None else f"{report.converged_at:.1f} s"
+    roll = run.infos["roll"][-int(10.0 / run.step_dt) :]
+    return (
+        f"{body}, disturbance {scale}, seed {seed}, feedback {'on' if feedback else 'off'}: "
+        f"{'fell, ' if run.fallen else ''}{report.label} ({claim}), RF, LH, RH after LF "
+        f"{np.round(report.relative_phase[1:], 2)}, stride spread {np.nanmax(report.phase_spread):.2f}, cycle "
+        f"{report.period:.3f} s, roll sd {body_roll_sd_deg(run):.1f} deg at a period of "
+        f"{roll_period_s(roll, run.step_dt):.2f} s, settled {settled}"
+    )
+
+
+def main() -> None:
+    quick = len(sys.argv) > 1 and sys.argv[1] == "quick"
+    jobs = []
+    for body in BODIES:
+        seeds = (0,) if quick or "corner" in body else (0, 1, 2, 3)
+        scales = (0.01,) if quick or "corner" in body else DISTURBANCES
+        jobs += list(itertools.product([body], scales, seeds, (False, True)))
+    with ProcessPoolExecutor(2) as pool:
+        for line in pool.map(one_run, jobs):
+            print(line, flush=True)
+
+
+if __name__ == "__main__":
+    main()
