@@ -81,6 +81,16 @@ def test_leg_that_stops_stepping_is_flagged():
     assert r.stepping == (True, True, True, False) and r.label == "irregular"
 
 
+def test_a_robot_whose_feet_never_leave_or_never_reach_the_ground_is_not_stepping():
+    standing = gait_report(np.ones((2000, 4), dtype=bool), DT)
+    hanging = gait_report(np.zeros((2000, 2), dtype=bool), DT)
+    assert standing.label == hanging.label == "no_stepping" and not any(standing.stepping)
+    # One stepping leg is enough for a gait to be named (here an irregular one).
+    c = np.ones((2000, 4), dtype=bool)
+    c[:, 0] = synthetic(QUAD["trot"], duty=0.4)[:2000, 0]
+    assert gait_report(c, DT).label == "irregular"
+
+
 def test_converged_at_finds_the_switch_within_one_period():
     switch = 8.0
     c = synthetic(QUAD["trot"], duty=0.4, switch=switch, before=(0, 0.0, 0.0, 0.0), seconds=25.0)

@@ -32,6 +32,10 @@ BIPED_GAITS: dict[str, tuple[float]] = {
 }
 
 
+#: The label of a window in which no leg steps.
+NO_STEPPING = "no_stepping"
+
+
 @dataclass(frozen=True)
 class GaitReport:
     """What :func:`gait_report` measures.
@@ -41,7 +45,8 @@ class GaitReport:
         duty_factor: Stance share of each leg over the analysed window.
         relative_phase: Per leg, cycles in [0, 1) after the reference leg (NaN for a leg that does not step).
         label: Gait name (quadrupeds: pronk, pace, trot, bound, walk, irregular; bipeds: alternating,
-            hopping, irregular).
+            hopping, irregular; any robot: ``no_stepping`` when no leg makes two touchdowns in the window, e.g.
+            feet that never leave the ground or never reach it).
         converged_at: First time (s) after which the per-stride phase relations stay within ``tolerance``
             of their final values; None if they never settle.
         phase_spread: Per leg, circular standard deviation of the per-stride phases, cycles.
@@ -237,6 +242,8 @@ def gait_report(
     label = classify(rel, tolerance) if n_legs in (2, 4) else "irregular"
     if label != "irregular" and np.nanmax(spread) > tolerance:
         label = "irregular"  # the mean matches a template but the strides do not hold it
+    if not any(stepping):
+        label = NO_STEPPING  # standing, or hanging clear of the ground: no gait to call irregular
     times, phases = stride_phases(events, dt)
     return GaitReport(
         period=period,

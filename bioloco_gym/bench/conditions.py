@@ -82,6 +82,20 @@ CONDITIONS: dict[str, list[Condition]] = {
             paper={"label": "pace", "period": 0.58, "source": "seed 000 section 3.2"},
             min_seconds=20.0,
         ),
+        # The same two from a slightly disturbed start (``reset_noise_scale``): the model is left-right symmetric
+        # and, undisturbed, stays exactly so, which no real robot does (model card, "A disturbed start").
+        Condition(
+            name="feedback_off/disturbed_start",
+            kwargs={"feedback": False, "belt_speed": 1.0, "reset_noise_scale": 0.01},
+            paper={"label": "pronk", "period": 0.47, "source": "seed 000 section 3.1"},
+            min_seconds=20.0,
+        ),
+        Condition(
+            name="feedback_on/disturbed_start",
+            kwargs={"feedback": True, "belt_speed": 0.75, "reset_noise_scale": 0.01},
+            paper={"label": "pace", "period": 0.58, "source": "seed 000 section 3.2"},
+            min_seconds=20.0,
+        ),
         Condition(name="suspended", kwargs={"feedback": True, "suspended": True}, min_seconds=20.0),
         Condition(
             name="strong_coupling",

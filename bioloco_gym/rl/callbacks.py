@@ -13,7 +13,17 @@ from bioloco_gym.rl.evaluation import evaluate_policy, summarise
 from bioloco_gym.rl.policies import TrainedPolicy
 
 #: Gait labels as numbers, so TensorBoard can plot them (the text label is logged too).
-LABEL_CODES = {"irregular": 0, "pronk": 1, "pace": 2, "trot": 3, "bound": 4, "walk": 5, "alternating": 6, "hopping": 7}
+LABEL_CODES = {
+    "irregular": 0,
+    "pronk": 1,
+    "pace": 2,
+    "trot": 3,
+    "bound": 4,
+    "walk": 5,
+    "alternating": 6,
+    "hopping": 7,
+    "no_stepping": 8,
+}
 
 
 class GaitEvalCallback(BaseCallback):
