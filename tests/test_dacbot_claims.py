@@ -38,6 +38,14 @@ def test_reflex_walks_alternating_on_the_belt_for_60_s():
     assert abs(np.mean(run.x_velocity[-400:]) - BELT) <= 0.2 * BELT
 
 
+@pytest.mark.parametrize("controller", ["reflex", "adaptive"])
+def test_the_gait_holds_from_a_disturbed_start(controller):
+    # The body started a little off (``reset_noise_scale``: joints and velocities by up to 0.01 rad, rad/s): the same
+    # alternating gait at the same 2.3 s stride (seeds 0-1; the adaptive CPGs learn 0.438-0.439 Hz).
+    run = dacbot_run(60.0, controller=controller, reset_noise_scale=0.01)
+    assert not run.fallen and alternates(run.gait_between(40.0, 60.0))
+
+
 @pytest.mark.parametrize("gain, aea", NEIGHBOURHOOD)
 def test_reflex_gait_holds_across_parameters(gain, aea):
     run = dacbot_run(60.0, values=(("motor_gain", gain), ("aea_threshold", aea)), controller="reflex")

@@ -47,6 +47,17 @@ def test_without_grf_feedback_cpgs_stay_in_phase_and_no_trot(leg_config):
     assert float(np.max(circular_distance(diffs, 0.0))) < 0.02  # the in-phase start is kept
 
 
+@pytest.mark.parametrize("leg_config", ORIENTATIONS)
+def test_trot_emerges_from_a_disturbed_body_start(leg_config):
+    # The body started a little off its exact posture (``reset_noise_scale``: joints and velocities by up to 0.01 rad,
+    # rad/s), the CPGs in phase as in the paper: the trot still emerges (seeds 0-1 settle at 5.6-10.6 s).
+    run, report = lilibot_run(leg_config=leg_config, reset_noise_scale=0.01)
+    assert not run.fallen and is_trot(report), report
+    # Mechanism off: no trot from the same start without the GRF feedback.
+    _, unfed = lilibot_run(leg_config=leg_config, reset_noise_scale=0.01, feedback=False)
+    assert not is_trot(unfed), unfed
+
+
 @pytest.mark.parametrize("seed", range(4))
 def test_keeps_trotting_with_the_paper_payload(seed):
     # The issue's payload claim on the default env (all-elbow); the paper: "with a payload of approximately
