@@ -1,6 +1,7 @@
-"""The pronk and the pace from a disturbed start: python scripts/pneumatic_disturbed_start.py [quick].
+"""The pronk and the pace from a disturbed start: python scripts/pneumatic_disturbed_start.py [quick|figure].
 
-The model is built left-right symmetric, and an undisturbed run stays exactly symmetric until rounding errors grow.
+The model is built left-right symmetric, and an undisturbed run without feedback (where the foot switches' noise
+reaches nothing) stays exactly symmetric until rounding errors grow.
 This script starts every run a little off (``reset_noise_scale``: joint angles by up to the scale in rad, joint and
 torso velocities by up to it in rad/s or m/s; seeded) and prints, per body, disturbance, seed and feedback state: the
 gait label stride by stride, the mean phases after LF, the largest stride spread, the footfall cycle, the roll's
@@ -9,8 +10,10 @@ standard deviation and the period of its strongest oscillation over the last 10 
 Bodies: the shipped one; ``LOADED_STANCE_DESIGN`` with the seed's synergy; the shipped legs on strings split over two
 points of each end (``PneumaticTorso(string_ends="corners", string_spread=...)``, a roll stiffness growing with the
 spread squared); the loaded-stance legs on corner strings. Runs of 30 s; the pronk at 1.0 m/s without feedback, the
-pace at 0.75 m/s with it. About 6 minutes on 2 cores (``quick``: seed 0 only, ~2 minutes). Numbers go on the model
-card ("A disturbed start") and into the xfail reasons of ``tests/test_pneumatic_claims.py``.
+pace at 0.75 m/s with it. About 3 minutes on 2 cores (``quick``: seed 0 only, ~1 minute). Numbers go on the model
+card ("A disturbed start") and into the xfail reasons of ``tests/test_pneumatic_claims.py``. ``figure`` draws
+``docs/pneumatic_disturbed_roll.png`` instead: the shipped body's roll over the 30 s of the pronk and the pace runs
+(seed 0), from the exact and from the disturbed (0.01) start (~20 s).
 """
 
 from __future__ import annotations
@@ -28,7 +31,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
 from test_pneumatic_claims import body_roll_sd_deg  # noqa: E402
 
+from bioloco_gym.analysis.plots import time_series_panels  # noqa: E402
 from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign, PneumaticTorso  # noqa: E402
+
+FIGURE = Path(__file__).resolve().parents[1] / "docs" / "pneumatic_disturbed_roll.png"
 
 LOADED = {"design": LOADED_STANCE_DESIGN, "motor_map": "paper_touchdown"}
 BODIES: dict[str, dict[str, Any]] = {
@@ -77,7 +83,38 @@ def one_run(job: tuple[str, float, int, bool]) -> str:
     )
 
 
+def roll_deg(job: tuple[bool, float]) -> np.ndarray:
+    """The shipped body's roll (deg, every env step) over a 30 s run, seed 0: (feedback, disturbance)."""
+    feedback, scale = job
+    run, _ = pneumatic_run(
+        seconds=30.0, feedback=feedback, belt_speed=0.75 if feedback else 1.0, reset_noise_scale=scale
+    )
+    return np.degrees(run.infos["roll"])
+
+
+def figure() -> None:
+    """``docs/pneumatic_disturbed_roll.png``: the roll of the pronk and the pace runs from both starts."""
+    jobs = [(feedback, scale) for feedback in (False, True) for scale in (0.0, 0.01)]
+    with ProcessPoolExecutor(2) as pool:
+        rolls = dict(zip(jobs, pool.map(roll_deg, jobs), strict=True))
+    panels = {
+        f"{'pace run: feedback on, 0.75 m/s' if feedback else 'pronk run: no feedback, 1.0 m/s'}": {
+            "exact start": rolls[(feedback, 0.0)],
+            "disturbed start (reset_noise_scale 0.01)": rolls[(feedback, 0.01)],
+        }
+        for feedback in (False, True)
+    }
+    step_dt = 0.05  # the env step, at which infos are recorded
+    path = time_series_panels(
+        panels, step_dt, FIGURE, ylabel="roll (deg)", title="shipped body, seed 0: body roll (right side down positive)"
+    )
+    print(f"wrote {path}")
+
+
 def main() -> None:
+    if len(sys.argv) > 1 and sys.argv[1] == "figure":
+        figure()
+        return
     quick = len(sys.argv) > 1 and sys.argv[1] == "quick"
     jobs = []
     for body in BODIES:

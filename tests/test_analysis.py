@@ -140,6 +140,16 @@ def test_cycle_profiles_plot_one_panel_per_entry(tmp_path):
     assert a.read_bytes() == b.read_bytes() and a.stat().st_size > 1000
 
 
+def test_time_series_panels_plot_one_panel_per_entry(tmp_path):
+    from bioloco_gym.analysis.plots import time_series_panels
+
+    t = np.arange(200) * DT
+    panels = {"pronk": {"exact": np.zeros(200), "disturbed": np.sin(t)}, "pace": {"exact": np.cos(t)}}
+    a = time_series_panels(panels, DT, tmp_path / "a.png", ylabel="roll (deg)")
+    b = time_series_panels(panels, DT, tmp_path / "b.png", ylabel="roll (deg)")
+    assert a.read_bytes() == b.read_bytes() and a.stat().st_size > 1000
+
+
 def test_leading_touchdowns_drop_trailing_scuffs_and_keep_steps():
     # A biped stepping once a second; the right foot also brushes the ground 0.3 s after its lift-off, while its
     # leg is still behind the hip (forward for the first half of each stride, from touchdown on).

@@ -321,7 +321,7 @@ def test_from_a_disturbed_start_the_pronk_holds_stride_by_stride_with_the_body_l
 
 
 def test_on_loaded_stance_legs_a_disturbed_start_settles_into_a_steady_pace_with_the_lengthened_cycle():
-    # The option body's pace does not wait for rounding errors: measured (seeds 0-3) stride by stride a pace from
+    # From a disturbed start the option body's pace is steady stride by stride: measured (seeds 0-3) a pace from
     # 2.5-4.3 s, strides within 0.03 cycles, cycle 0.524-0.529 s (x1.11-1.12 of the CPG's own), roll sd 1.3-1.5 deg.
     run, report = loaded_stance_run(seconds=30.0, feedback=True, belt_speed=0.75, reset_noise_scale=DISTURBANCE)
     assert not run.fallen and report.label == "pace", report

@@ -122,3 +122,31 @@ def cycle_profiles(
         fig.suptitle(title, fontsize=10)
     fig.tight_layout(rect=(0.0, 0.06 + 0.04 * ((len(labels) - 1) // 3), 1.0, 1.0))  # room for the legend below
     return _save(fig, path)
+
+
+def time_series_panels(
+    panels: dict[str, dict[str, np.ndarray]],
+    dt: float,
+    path: str | Path,
+    *,
+    ylabel: str,
+    title: str = "",
+) -> Path:
+    """Signals over time, one panel per entry of ``panels`` and one line per ``(label, (T,) series)`` in it.
+
+    Panels share both axes, so that e.g. one body signal under several conditions reads at one scale.
+    """
+    fig, axes = plt.subplots(
+        len(panels), 1, figsize=(8, 2.3 * len(panels) + 0.6), sharex=True, sharey=True, squeeze=False
+    )
+    for ax, (panel, lines) in zip(axes[:, 0], panels.items(), strict=True):
+        for label, series in lines.items():
+            ax.plot(np.arange(len(series)) * dt, series, lw=0.9, label=label)
+        ax.set_ylabel(ylabel)
+        ax.set_title(panel, fontsize=10)
+        ax.legend(loc="upper left", fontsize=8)
+    axes[-1, 0].set_xlabel("time (s)")
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return _save(fig, path)
