@@ -85,6 +85,7 @@ def test_a_robot_whose_feet_never_leave_or_never_reach_the_ground_is_not_steppin
     standing = gait_report(np.ones((2000, 4), dtype=bool), DT)
     hanging = gait_report(np.zeros((2000, 2), dtype=bool), DT)
     assert standing.label == hanging.label == "no_stepping" and not any(standing.stepping)
+    assert standing.converged_at is None
     # One stepping leg is enough for a gait to be named (here an irregular one).
     c = np.ones((2000, 4), dtype=bool)
     c[:, 0] = synthetic(QUAD["trot"], duty=0.4)[:2000, 0]

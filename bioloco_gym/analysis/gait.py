@@ -242,15 +242,17 @@ def gait_report(
     label = classify(rel, tolerance) if n_legs in (2, 4) else "irregular"
     if label != "irregular" and np.nanmax(spread) > tolerance:
         label = "irregular"  # the mean matches a template but the strides do not hold it
-    if not any(stepping):
-        label = NO_STEPPING  # standing, or hanging clear of the ground: no gait to call irregular
     times, phases = stride_phases(events, dt)
+    converged_at = converged_time(times, phases, convergence_tolerance)
+    if not any(stepping):
+        # Standing, or hanging clear of the ground: no gait to call irregular, and none to have converged to.
+        label, converged_at = NO_STEPPING, None
     return GaitReport(
         period=period,
         duty_factor=duty,
         relative_phase=tuple(float(x) for x in rel),
         label=label,
-        converged_at=converged_time(times, phases, convergence_tolerance),
+        converged_at=converged_at,
         phase_spread=tuple(float(x) for x in spread),
         stepping=stepping,
         n_strides=len(window_phases),
