@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from typing import TypeVar
 
@@ -19,6 +20,22 @@ def require_choice(name: str, value: object, choices: Iterable[str]) -> None:
     valid = list(choices)
     if value not in valid:
         raise ValueError(f"{name} must be one of {valid}, got {value!r}")
+
+
+def non_negative(name: str, value: object) -> float:
+    """``value`` as a float, or a ``ValueError`` unless it is a finite number >= 0.
+
+    Args:
+        name: The argument's name, as the user typed it.
+        value: What the user passed.
+    """
+    try:
+        number = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        number = float("nan")
+    if not (math.isfinite(number) and number >= 0):
+        raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
+    return number
 
 
 def instance_or_default(name: str, value: object, cls: type[T]) -> T:

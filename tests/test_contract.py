@@ -220,8 +220,9 @@ def test_reset_noise_scale_disturbs_the_start_by_the_seed_and_only_within_its_bo
     np.testing.assert_array_equal(body.data.qpos, qpos)
     env.reset(seed=5)
     assert not np.array_equal(body.data.qpos, qpos)
-    with pytest.raises(ValueError, match="reset_noise_scale"):
-        gym.make(env_id, reset_noise_scale=-0.1)
+    for bad in (-0.1, float("nan"), "small"):
+        with pytest.raises(ValueError, match="reset_noise_scale"):
+            gym.make(env_id, reset_noise_scale=bad)
 
 
 @pytest.mark.parametrize("env_id", ALL_IDS)

@@ -4,7 +4,7 @@ from dataclasses import dataclass
 
 import pytest
 
-from bioloco_gym.validation import instance_or_default, require_choice
+from bioloco_gym.validation import instance_or_default, non_negative, require_choice
 
 
 def test_require_choice_names_every_valid_choice():
@@ -24,3 +24,10 @@ def test_instance_or_default_returns_the_value_a_default_or_raises():
     assert instance_or_default("design", None, _Design) == _Design()
     with pytest.raises(ValueError, match="_Design or None"):
         instance_or_default("design", {"mass": 2.0}, _Design)
+
+
+def test_non_negative_takes_finite_numbers_from_zero_up_and_names_the_argument():
+    assert non_negative("scale", 0) == 0.0 and non_negative("scale", 0.25) == 0.25
+    for bad in (-1e-9, float("nan"), float("inf"), "0.1x", None):
+        with pytest.raises(ValueError, match="scale must be a finite number >= 0"):
+            non_negative("scale", bad)

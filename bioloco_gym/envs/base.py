@@ -25,6 +25,7 @@ import numpy as np
 from gymnasium import spaces
 
 from bioloco_gym.assets import asset_path
+from bioloco_gym.validation import non_negative
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -107,9 +108,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         robot_actuators: int | None = None,
         reset_noise_scale: float = 0.0,
     ) -> None:
-        if not (np.isfinite(reset_noise_scale) and reset_noise_scale >= 0):
-            raise ValueError(f"reset_noise_scale must be a finite number >= 0, got {reset_noise_scale}")
-        self.reset_noise_scale = float(reset_noise_scale)
+        self.reset_noise_scale = non_negative("reset_noise_scale", reset_noise_scale)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
         if target_speed is not None and not np.isfinite(target_speed):

@@ -60,7 +60,7 @@ import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, roll_pitch
 from bioloco_gym.envs.lilibot_model import LEG_NAMES, LilibotDesign, knee_directions, robot_xml
-from bioloco_gym.validation import instance_or_default, require_choice
+from bioloco_gym.validation import instance_or_default, non_negative, require_choice
 
 #: Motor torque constant (N·m/A) and standby current (A) of an XM430-W350 (the supply voltage is the servo's).
 TORQUE_CONSTANT = 1.78
@@ -107,13 +107,11 @@ class LilibotBodyEnv(MujocoBodyEnv):
     ) -> None:
         self.design = instance_or_default("design", design, LilibotDesign)
         require_choice("terrain", terrain, TERRAINS)
-        if grf_noise_n < 0:
-            raise ValueError(f"grf_noise_n must be >= 0, got {grf_noise_n}")
         self.leg_config = leg_config
         self.knee_direction = knee_directions(leg_config)
         self.terrain = terrain
         self.payload_kg = float(payload_kg)
-        self.grf_noise_n = float(grf_noise_n)
+        self.grf_noise_n = non_negative("grf_noise_n", grf_noise_n)
         schedule = np.asarray(tilt_schedule or DEFAULT_TILT_SCHEDULE, dtype=np.float64)
         if schedule.ndim != 2 or schedule.shape[1] != 3 or np.any(np.diff(schedule[:, 0]) < 0):
             raise ValueError("tilt_schedule must be rows (time_s, pitch_deg, roll_deg) with rising times")
