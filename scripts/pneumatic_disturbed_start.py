@@ -7,10 +7,12 @@ torso velocities by up to it in rad/s or m/s; seeded) and prints, per body, dist
 gait label stride by stride, the mean phases after LF, the largest stride spread, the footfall cycle, the roll's
 standard deviation and the period of its strongest oscillation over the last 10 s, and when the phases settled.
 
-Bodies: the shipped one; ``LOADED_STANCE_DESIGN`` with the seed's synergy; the shipped legs on strings split over two
-points of each end (``PneumaticTorso(string_ends="corners", string_spread=...)``, a roll stiffness growing with the
-spread squared); the loaded-stance legs on corner strings. Runs of 30 s; the pronk at 1.0 m/s without feedback, the
-pace at 0.75 m/s with it. About 3 minutes on 2 cores (``quick``: seed 0 only, ~1 minute). Numbers go on the model
+Bodies: the shipped one and ``LOADED_STANCE_DESIGN`` with the seed's synergy (seeds 0-3); then, at seed 0, the
+shipped legs on strings split over two points of each end (``PneumaticTorso(string_ends="corners",
+string_spread=...)``, a roll stiffness growing with the spread squared), the loaded-stance legs on corner strings, and
+the shipped body with a passive roll damper (``PneumaticTorso(roll_damping=...)``, N m s/rad). Runs of 30 s; the
+pronk at 1.0 m/s without feedback, the pace at 0.75 m/s with it. About 4 minutes on 2 cores (``quick``: seed 0 only,
+~1.5 minutes). Numbers go on the model
 card ("A disturbed start") and into the xfail reasons of ``tests/test_pneumatic_claims.py``. ``figure`` draws
 ``docs/pneumatic_disturbed_roll.png`` instead: the shipped body's roll over the 30 s of the pronk and the pace runs
 (seed 0), from the exact and from the disturbed (0.01) start (~20 s).
@@ -37,9 +39,10 @@ from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesi
 FIGURE = Path(__file__).resolve().parents[1] / "docs" / "pneumatic_disturbed_roll.png"
 
 LOADED = {"design": LOADED_STANCE_DESIGN, "motor_map": "paper_touchdown"}
-BODIES: dict[str, dict[str, Any]] = {
-    "shipped": {},
-    "loaded-stance": LOADED,
+#: Run over seeds 0-3 and both disturbances.
+BODIES: dict[str, dict[str, Any]] = {"shipped": {}, "loaded-stance": LOADED}
+#: Variants for a study of the roll, run at seed 0 and the larger disturbance.
+STUDIES: dict[str, dict[str, Any]] = {
     **{
         f"shipped, corner strings at {spread:.0%}": {
             "design": PneumaticDesign(torso=PneumaticTorso(string_ends="corners", string_spread=spread))
@@ -49,6 +52,10 @@ BODIES: dict[str, dict[str, Any]] = {
     "loaded-stance, corner strings": {
         **LOADED,
         "design": replace(LOADED_STANCE_DESIGN, torso=replace(LOADED_STANCE_DESIGN.torso, string_ends="corners")),
+    },
+    **{
+        f"shipped, roll damper {c:g} N m s/rad": {"design": PneumaticDesign(torso=PneumaticTorso(roll_damping=c))}
+        for c in (1.0, 2.0, 3.0, 5.0)
     },
 }
 DISTURBANCES = (0.003, 0.01)
@@ -69,7 +76,7 @@ def one_run(job: tuple[str, float, int, bool]) -> str:
         feedback=feedback,
         belt_speed=0.75 if feedback else 1.0,
         reset_noise_scale=scale,
-        **BODIES[body],
+        **{**BODIES, **STUDIES}[body],
     )
     claim = f"pace {is_pace(report)}" if feedback else f"pronk {is_pronk(report)}"
     settled = "-" if report.converged_at is None else f"{report.converged_at:.1f} s"
@@ -118,9 +125,9 @@ def main() -> None:
     quick = len(sys.argv) > 1 and sys.argv[1] == "quick"
     jobs = []
     for body in BODIES:
-        seeds = (0,) if quick or "corner" in body else (0, 1, 2, 3)
-        scales = (0.01,) if quick or "corner" in body else DISTURBANCES
+        seeds, scales = ((0,), (0.01,)) if quick else ((0, 1, 2, 3), DISTURBANCES)
         jobs += list(itertools.product([body], scales, seeds, (False, True)))
+    jobs += list(itertools.product(STUDIES, (0.01,), (0,), (False, True)))
     with ProcessPoolExecutor(2) as pool:
         for line in pool.map(one_run, jobs):
             print(line, flush=True)

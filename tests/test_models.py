@@ -230,6 +230,29 @@ def test_corner_strings_hold_the_hanging_torso_against_roll():
         PneumaticTorso(string_ends="corners", string_spread=1.5)
 
 
+def test_the_pneumatic_roll_damper_resists_the_torso_roll_rate_and_nothing_else():
+    # PneumaticTorso.roll_damping: a passive torque -c x (roll rate about the torso's long axis), after the 24 muscles
+    # so that the body env's actuators stay the muscles; absent (and the XML unchanged) at 0.
+    import gymnasium as gym
+
+    from bioloco_gym.envs.pneumatic_model import PneumaticDesign
+
+    env = gym.make("BioLoco/PneumaticQuadrupedBody-v0", design=PneumaticDesign(torso=PneumaticTorso(roll_damping=3.0)))
+    body = env.unwrapped
+    body.reset(seed=0)
+    assert body.nu == 24 and body.model.actuator(24).name == "roll_damper"
+    body.data.qvel[3:6] = (0.5, 0.0, 0.0)  # the free joint's rotation, in the torso's frame: roll
+    mujoco.mj_forward(body.model, body.data)
+    np.testing.assert_allclose(body.data.qfrc_actuator[3:6], (-1.5, 0.0, 0.0))
+    body.data.qvel[3:6] = (0.0, 0.5, 0.5)  # pitch and yaw rates: no torque
+    mujoco.mj_forward(body.model, body.data)
+    np.testing.assert_allclose(body.data.qfrc_actuator[3:6], 0.0, atol=1e-12)
+    plain = gym.make("BioLoco/PneumaticQuadrupedBody-v0").unwrapped
+    assert plain.model.nu == 25  # 24 muscles and the belt
+    with pytest.raises(ValueError, match="roll_damping"):
+        PneumaticTorso(roll_damping=-1.0)
+
+
 def test_a_pneumatic_foot_with_a_sole_holds_the_standing_torso_against_roll():
     # Legs with pitch joints only roll with the torso, so a foot's shape is all that resists a roll at the ground
     # besides the spread of the legs. Belt at rest, every valve open, then 3 N m of roll on the torso for 1 s: on the

@@ -4,6 +4,8 @@
 stated; gait metrics from the foot switches over the last 10 s; the CPG cycle from the RG-F outputs.
 """
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from helpers import LF, LH, RF, RH, is_pace, is_pronk, leg_load_correlation, pneumatic_run
@@ -318,6 +320,23 @@ def test_from_a_disturbed_start_the_pronk_holds_stride_by_stride_with_the_body_l
     design = {"design": LOADED_STANCE_DESIGN, "motor_map": "paper_touchdown"} if body == "loaded_stance" else {}
     run, report = pneumatic_run(seconds=30.0, feedback=False, belt_speed=1.0, reset_noise_scale=DISTURBANCE, **design)
     assert not run.fallen and report.label == "pronk" and body_roll_sd_deg(run) < 3.0, (report, body_roll_sd_deg(run))
+
+
+def test_a_roll_damper_steadies_the_disturbed_pronk_and_the_pace_still_emerges():
+    # What the pronk lacks (above) is something that takes energy out of the roll: with a passive roll damper on the
+    # torso (PneumaticTorso.roll_damping 2 N m s/rad, a stand-in for the tether and the hand-held string) the
+    # disturbed pronk is steady stride by stride in seeds 0-3 (strides within 0.04-0.09 cycles, roll sd 2.3-2.7 deg),
+    # and the pace still emerges by the issue's criterion (4 of 4), though its strides spread 0.15-0.21 cycles.
+    # Mechanism off: the same start without the damper, the strict xfail above.
+    design = PneumaticDesign(torso=replace(PneumaticDesign().torso, roll_damping=2.0))
+    run, report = pneumatic_run(
+        seconds=30.0, feedback=False, belt_speed=1.0, reset_noise_scale=DISTURBANCE, design=design
+    )
+    assert not run.fallen and report.label == "pronk" and body_roll_sd_deg(run) < 3.0, (report, body_roll_sd_deg(run))
+    run, report = pneumatic_run(
+        seconds=30.0, feedback=True, belt_speed=0.75, reset_noise_scale=DISTURBANCE, design=design
+    )
+    assert not run.fallen and is_pace(report), report
 
 
 def test_on_loaded_stance_legs_a_disturbed_start_settles_into_a_steady_pace_with_the_lengthened_cycle():

@@ -172,6 +172,10 @@ class PneumaticTorso:
             2 x string_stiffness x (half the width)^2 (model card, "Legs that carry the robot").
         string_spread: With ``"corners"``: how far out the two points of each end sit, as a share of the way from
             the midline to the corner (1 = the corners, 0.5 = halfway); the roll stiffness scales with its square.
+        roll_damping: A viscous torque against the torso's roll rate about its long axis, N·m·s/rad (default 0):
+            a stand-in for what the seed's setup adds and the model otherwise lacks, the tubes tethering the robot
+            and the string a person holds (model card, "A disturbed start"). Passive: no sensor, nothing the
+            controller reads.
     """
 
     size: tuple[float, float, float] = (0.52, 0.28, 0.08)
@@ -181,6 +185,7 @@ class PneumaticTorso:
     string_height: float = 0.6
     string_ends: str = "centre"
     string_spread: float = 1.0
+    roll_damping: float = 0.0
 
     def __post_init__(self) -> None:
         if self.mass <= 0 or min(self.size) <= 0 or self.string_stiffness <= 0 or self.string_height <= 0:
@@ -190,6 +195,8 @@ class PneumaticTorso:
         require_choice("string_ends", self.string_ends, STRING_ENDS)
         if not 0.0 <= self.string_spread <= 1.0:
             raise ValueError(f"string_spread must lie in [0, 1], got {self.string_spread}")
+        if not (math.isfinite(self.roll_damping) and self.roll_damping >= 0):
+            raise ValueError(f"roll_damping must be a finite number >= 0, got {self.roll_damping}")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -400,6 +407,14 @@ def robot_xml(
     torso_sites = "\n".join(
         f'      <site name="torso_{end}" pos="{sx:.3f} {sy:.3f} {lz:.3f}" size="0.01"/>' for end, sx, sy in ends
     )
+    # A passive roll damper on the torso's free joint, after the 24 muscles (the body env's robot actuators): an
+    # actuator whose force is bias only, -roll_damping x the roll rate (gear on the joint's local x rotation).
+    roll_damper = (
+        f'\n    <general name="roll_damper" joint="root" gear="0 0 0 1 0 0" gainprm="0" biastype="affine" '
+        f'biasprm="0 0 {-torso.roll_damping}" ctrlrange="0 1"/>'
+        if torso.roll_damping > 0
+        else ""
+    )
     header = mjcf_header("pneumatic_quadruped", "bioloco_gym.envs.pneumatic_model.robot_xml()", foot_friction=1.0)
     return f"""{header}
   <worldbody>
@@ -419,7 +434,7 @@ def robot_xml(
 {strings}
   </tendon>
   <actuator>
-{chr(10).join(actuators)}
+{chr(10).join(actuators)}{roll_damper}
   </actuator>
   <sensor>
 {chr(10).join(sensors)}
