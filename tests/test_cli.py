@@ -35,8 +35,12 @@ def test_bench_gaits_quick_writes_report_and_separates_feedback(tmp_path):
         assert (r["label"] == "trot") == r["condition"].endswith("feedback_on"), r
         assert len(r["phase_spread"]) == len(r["relative_phase"]) == 4
     # The report shows each condition's phase pattern: a Lilibot trot reads about 0.5 for the first diagonal leg.
-    row = next(line for line in (tmp_path / "report.md").read_text().splitlines() if "all_elbow/feedback_on" in line)
+    report = (tmp_path / "report.md").read_text().splitlines()
+    row = next(line for line in report if "all_elbow/feedback_on | 0 |" in line)
     assert abs(float(row.split("|")[5].split()[0]) - 0.5) < 0.12, row
+    # The summary counts each condition's gaits over the seeds, beside the paper's.
+    summary = next(line for line in report if "all_elbow/feedback_on | trot" in line)
+    assert "trot 1/1 [trot]" in summary and summary.endswith("| 0/1 |"), summary
     assert len(list(tmp_path.glob("*_phases.png"))) == len(results)
     assert len(list(tmp_path.glob("*_cpg.png"))) == len(results)
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import statistics
 from collections.abc import Iterable
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -198,6 +199,28 @@ def _fmt(x: Any, digits: int = 2) -> str:
     return str(x)
 
 
+def _summary(results: list[dict[str, Any]]) -> list[str]:
+    """One row per env and condition: how many seeds gave each gait, the median cycle and the falls."""
+    lines = [
+        "| env | condition | gait in how many seeds [paper] | cycle (s), median over seeds [paper] | falls |",
+        "|---|---|---|---|---|",
+    ]
+    groups: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    for r in sorted(results, key=lambda r: (r["env_id"], r["condition"], r["seed"])):
+        groups.setdefault((r["env_id"], r["condition"]), []).append(r)
+    for (env_id, condition), runs in groups.items():
+        labels = [r["label"] for r in runs]
+        counts = ", ".join(f"{label} {labels.count(label)}/{len(runs)}" for label in sorted(set(labels)))
+        periods = sorted(r["period"] for r in runs if r["period"] is not None)
+        cycle = _fmt(statistics.median(periods)) if periods else "-"
+        paper = runs[0]["paper"]
+        paper_label = f" [{paper['label']}]" if "label" in paper else ""
+        paper_cycle = f" [{_fmt(paper['period'])}]" if "period" in paper else ""
+        falls = sum(bool(r["fallen"]) for r in runs)
+        lines.append(f"| {env_id} | {condition} | {counts}{paper_label} | {cycle}{paper_cycle} | {falls}/{len(runs)} |")
+    return lines
+
+
 def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> str:
     lines = [
         "# Gait-emergence benchmark",
@@ -205,7 +228,14 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
         f"Hand-tuned parameters, {seconds:g} s per run (longer where a condition needs it: the seconds column of "
         f"results.csv), seeds {seeds}; metrics over each condition's analysis window at the end of the run "
         "(the body's `gait_window_s`: 5 s for Lilibot, 20 s for DACBOT's 2.2 s stride; convergence over the "
-        "whole run). Paper values in brackets where the paper gives one.",
+        "whole run). Paper values in brackets where the paper gives one. A gait is named only if the strides hold "
+        "it (every leg's per-stride phase within 0.125 cycles of the pattern); otherwise it reads irregular.",
+        "",
+        "## Summary",
+        "",
+        *_summary(results),
+        "",
+        "## Every run",
         "",
         "| env | condition | seed | gait [paper] | phases after the first leg (largest stride spread) | period (s) "
         "| duty factors | converged at (s) [paper] | speed (m/s) | walking speed (m/s) | specific resistance [paper] "
