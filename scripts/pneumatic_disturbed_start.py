@@ -31,7 +31,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
-from test_pneumatic_claims import body_roll_sd_deg  # noqa: E402
+from test_pneumatic_claims import body_roll_sd_deg, roll_period_s  # noqa: E402
 
 from bioloco_gym.analysis.plots import time_series_panels  # noqa: E402
 from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign, PneumaticTorso  # noqa: E402
@@ -61,13 +61,6 @@ STUDIES: dict[str, dict[str, Any]] = {
 DISTURBANCES = (0.003, 0.01)
 
 
-def roll_period_s(roll: np.ndarray, dt: float) -> float:
-    """Period of the strongest oscillation of ``roll`` (FFT peak, DC excluded), s."""
-    spectrum = np.abs(np.fft.rfft(roll - roll.mean()))
-    freq = np.fft.rfftfreq(len(roll), dt)
-    return float(1.0 / freq[1 + np.argmax(spectrum[1:])])
-
-
 def one_run(job: tuple[str, float, int, bool]) -> str:
     body, scale, seed, feedback = job
     run, report = pneumatic_run(
@@ -80,23 +73,22 @@ def one_run(job: tuple[str, float, int, bool]) -> str:
     )
     claim = f"pace {is_pace(report)}" if feedback else f"pronk {is_pronk(report)}"
     settled = "-" if report.converged_at is None else f"{report.converged_at:.1f} s"
-    roll = run.infos["roll"][-int(10.0 / run.step_dt) :]
     return (
         f"{body}, disturbance {scale}, seed {seed}, feedback {'on' if feedback else 'off'}: "
         f"{'fell, ' if run.fallen else ''}{report.label} ({claim}), RF, LH, RH after LF "
         f"{np.round(report.relative_phase[1:], 2)}, stride spread {np.nanmax(report.phase_spread):.2f}, cycle "
         f"{report.period:.3f} s, roll sd {body_roll_sd_deg(run):.1f} deg at a period of "
-        f"{roll_period_s(roll, run.step_dt):.2f} s, settled {settled}"
+        f"{roll_period_s(run):.2f} s, settled {settled}"
     )
 
 
-def roll_deg(job: tuple[bool, float]) -> np.ndarray:
-    """The shipped body's roll (deg, every env step) over a 30 s run, seed 0: (feedback, disturbance)."""
+def roll_deg(job: tuple[bool, float]) -> tuple[np.ndarray, float]:
+    """The shipped body's roll (deg, every env step) over a 30 s run, seed 0, and the env step (s)."""
     feedback, scale = job
     run, _ = pneumatic_run(
         seconds=30.0, feedback=feedback, belt_speed=0.75 if feedback else 1.0, reset_noise_scale=scale
     )
-    return np.degrees(run.infos["roll"])
+    return np.degrees(run.infos["roll"]), run.step_dt
 
 
 def figure() -> None:
@@ -106,12 +98,12 @@ def figure() -> None:
         rolls = dict(zip(jobs, pool.map(roll_deg, jobs), strict=True))
     panels = {
         f"{'pace run: feedback on, 0.75 m/s' if feedback else 'pronk run: no feedback, 1.0 m/s'}": {
-            "exact start": rolls[(feedback, 0.0)],
-            "disturbed start (reset_noise_scale 0.01)": rolls[(feedback, 0.01)],
+            "exact start": rolls[(feedback, 0.0)][0],
+            "disturbed start (reset_noise_scale 0.01)": rolls[(feedback, 0.01)][0],
         }
         for feedback in (False, True)
     }
-    step_dt = 0.05  # the env step, at which infos are recorded
+    step_dt = rolls[(False, 0.0)][1]
     path = time_series_panels(
         panels, step_dt, FIGURE, ylabel="roll (deg)", title="shipped body, seed 0: body roll (right side down positive)"
     )
