@@ -86,6 +86,20 @@ def neural_gait(run: Rollout) -> GaitReport:
 
 
 @pytest.mark.parametrize("seed", PACE_SEEDS)
+def test_suspended_the_weak_network_swings_the_legs_in_phase_and_the_strong_one_at_a_pace(seed):
+    # Sections 3 and 3.2: suspended in the air, the strong network (alpha -0.1, beta +0.1) "swung its four legs at a
+    # pace", the weak one's legs "were swung in phase". From the exact common start both stay in phase by symmetry,
+    # so the CPGs start a little apart (cpg_init="perturbed": every potential off by up to 1 mV). Measured (seeds 0-3,
+    # last 10 s of 20 s): weak in phase (RG-F outputs within 0.001-0.09 of each other), strong a pace (0.49-0.51).
+    # The mechanism is the coupling's strength: the same start, the same network shape, weights x5.
+    weak, _ = pneumatic_run(feedback=True, suspended=True, seed=seed, cpg_init="perturbed")
+    strong, _ = pneumatic_run(feedback=True, suspended=True, seed=seed, cpg_init="perturbed", coupling="strong")
+    assert not weak.contacts.any() and not strong.contacts.any()
+    assert is_pronk(neural_gait(weak)), neural_gait(weak)
+    assert is_pace(neural_gait(strong)), neural_gait(strong)
+
+
+@pytest.mark.parametrize("seed", PACE_SEEDS)
 def test_with_feedback_a_pace_emerges_and_holds_for_30_s(seed):
     # The paper's pace (section 3.2): ipsilateral legs within 0.12 cycles, left and right 0.5 +- 0.12 apart.
     run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75)

@@ -34,7 +34,8 @@ Arguments (besides the body's): ``feedback`` (False sets w to 0, nothing else ch
 ``bioloco_gym.hand_tuned(env)`` applies; ``motor_map`` (``"fill_in"``, the default: the reference notes' cat-like
 PF -> motoneuron map, with which the shipped body's claims were measured; ``"paper_touchdown"``: the same with the
 seed's touch-down synergy, PF_td driving Mn1, Mn4 and Mn6, for studies of the load signal; model card, "The
-paper's touch-down synergy").
+paper's touch-down synergy"); ``cpg_init`` (``"in_phase"``, the default: the four CPGs in one state, the paper's
+start; ``"perturbed"``: each neuron's potential off by up to :data:`PERTURBED_START_MV`, seeded by ``reset``).
 
 Version history: v0, first release; before the first tagged release its default body changed once (sixth
 session: the body search of the model card; the earlier body is ``pneumatic_model.FIRST_BODY_DESIGN``); the seventh
@@ -62,6 +63,10 @@ from bioloco_gym.neural.two_level_cpg import (
 from bioloco_gym.validation import require_choice
 
 COUPLINGS = ("weak", "strong")
+CPG_INITS = ("in_phase", "perturbed")
+#: ``cpg_init="perturbed"``: every neuron of every leg starts off the common state by up to this much (mV, uniform,
+#: seeded), legs that are in phase as in the paper's start but, as no four real circuits are, not identical.
+PERTURBED_START_MV = 1.0
 #: Centre of the load sigmoid of eq. A5 (N): feedback = 1 / (1 + exp(-(load_leg - 5) k_f)).
 LOAD_CENTRE_N = 5.0
 #: Motoneuron columns of :data:`~bioloco_gym.neural.two_level_cpg.NEURONS`, in muscle order Mn1..Mn6.
@@ -100,8 +105,11 @@ class PneumaticQuadrupedController(ControllerWrapper):
         feedback: bool = True,
         coupling: str = "weak",
         motor_map: str = "fill_in",
+        cpg_init: str = "in_phase",
     ) -> None:
         require_choice("coupling", coupling, COUPLINGS)
+        require_choice("cpg_init", cpg_init, CPG_INITS)
+        self.cpg_init = cpg_init
         if not isinstance(env.unwrapped, PneumaticQuadrupedBodyEnv):
             raise TypeError("PneumaticQuadrupedController wraps a PneumaticQuadrupedBodyEnv")
         self.quadruped: PneumaticQuadrupedBodyEnv = env.unwrapped
@@ -120,12 +128,14 @@ class PneumaticQuadrupedController(ControllerWrapper):
         self._feedback = np.zeros(n)
         self._tick_in_step = 0
         self._network: tuple[tuple[float, ...], TwoLevelParams, np.ndarray] | None = None
-        super().__init__(env, feedback=feedback, coupling=coupling, motor_map=motor_map)
+        super().__init__(env, feedback=feedback, coupling=coupling, motor_map=motor_map, cpg_init=cpg_init)
 
     def reset_controller(self, rng: np.random.Generator) -> None:
         # All four CPGs start in the same state (the paper: legs in phase while suspended); only the foot
-        # switches' noise and the body can pull them apart.
+        # switches' noise and the body can pull them apart. "perturbed": the same, each potential off by a little.
         self._state = two_level_initial_state(len(self.quadruped.leg_names))
+        if self.cpg_init == "perturbed":
+            self._state.v[:] += rng.uniform(-PERTURBED_START_MV, PERTURBED_START_MV, self._state.v.shape)
         self._outputs = population_output(self._state.v, self.cpg.neuron)
         self._shares[:] = 0.0
         self._feedback[:] = 0.0
