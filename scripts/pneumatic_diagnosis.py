@@ -27,6 +27,7 @@ import mujoco
 import numpy as np
 
 from bioloco_gym.analysis.oscillators import true_runs
+from bioloco_gym.controllers.pneumatic import extensor_phase
 from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
 from bioloco_gym.envs.pneumatic_model import (
     FORE_LEG,
@@ -148,7 +149,7 @@ def gate_at_extensor_end(run: dict[str, np.ndarray], last: float = 0.2) -> tuple
     ``last`` of each whole extensor phase and in the rest of it, all legs pooled (a :func:`record_ticks` run).
 
     Only a load still on at the end of the phase lengthens the cycle (:func:`lengthening_alone`)."""
-    extensor = run["rg"][:, :, 1] > run["rg"][:, :, 0]
+    extensor = extensor_phase(run["rg"])
     gate = run["gate"] > 0.5
     at_end, before = [], []
     for leg in range(extensor.shape[1]):
@@ -195,7 +196,7 @@ def foot_loop(run: dict[str, np.ndarray], label: str) -> None:
     """
     print(f"  {label}:")
     for leg in (0, 2):
-        extensor = run["rg"][:, leg, 1] > run["rg"][:, leg, 0]
+        extensor = extensor_phase(run["rg"])[:, leg]
         onsets = np.flatnonzero(extensor[1:] & ~extensor[:-1]) + 1
         tenth = np.full(len(extensor), -1)
         for start, end in zip(onsets[:-1], onsets[1:], strict=True):

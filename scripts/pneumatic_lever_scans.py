@@ -93,6 +93,7 @@ from bioloco_gym.analysis.gait import GaitReport  # noqa: E402
 from bioloco_gym.analysis.oscillators import cycle_averages, true_runs  # noqa: E402
 from bioloco_gym.analysis.plots import cycle_profiles  # noqa: E402
 from bioloco_gym.bench.rollout import Rollout  # noqa: E402
+from bioloco_gym.controllers.pneumatic import extensor_phase  # noqa: E402
 from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N  # noqa: E402
 from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign  # noqa: E402
 
@@ -436,7 +437,7 @@ def gate_timing(
     )
     at_end, before = gate_at_extensor_end(run)
     cycle = period_ms(run["rg"][:, 0, 1]) * TICK_S  # period_ms counts samples: here 2 ms ticks
-    extensor = run["rg"][:, :, 1] > run["rg"][:, :, 0]
+    extensor = extensor_phase(run["rg"])
     line = (
         f"{label}, seed {seed}: {'fell, ' if run['fell'] else ''}CPG cycle {cycle:.3f} s (x{cycle / OWN_CYCLE_S:.2f} "
         f"of its own); gate open in the last fifth of the extensor phases {at_end:.2f}, before it {before:.2f}"

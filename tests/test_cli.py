@@ -41,6 +41,10 @@ def test_bench_gaits_quick_writes_report_and_separates_feedback(tmp_path):
     # The summary counts each condition's gaits over the seeds, beside the paper's.
     summary = next(line for line in report if "all_elbow/feedback_on | trot" in line)
     assert "trot 1/1 [trot]" in summary and summary.endswith("| 0/1 |"), summary
+    # ... and, where the controller defines a neural stance, the CPGs' own gait: suspended, the strong network paces.
+    strong = next(r for r in results if r["condition"] == "strong_coupling/suspended_cpgs_perturbed")
+    assert strong["label"] == "no_stepping" and strong["cpg_label"] == "pace", strong
+    assert all(r["cpg_label"] is None for r in results if r["env_id"] == "BioLoco/Lilibot-v0")
     assert len(list(tmp_path.glob("*_phases.png"))) == len(results)
     assert len(list(tmp_path.glob("*_cpg.png"))) == len(results)
 

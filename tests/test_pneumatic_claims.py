@@ -12,6 +12,7 @@ from helpers import LF, LH, RF, RH, is_pace, is_pronk, leg_load_correlation, pne
 
 from bioloco_gym.analysis.gait import GaitReport, gait_report
 from bioloco_gym.bench.rollout import Rollout
+from bioloco_gym.controllers.pneumatic import extensor_phase
 from bioloco_gym.envs.pneumatic_model import FIRST_BODY_DESIGN, LOADED_STANCE_DESIGN, PneumaticDesign
 
 #: The CPG's own cycle at the preset drive (paper 0.47 s; tests/test_two_level_cpg.py measures the model).
@@ -82,7 +83,7 @@ PACE_SEEDS = (0, 1, 2, 3)
 
 def neural_gait(run: Rollout) -> GaitReport:
     """The CPGs' own 'gait': each leg's extensor phase (f(RG-E) > f(RG-F)) as its stance, over the last 10 s."""
-    return gait_report(run.cpg[:, :, 1] > run.cpg[:, :, 0], run.step_dt, window_s=10.0)
+    return gait_report(extensor_phase(run.cpg), run.step_dt, window_s=10.0)
 
 
 @pytest.mark.parametrize("seed", PACE_SEEDS)

@@ -73,13 +73,13 @@ CONDITIONS: dict[str, list[Condition]] = {
         Condition(
             name="feedback_off",
             kwargs={"feedback": False, "belt_speed": 1.0},
-            paper={"label": "pronk", "period": 0.47, "source": "seed 000 section 3.1"},
+            paper={"label": "pronk", "cpg_label": "pronk", "period": 0.47, "source": "seed 000 section 3.1, Fig. 8"},
             min_seconds=20.0,
         ),
         Condition(
             name="feedback_on",
             kwargs={"feedback": True, "belt_speed": 0.75},
-            paper={"label": "pace", "period": 0.58, "source": "seed 000 section 3.2"},
+            paper={"label": "pace", "cpg_label": "pace", "period": 0.58, "source": "seed 000 section 3.2, Fig. 10"},
             min_seconds=20.0,
         ),
         # The same two from a slightly disturbed start (``reset_noise_scale``): the model is left-right symmetric
@@ -87,16 +87,30 @@ CONDITIONS: dict[str, list[Condition]] = {
         Condition(
             name="feedback_off/disturbed_start",
             kwargs={"feedback": False, "belt_speed": 1.0, "reset_noise_scale": 0.01},
-            paper={"label": "pronk", "period": 0.47, "source": "seed 000 section 3.1"},
+            paper={"label": "pronk", "cpg_label": "pronk", "period": 0.47, "source": "seed 000 section 3.1, Fig. 8"},
             min_seconds=20.0,
         ),
         Condition(
             name="feedback_on/disturbed_start",
             kwargs={"feedback": True, "belt_speed": 0.75, "reset_noise_scale": 0.01},
-            paper={"label": "pace", "period": 0.58, "source": "seed 000 section 3.2"},
+            paper={"label": "pace", "cpg_label": "pace", "period": 0.58, "source": "seed 000 section 3.2, Fig. 10"},
             min_seconds=20.0,
         ),
         Condition(name="suspended", kwargs={"feedback": True, "suspended": True}, min_seconds=20.0),
+        # Suspended from CPGs a little apart (``cpg_init="perturbed"``; from the exact start identical CPGs stay in
+        # phase by symmetry): the weak network's legs swung in phase, the strong network's at a pace (section 3).
+        Condition(
+            name="suspended/cpgs_perturbed",
+            kwargs={"feedback": True, "suspended": True, "cpg_init": "perturbed"},
+            paper={"cpg_label": "pronk", "source": "seed 000 section 3.2"},
+            min_seconds=20.0,
+        ),
+        Condition(
+            name="strong_coupling/suspended_cpgs_perturbed",
+            kwargs={"feedback": True, "suspended": True, "cpg_init": "perturbed", "coupling": "strong"},
+            paper={"cpg_label": "pace", "source": "seed 000 section 3"},
+            min_seconds=20.0,
+        ),
         Condition(
             name="strong_coupling",
             kwargs={"feedback": True, "belt_speed": 0.75, "coupling": "strong"},

@@ -45,6 +45,7 @@ def run_task(task: Task) -> dict[str, Any]:
 
     import bioloco_gym
     from bioloco_gym.analysis.energy import mean_speed, specific_resistance
+    from bioloco_gym.analysis.gait import gait_report
     from bioloco_gym.bench.rollout import rollout
     from bioloco_gym.envs.base import body_of
 
@@ -54,9 +55,12 @@ def run_task(task: Task) -> dict[str, Any]:
             env, bioloco_gym.hand_tuned(env), task.seconds, seed=task.seed, record=("reward_forward_velocity",)
         )
         legs = body_of(env).leg_names
+        stance = env.get_wrapper_attr("neural_stance")(run.cpg) if run.cpg.size else None
     finally:
         env.close()
     report = run.gait()
+    # The CPGs' own gait, where the controller defines a neural stance (sampled at the env step).
+    neural = None if stance is None else gait_report(stance, run.step_dt, window_s=run.gait_window_s)
     if task.plot_dir is not None:
         from bioloco_gym.analysis.gait import debounce, stride_phases, touchdowns
         from bioloco_gym.analysis.plots import gait_diagram, oscillator_outputs, phase_convergence
@@ -88,6 +92,8 @@ def run_task(task: Task) -> dict[str, Any]:
         # pattern the strides do not hold (the label then reads "irregular").
         "phase_spread": [clean(round(x, 4)) if isinstance(x, float) else x for x in report.phase_spread],
         "converged_at": report.converged_at,
+        "cpg_label": None if neural is None else neural.label,
+        "cpg_relative_phase": None if neural is None else [clean(round(x, 4)) for x in neural.relative_phase],
         "speed": clean(mean_speed(run.x_velocity)),
         # The speed the reward credits: the same as "speed" except on a frame-held robot (DACBOT), where it is the
         # speed at which the stance feet carry it over the belt.
@@ -183,6 +189,8 @@ def _write_csv(path: Path, results: list[dict[str, Any]]) -> None:
         "duty_factor",
         "relative_phase",
         "phase_spread",
+        "cpg_label",
+        "cpg_relative_phase",
     ]
     with path.open("w", newline="") as f:
         writer = csv.writer(f)
@@ -199,25 +207,37 @@ def _fmt(x: Any, digits: int = 2) -> str:
     return str(x)
 
 
+def _label_counts(runs: list[dict[str, Any]], key: str) -> str:
+    """``"pace 2/3, irregular 1/3"``: how many of ``runs`` have each value of ``key`` ("-" if none has one)."""
+    labels = [r.get(key) for r in runs]
+    if all(label is None for label in labels):
+        return "-"
+    return ", ".join(f"{label} {labels.count(label)}/{len(runs)}" for label in sorted(set(map(str, labels))))
+
+
 def _summary(results: list[dict[str, Any]]) -> list[str]:
     """One row per env and condition: how many seeds gave each gait, the median cycle and the falls."""
     lines = [
-        "| env | condition | gait in how many seeds [paper] | cycle (s), median over seeds [paper] | falls |",
-        "|---|---|---|---|---|",
+        "| env | condition | gait in how many seeds [paper] | CPG gait [paper] | cycle (s), median over seeds [paper] "
+        "| falls |",
+        "|---|---|---|---|---|---|",
     ]
     groups: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for r in sorted(results, key=lambda r: (r["env_id"], r["condition"], r["seed"])):
         groups.setdefault((r["env_id"], r["condition"]), []).append(r)
     for (env_id, condition), runs in groups.items():
-        labels = [r["label"] for r in runs]
-        counts = ", ".join(f"{label} {labels.count(label)}/{len(runs)}" for label in sorted(set(labels)))
+        counts, cpg_counts = _label_counts(runs, "label"), _label_counts(runs, "cpg_label")
         periods = sorted(r["period"] for r in runs if r["period"] is not None)
         cycle = _fmt(statistics.median(periods)) if periods else "-"
         paper = runs[0]["paper"]
         paper_label = f" [{paper['label']}]" if "label" in paper else ""
+        paper_cpg = f" [{paper['cpg_label']}]" if "cpg_label" in paper else ""
         paper_cycle = f" [{_fmt(paper['period'])}]" if "period" in paper else ""
         falls = sum(bool(r["fallen"]) for r in runs)
-        lines.append(f"| {env_id} | {condition} | {counts}{paper_label} | {cycle}{paper_cycle} | {falls}/{len(runs)} |")
+        lines.append(
+            f"| {env_id} | {condition} | {counts}{paper_label} | {cpg_counts}{paper_cpg} | {cycle}{paper_cycle} "
+            f"| {falls}/{len(runs)} |"
+        )
     return lines
 
 
@@ -229,7 +249,9 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
         f"results.csv), seeds {seeds}; metrics over each condition's analysis window at the end of the run "
         "(the body's `gait_window_s`: 5 s for Lilibot, 20 s for DACBOT's 2.2 s stride; convergence over the "
         "whole run). Paper values in brackets where the paper gives one. A gait is named only if the strides hold "
-        "it (every leg's per-stride phase within 0.125 cycles of the pattern); otherwise it reads irregular.",
+        "it (every leg's per-stride phase within 0.125 cycles of the pattern); otherwise it reads irregular. The "
+        "CPG gait, where the controller defines one, is the same analysis of the CPGs' own stance (pneumatic "
+        "quadruped: each RG extensor leading its flexor), as the papers read it off their CPG outputs.",
         "",
         "## Summary",
         "",
@@ -239,8 +261,8 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
         "",
         "| env | condition | seed | gait [paper] | phases after the first leg (largest stride spread) | period (s) "
         "| duty factors | converged at (s) [paper] | speed (m/s) | walking speed (m/s) | specific resistance [paper] "
-        "| fell |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| CPG gait [paper] | fell |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in sorted(results, key=lambda r: (r["env_id"], r["condition"], r["seed"])):
 
@@ -256,7 +278,7 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
             f"| {_fmt(r['period'])} | {duty} | {_fmt(r['converged_at'], 1)}{paper('converged_at')} "
             f"| {_fmt(r['speed'], 3)} | {_fmt(r['walking_speed'], 3)} "
             f"| {_fmt(r['specific_resistance'])}{paper('specific_resistance')} "
-            f"| {'yes' if r['fallen'] else 'no'} |"
+            f"| {_fmt(r.get('cpg_label'))}{paper('cpg_label')} | {'yes' if r['fallen'] else 'no'} |"
         )
     lines += [
         "",

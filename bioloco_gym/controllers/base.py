@@ -126,6 +126,14 @@ class ControllerWrapper(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarr
         """Controller-specific entries of ``info`` (none by default)."""
         return {}
 
+    def neural_stance(self, cpg: np.ndarray) -> np.ndarray | None:
+        """(steps, legs) the neural rhythm's stance of each leg from recorded ``info["cpg"]``, or None.
+
+        For controllers whose paper reads a gait off the CPGs themselves (the gait benchmark reports it beside the
+        feet's); None where the controller defines no neural stance.
+        """
+        return None
+
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:

@@ -63,6 +63,16 @@ from bioloco_gym.neural.two_level_cpg import (
 from bioloco_gym.validation import require_choice
 
 COUPLINGS = ("weak", "strong")
+
+
+def extensor_phase(cpg: np.ndarray) -> np.ndarray:
+    """(..., legs) True where a leg's RG extensor leads its flexor, f(RG-E) > f(RG-F), in recorded ``info["cpg"]``.
+
+    The neural stance: the seed's Figs. 8 and 10 read the gait of the CPGs from their RG outputs.
+    """
+    return np.asarray(cpg)[..., 1] > np.asarray(cpg)[..., 0]
+
+
 CPG_INITS = ("in_phase", "perturbed")
 #: ``cpg_init="perturbed"``: every neuron of every leg starts off the common state by up to this much (mV, uniform,
 #: seeded), legs that are in phase as in the paper's start but, as no four real circuits are, not identical.
@@ -175,6 +185,9 @@ class PneumaticQuadrupedController(ControllerWrapper):
 
     def controller_observation(self) -> np.ndarray:
         return self._outputs[:, _RG].ravel()
+
+    def neural_stance(self, cpg: np.ndarray) -> np.ndarray | None:
+        return extensor_phase(cpg)
 
     def cpg_info(self) -> Any:
         return self._outputs[:, _RG].copy()
