@@ -215,7 +215,7 @@ def stance_alignment(run: dict[str, np.ndarray]) -> None:
     """Per leg: how much of the RG-E phase the stance gate of eq. A5 is open, and the foot force per RG phase."""
     force, rg = run["force"], run["rg"]
     for leg, name in enumerate(("LF", "RF", "LH", "RH")):
-        extensor = rg[:, leg, 1] > rg[:, leg, 0]
+        extensor = extensor_phase(rg)[:, leg]
         gate_open = np.mean(force[extensor, leg] >= 5.0)
         in_extensor, in_flexor = force[extensor, leg].mean(), force[~extensor, leg].mean()
         print(
@@ -298,7 +298,7 @@ def main() -> None:
     print(f"feet carry {force.sum(axis=1).mean():.1f} N of the {float(run['weight']):.1f} N weight (mean, last 10 s)")
     for leg, name in enumerate(("LF", "RF", "LH", "RH")):
         stance = force[:, leg] >= 5.0
-        extensor = rg[:, leg, 1] > rg[:, leg, 0]
+        extensor = extensor_phase(rg)[:, leg]
         in_extensor = (stance & extensor).sum() / max(stance.sum(), 1)
         q = joints[:, 3 * leg : 3 * leg + 3]
         q_extensor, q_flexor = np.round(q[extensor].mean(axis=0), 2), np.round(q[~extensor].mean(axis=0), 2)

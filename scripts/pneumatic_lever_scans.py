@@ -303,7 +303,7 @@ def held_extensor_phases(run: Rollout, seconds: float = 25.0) -> tuple[float, fl
     env steps the foot is on the belt (>= 5 N) within those long phases (NaN without any). Resolution: one env step.
     """
     window = slice(-int(round(seconds / run.step_dt)), None)
-    extensor = run.cpg[window, :, 1] > run.cpg[window, :, 0]
+    extensor = extensor_phase(run.cpg[window])
     on_belt = run.infos["foot_force"][window] >= STANCE_FORCE_N
     durations, standing = [], []
     for leg in range(extensor.shape[1]):

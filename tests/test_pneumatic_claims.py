@@ -177,7 +177,7 @@ def stance_share_in_extensor_phase(run: Rollout, seconds: float = 10.0) -> np.nd
     extensor phase (f(RG-E) > f(RG-F) at the end of the env step the sample belongs to)."""
     per_step = int(round(run.step_dt / run.sample_dt))
     steps = int(seconds / run.step_dt)
-    extensor = np.repeat(run.cpg[-steps:, :, 1] > run.cpg[-steps:, :, 0], per_step, axis=0)
+    extensor = np.repeat(extensor_phase(run.cpg[-steps:]), per_step, axis=0)
     contact = run.contacts[: len(run.cpg) * per_step][-steps * per_step :]
     return (contact & extensor).sum(axis=0) / np.maximum(contact.sum(axis=0), 1)
 

@@ -70,7 +70,8 @@ def extensor_phase(cpg: np.ndarray) -> np.ndarray:
 
     The neural stance: the seed's Figs. 8 and 10 read the gait of the CPGs from their RG outputs.
     """
-    return np.asarray(cpg)[..., 1] > np.asarray(cpg)[..., 0]
+    cpg = np.asarray(cpg)
+    return cpg[..., 1] > cpg[..., 0]
 
 
 CPG_INITS = ("in_phase", "perturbed")
@@ -153,8 +154,7 @@ class PneumaticQuadrupedController(ControllerWrapper):
 
     def leg_feedback(self, load_gain: float) -> np.ndarray:
         """(legs,) eq. A5 with the stance gate of the lab's code."""
-        f = self._outputs[:, _RG]
-        stance = self.quadruped.foot_contact() & (f[:, 1] > f[:, 0])  # foot switch >= 5 N, extensor leads
+        stance = self.quadruped.foot_contact() & extensor_phase(self._outputs[:, _RG])  # foot switch >= 5 N
         sigmoid = 1.0 / (1.0 + np.exp(-(self.quadruped.leg_load - LOAD_CENTRE_N) * load_gain))
         return np.where(stance, sigmoid, 0.0)
 

@@ -22,7 +22,7 @@ from typing import Any
 
 from bioloco_gym.envs.mjcf import mjcf_header
 from bioloco_gym.envs.pneumatics import MuscleParams
-from bioloco_gym.validation import require_choice
+from bioloco_gym.validation import non_negative, require_choice
 
 LEG_NAMES: tuple[str, ...] = ("LF", "RF", "LH", "RH")
 #: Radius of the spherical feet (m).
@@ -195,8 +195,7 @@ class PneumaticTorso:
         require_choice("string_ends", self.string_ends, STRING_ENDS)
         if not 0.0 <= self.string_spread <= 1.0:
             raise ValueError(f"string_spread must lie in [0, 1], got {self.string_spread}")
-        if not (math.isfinite(self.roll_damping) and self.roll_damping >= 0):
-            raise ValueError(f"roll_damping must be a finite number >= 0, got {self.roll_damping}")
+        non_negative("roll_damping", self.roll_damping)
 
 
 @dataclass(frozen=True, kw_only=True)
