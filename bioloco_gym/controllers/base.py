@@ -61,7 +61,7 @@ class ParamMap:
         action = np.asarray(action, dtype=np.float64)
         if action.shape != (len(self.specs),):
             raise ValueError(f"action must have shape ({len(self.specs)},), got {action.shape}")
-        if not np.all(np.isfinite(action)):
+        if not np.isfinite(action).all():
             raise ValueError("action holds NaN or infinite values")
         return self._low + self._span * 0.5 * (np.minimum(np.maximum(action, -1.0), 1.0) + 1.0)
 

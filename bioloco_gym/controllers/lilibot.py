@@ -125,14 +125,18 @@ class LilibotController(ControllerWrapper):
         return self.lilibot.foot_force / self.lilibot.grf_scale
 
     def control_tick(self, values: np.ndarray) -> np.ndarray:
-        mi, gamma, hip_amp, knee_amp, vest_gain = values
+        # Python floats: the scalar arithmetic below is cheaper on them than on numpy scalars, and exact alike.
+        mi, gamma, hip_amp, knee_amp, vest_gain = values.tolist()
         a = self.grf_filter
         self._grf = a * self._measured_grf() + (1.0 - a) * self._grf
         self._outputs = so2_step(
             self._outputs, self.so2, self._grf, mi=mi, feedback_gain=gamma if self.feedback else 0.0
         )
-        hip = hip_amp * self._outputs[:, 0]
-        knee = knee_amp * self._outputs[:, 1]
+        # Written straight into the held command (hip 1 stays 0): views of the hip-2 and knee entries.
+        ctrl = self._ctrl
+        hip, knee = ctrl[1::3], ctrl[2::3]
+        np.multiply(self._outputs[:, 0], hip_amp, out=hip)
+        np.multiply(self._outputs[:, 1], knee_amp, out=knee)
         if self.vestibular:
             roll, pitch = self.lilibot.inclination
             self._reflex_state, offsets = vestibular_step(
@@ -144,11 +148,8 @@ class LilibotController(ControllerWrapper):
                 self._pitch_side,
                 gain=vest_gain,
             )
-            hip = hip + self._extension_hip_sign * offsets[:, 0]
-            knee = knee + offsets[:, 1]
-        ctrl = self._ctrl
-        ctrl[1::3] = hip
-        ctrl[2::3] = knee
+            hip += self._extension_hip_sign * offsets[:, 0]
+            knee += offsets[:, 1]
         return ctrl
 
     def controller_observation(self) -> np.ndarray:

@@ -167,7 +167,7 @@ class PneumaticQuadrupedController(ControllerWrapper):
         return self._network[1], self._network[2]
 
     def control_tick(self, values: np.ndarray) -> np.ndarray:
-        drive, gain, alpha, beta, load_gain = (float(v) for v in values)
+        drive, gain, alpha, beta, load_gain = values.tolist()
         params, coupling = self._network_for(drive, gain if self.feedback else 0.0, alpha, beta)
         self._feedback = self.leg_feedback(float(load_gain))
         outputs: np.ndarray | None = self._outputs  # f(V) of the current state, known from the last tick

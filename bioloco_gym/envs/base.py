@@ -138,12 +138,14 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._init_qpos = self.data.qpos.copy()
         self._init_qvel = self.data.qvel.copy()
         self._disturbed_qpos, self._disturbed_qvel = _hinge_and_free_coordinates(model)
+        self._warning_counters = self._watch_warnings()
 
         n_samples = clock.samples_per_tick * clock.ticks_per_step
         self._sampled_adr = np.zeros(0, dtype=int)
         self._sensor_noise = 0.0
         self._sensor_buf = np.zeros((n_samples, 0))
         self._noise_buf = np.zeros((n_samples, 0))
+        self._latest_sample = np.zeros(0)
         self._force_buf = np.zeros((n_samples, self.nu))
         self._velocity_buf = np.zeros((n_samples, self.nu))
         self._sample_index = 0
@@ -229,7 +231,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         action = np.asarray(action, dtype=np.float64)
         if action.shape != self.action_space.shape:
             raise ValueError(f"action must have shape {self.action_space.shape}, got {action.shape}")
-        if not np.all(np.isfinite(action)):
+        if not np.isfinite(action).all():  # the method: np.all's dispatch costs more than the check
             raise ValueError("action holds NaN or infinite values")
         return action
 
@@ -259,7 +261,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             velocity_buf[i] = velocities
             i += 1
         self._sample_index = i
-        self._on_tick(sensor_buf[i - 1] + self._noise_buf[i - 1])
+        self._on_tick(np.add(sensor_buf[i - 1], self._noise_buf[i - 1], out=self._latest_sample))
         # A reset by MuJoCo (bad accelerations) restarts the clock: a tick that did not advance it by its full
         # length is the cheap sign, checked every tick so that a controller stops driving a broken state.
         if abs(float(data.time) - tick_start - self.tick_dt) > self._time_tolerance:
@@ -283,6 +285,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._sensor_noise = float(noise_std)
         self._sensor_buf = np.zeros((n_samples, len(self._sampled_adr)))
         self._noise_buf = np.zeros_like(self._sensor_buf)
+        self._latest_sample = np.zeros(len(self._sampled_adr))
 
     def observation_box(self, size: int) -> spaces.Box:
         """The observation space of ``size`` elements within the clip limit."""
@@ -294,23 +297,39 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             obs = np.nan_to_num(obs, nan=0.0)
         return obs.astype(np.float32)
 
+    def _watch_warnings(self) -> tuple[Any, ...]:
+        """Live views of MuJoCo's bad-acceleration, -position and -velocity warning counters of ``self.data``.
+
+        Held rather than looked up each step (the lookup costs more than the check); they do not pickle, so
+        :meth:`__setstate__` makes them anew for the copy's own ``data``.
+        """
+        warnings = self.data.warning
+        return tuple(warnings[k] for k in (self._WARN_BADQACC, self._WARN_BADQPOS, self._WARN_BADQVEL))
+
+    def __getstate__(self) -> dict[str, Any]:
+        state = self.__dict__.copy()
+        del state["_warning_counters"]
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__dict__.update(state)
+        self._warning_counters = self._watch_warnings()
+
     def _physics_failed(self) -> bool:
         # MuJoCo's warning counters only grow until the next reset, so one read per step sees any bad
         # acceleration, position or velocity since the episode began (also one in an episode's first substep,
         # which the per-tick clock check cannot tell from a start).
-        warnings = self.data.warning
-        return (
-            warnings[self._WARN_BADQACC].number
-            + warnings[self._WARN_BADQPOS].number
-            + warnings[self._WARN_BADQVEL].number
-        ) > 0
+        bad_qacc, bad_qpos, bad_qvel = self._warning_counters
+        return bad_qacc.number + bad_qpos.number + bad_qvel.number > 0
 
     def begin_step(self) -> None:
         """Start the sample buffers of a new env step (called by :meth:`step` and controller wrappers)."""
         self._sample_index = 0
         self._x_start = float(self.data.qpos[0])
         if self._sensor_noise > 0:  # one draw per step, in the order the samples are taken
-            self._noise_buf[:] = self.np_random.normal(0.0, self._sensor_noise, self._noise_buf.shape)
+            # In place, and the same numbers as normal(0, std, shape), which is std times these draws.
+            self.np_random.standard_normal(out=self._noise_buf)
+            self._noise_buf *= self._sensor_noise
 
     def finish_step(self) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         """Observation, reward, termination and info at the end of an env step."""
@@ -326,7 +345,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._last_obs = obs
         fallen = self.has_fallen()
         info = self._base_info(n)
-        energy = float(np.sum(self._step_power)) * self.sample_dt
+        energy = self._step_power_sum * self.sample_dt
         terms = self.reward_terms(info["x_velocity"], energy, fallen)
         reward = float(sum(self.reward_weights[k] * v for k, v in terms.items()))
         info.update({f"reward_{k}": v for k, v in terms.items()})
@@ -340,11 +359,12 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         distance = float(self.data.qpos[0]) - self._x_start
         samples = self._sensor_buf[:n] + self._noise_buf[:n]
         self._step_power = self._power_from_samples(self._force_buf[:n], self._velocity_buf[:n])
+        self._step_power_sum = float(self._step_power.sum())
         return {
             "foot_contact": self.foot_contact(),
             "foot_contact_samples": self._contacts_from_samples(samples),
             "x_velocity": distance / (n * self.sample_dt),
-            "power": float(self._step_power.sum()) / n,
+            "power": self._step_power_sum / n,
             "fallen": False,
             "time": float(self.data.time),
             **self._extra_info(),
@@ -431,7 +451,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
 
 def roll_pitch(quat: np.ndarray) -> tuple[float, float]:
     """Roll (right side down positive) and pitch (nose down positive) of a body quaternion (w, x, y, z), rad."""
-    w, x, y, z = (float(v) for v in quat)  # scalar maths: numpy is slower on four numbers
+    w, x, y, z = quat.tolist()  # scalar maths: numpy is slower on four numbers
     roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
     pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
     return roll, pitch

@@ -133,6 +133,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         joint_ids = ids(mujoco.mjtObj.mjOBJ_JOINT, joints)
         self._qpos_idx = model.jnt_qposadr[joint_ids]
         self._qvel_idx = model.jnt_dofadr[joint_ids]
+        self._knee_qvel_idx = self._qvel_idx[2::3]
         touch = ids(mujoco.mjtObj.mjOBJ_SENSOR, [f"{leg}_foot_force" for leg in LEG_NAMES])
         self._touch_adr = model.sensor_adr[touch]
         imu_quat = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, "imu_quat")
@@ -202,7 +203,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         """
         # The knee entries only (every third actuator and joint), with the same arithmetic as motor_currents.
         current = self._current_sign[2::3] * self.data.actuator_force[2::3] / TORQUE_CONSTANT
-        velocity = self.data.qvel[self._qvel_idx[2::3]]
+        velocity = self.data.qvel[self._knee_qvel_idx]
         # Stance loads the knee in extension; the sign below makes that a positive current in the
         # right-leg frame, so the paper's k > 0 reads load as positive there.
         return np.minimum(np.maximum(_GRF_SLOPE * -current + _GRF_INTERCEPT + 1.2 * velocity, 0.0), 1.2)

@@ -35,10 +35,12 @@ class BeltSchedule:
             raise ValueError("belt speeds must be >= 0 and their times strictly increasing")
         self.keys = keys
         self.ramp_s = float(ramp_s)
+        # A constant belt skips np.interp (called every sensor sample; it returns the one speed for any t).
+        self._constant = float(keys[0, 1]) if len(keys) == 1 else None
 
     def __call__(self, t: float) -> float:
         """Belt speed (m/s) at time ``t``."""
-        speed = float(np.interp(t, self.keys[:, 0], self.keys[:, 1]))
+        speed = self._constant if self._constant is not None else float(np.interp(t, self.keys[:, 0], self.keys[:, 1]))
         return speed * min(1.0, t / self.ramp_s) if self.ramp_s > 0 else speed
 
 
