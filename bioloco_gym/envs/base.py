@@ -5,7 +5,10 @@ each env card:
 
 * physics substep: ``model.opt.timestep``;
 * sensor sample: ``substeps_per_sample`` substeps; power and foot contact are sampled at this rate, as the
-  real robots' sensor buses do (Lilibot: 180 Hz), and handed to analysis in ``info``;
+  real robots' sensor buses do (Lilibot: 180 Hz), and handed to analysis in ``info``. Where the model records
+  them (:mod:`bioloco_gym.envs.sample_history`) and nothing in the scene moves between samples, MuJoCo takes the
+  samples inside ``mj_step`` and a tick is one call; otherwise the tick steps sample by sample. Both give the same
+  samples bit for bit;
 * control tick: ``samples_per_tick`` samples; actuator commands change only at ticks. Controller wrappers
   drive the body through :meth:`MujocoBodyEnv.tick` so that a neural controller runs at its paper's rate;
 * env step: ``ticks_per_step`` ticks (``dt``); :meth:`MujocoBodyEnv.step` holds one command for all of them.
@@ -25,6 +28,8 @@ import numpy as np
 from gymnasium import spaces
 
 from bioloco_gym.assets import asset_path
+from bioloco_gym.envs.sample_history import PREFIX as HISTORY_PREFIX
+from bioloco_gym.envs.sample_history import HistoryRequest, SampleHistory, add_history_sensors
 from bioloco_gym.validation import non_negative
 
 
@@ -146,6 +151,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._sensor_buf = np.zeros((n_samples, 0))
         self._noise_buf = np.zeros((n_samples, 0))
         self._latest_sample = np.zeros(0)
+        self._history: SampleHistory | None = None
+        self._substeps_per_tick = clock.substeps_per_sample * clock.samples_per_tick
         self._force_buf = np.zeros((n_samples, self.nu))
         self._velocity_buf = np.zeros((n_samples, self.nu))
         self._sample_index = 0
@@ -243,8 +250,30 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         if self._unstable:
             return
         self._apply_command(ctrl)
-        model, data = self.model, self.data
+        data = self.data
         tick_start = float(data.time)
+        if self._history is not None:
+            # MuJoCo records the samples (sample_history): the whole tick is one call, and the sampled sensors'
+            # sensordata after it is the tick's last sample.
+            mujoco.mj_step(self.model, data, nstep=self._substeps_per_tick)
+            i = self._sample_index + self.clock.samples_per_tick
+            latest = data.sensordata.take(self._sampled_adr, out=self._latest_sample)
+        else:
+            i = self._sample_loop()
+            latest = self._sensor_buf[i - 1]
+        self._sample_index = i
+        self._on_tick(np.add(latest, self._noise_buf[i - 1], out=self._latest_sample))
+        # A reset by MuJoCo (bad accelerations) restarts the clock: a tick that did not advance it by its full
+        # length is the cheap sign, checked every tick so that a controller stops driving a broken state.
+        if abs(float(data.time) - tick_start - self.tick_dt) > self._time_tolerance:
+            self._unstable = True
+
+    def _sample_loop(self) -> int:
+        """Step one tick sample by sample, copying each sample into the buffers; returns the new sample index.
+
+        The path of envs whose scene moves between samples (:meth:`_before_substeps`) or that record no history.
+        """
+        model, data = self.model, self.data
         substeps = self.clock.substeps_per_sample
         hook = self._before_substeps if self.drives_scene else None
         sensordata, adr = data.sensordata, self._sampled_adr
@@ -260,12 +289,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             force_buf[i] = forces
             velocity_buf[i] = velocities
             i += 1
-        self._sample_index = i
-        self._on_tick(np.add(sensor_buf[i - 1], self._noise_buf[i - 1], out=self._latest_sample))
-        # A reset by MuJoCo (bad accelerations) restarts the clock: a tick that did not advance it by its full
-        # length is the cheap sign, checked every tick so that a controller stops driving a broken state.
-        if abs(float(data.time) - tick_start - self.tick_dt) > self._time_tolerance:
-            self._unstable = True
+        return i
 
     def _apply_command(self, ctrl: np.ndarray) -> None:
         """Turn a tick's command into MuJoCo controls (default: the actuator controls themselves, clipped).
@@ -286,6 +310,13 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._sensor_buf = np.zeros((n_samples, len(self._sampled_adr)))
         self._noise_buf = np.zeros_like(self._sensor_buf)
         self._latest_sample = np.zeros(len(self._sampled_adr))
+        # Sampling inside mj_step where the model records the samples and nothing in the scene moves between them.
+        records = any(self.model.sensor(i).name.startswith(HISTORY_PREFIX) for i in range(self.model.nsensor))
+        self._history = (
+            SampleHistory(self.model, self._sampled_adr, self.nu, self.clock.substeps_per_sample)
+            if records and not self.drives_scene
+            else None
+        )
 
     def observation_box(self, size: int) -> spaces.Box:
         """The observation space of ``size`` elements within the clip limit."""
@@ -336,6 +367,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         n = max(self._sample_index, 1)
         if not self._unstable and self._physics_failed():
             self._unstable = True
+        if self._history is not None and not self._unstable and self._sample_index > 0:
+            self._history.read(self.data, self._sample_index, self._sensor_buf, self._force_buf, self._velocity_buf)
         if self._unstable:
             obs = self._last_obs if self._last_obs is not None else self._clipped_observation() * 0
             info = self._base_info(n)
@@ -503,11 +536,17 @@ def body_of(env: gym.Env[Any, Any]) -> MujocoBodyEnv:
     return body
 
 
-def load_scene(robot: str, scene: str, robot_xml: str) -> mujoco.MjModel:
+def load_scene(robot: str, scene: str, robot_xml: str, *, history: HistoryRequest | None = None) -> mujoco.MjModel:
     """Compile ``envs_assets/<robot>/scene_<scene>.xml`` with ``<robot>.xml`` supplied from memory.
 
-    The scene includes the robot file by name; the generated robot MJCF is handed to MuJoCo through the
-    asset dictionary, so one scene file serves every generated variant of the robot.
+    The scene includes the robot file by name; the generated robot MJCF is handed to MuJoCo from memory, so one
+    scene file serves every generated variant of the robot. With ``history``, the model also gets the recording
+    sensors of :mod:`bioloco_gym.envs.sample_history`, with which the env samples its sensors inside ``mj_step``
+    (the physics is the same: sensors do not act on the simulation).
     """
     path = asset_path(robot, f"scene_{scene}.xml")
-    return mujoco.MjModel.from_xml_string(path.read_text(), assets={f"{robot}.xml": robot_xml.encode()})
+    if history is None:
+        return mujoco.MjModel.from_xml_string(path.read_text(), assets={f"{robot}.xml": robot_xml.encode()})
+    spec = mujoco.MjSpec.from_string(path.read_text(), include={f"{robot}.xml": robot_xml.encode()})
+    add_history_sensors(spec, history)
+    return spec.compile()

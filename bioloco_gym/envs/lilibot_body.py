@@ -35,7 +35,9 @@ Episode end: trunk below 7 cm or tilted over 60 degrees (``info["fallen"]``); un
 (``info["physics_unstable"]``). No time limit of its own: the registration sets 1000 steps (50 s).
 
 Clocks: physics 2.5 ms (implicitfast); sensors sampled every 2 substeps (200 Hz, the real robot reads
-61 signals at 180 Hz); control tick 25 ms (40 Hz, Lilibot repository rate); env step 2 ticks = 50 ms.
+61 signals at 180 Hz); control tick 25 ms (40 Hz, Lilibot repository rate); env step 2 ticks = 50 ms. On flat
+ground MuJoCo records the samples inside the step (:mod:`bioloco_gym.envs.sample_history`: the foot sensors and
+24 recording sensors for the servos' torques and speeds), so a tick is one ``mj_step`` call.
 
 Power (``info["power"]``): supply voltage times the summed servo currents, P = V Σ (|τ_j| / K_t + I_0),
 the paper's E = I V t (eq. 5) with V = 12 V, K_t = 1.78 N·m/A, I_0 = 0.04 A (XM430-W350 data sheet).
@@ -60,6 +62,7 @@ import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, roll_pitch
 from bioloco_gym.envs.lilibot_model import LEG_NAMES, LilibotDesign, knee_directions, robot_xml
+from bioloco_gym.envs.sample_history import HistoryRequest
 from bioloco_gym.validation import instance_or_default, non_negative, require_choice
 
 #: Motor torque constant (N·m/A) and standby current (A) of an XM430-W350 (the supply voltage is the servo's).
@@ -81,6 +84,8 @@ DEFAULT_TILT_SCHEDULE: tuple[tuple[float, float, float], ...] = (
 )
 
 TERRAINS = ("flat", "tilt_plane")
+#: Physics 2.5 ms, sensor samples every 2 substeps (200 Hz), control ticks every 5 samples (40 Hz), 2 ticks a step.
+CLOCK = Clock(substeps_per_sample=2, samples_per_tick=5, ticks_per_step=2)
 #: Eqs. 3-4 of the paper in this env's leg order (LF, RF, LH, RH); the paper numbers legs RF, RH, LF, LH.
 _GRF_SLOPE = np.array([-1.1, 1.1, -1.1, 1.1])
 _GRF_INTERCEPT = np.array([-0.25, -0.3, -0.3, -0.25])
@@ -117,10 +122,21 @@ class LilibotBodyEnv(MujocoBodyEnv):
             raise ValueError("tilt_schedule must be rows (time_s, pitch_deg, roll_deg) with rising times")
         self.tilt_schedule = schedule
         self.drives_scene = terrain == "tilt_plane"
-        model = load_scene("lilibot", terrain, robot_xml(leg_config, payload_kg=payload_kg, design=self.design))
+        # Where nothing in the scene moves between samples, MuJoCo records the samples (envs.sample_history).
+        history = (
+            None
+            if self.drives_scene
+            else HistoryRequest(
+                sensors=tuple(f"{leg}_foot_force" for leg in LEG_NAMES),
+                actuators=3 * len(LEG_NAMES),
+                substeps_per_step=CLOCK.substeps_per_step,
+            )
+        )
+        xml = robot_xml(leg_config, payload_kg=payload_kg, design=self.design)
+        model = load_scene("lilibot", terrain, xml, history=history)
         super().__init__(
             model=model,
-            clock=Clock(substeps_per_sample=2, samples_per_tick=5, ticks_per_step=2),
+            clock=CLOCK,
             render_mode=render_mode,
             target_speed=target_speed,
             reset_noise_scale=reset_noise_scale,
