@@ -7,6 +7,8 @@ import json
 import os
 import sys
 
+from bioloco_gym.rl.config import VEC_ENVS
+
 
 def _bench_gaits(args: argparse.Namespace) -> None:
     from bioloco_gym.bench.gaits import bench_gaits
@@ -59,6 +61,7 @@ def _train(args: argparse.Namespace) -> None:
         timesteps=args.timesteps,
         seed=args.seed,
         n_envs=args.n_envs,
+        vec_env=args.vec_env,
         eval_freq=args.eval_freq,
         eval_episodes=args.eval_episodes,
         progress_bar=not args.no_progress,
@@ -156,6 +159,7 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--timesteps", type=int)
     train.add_argument("--seed", type=int, default=0)
     train.add_argument("--n-envs", type=int)
+    train.add_argument("--vec-env", choices=VEC_ENVS, default="dummy", help="one process, or one per env (as RL Zoo)")
     train.add_argument("--out", default="runs/ppo_lilibot")
     train.add_argument("--eval-freq", type=int, default=10_000)
     train.add_argument("--eval-episodes", type=int, default=2)

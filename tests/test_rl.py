@@ -148,3 +148,30 @@ def test_bad_algo_and_env_raise_value_errors():
         load_config("dqn", "BioLoco/Lilibot-v0")
     with pytest.raises(ValueError, match="Lilibot-v0"):
         load_config("ppo", "BioLoco/Nope-v0")
+
+
+def test_envs_in_worker_processes_give_the_same_rollouts_as_in_one():
+    from dataclasses import replace
+
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    from bioloco_gym.rl.train import make_vec
+
+    config = replace(load_config("ppo", "BioLoco/Lilibot-v0"), n_envs=2)
+    one, pool = make_vec(config, seed=3, vec_env="dummy"), make_vec(config, seed=3, vec_env="subproc")
+    try:
+        assert isinstance(pool, SubprocVecEnv)
+        assert np.array_equal(one.reset(), pool.reset())
+        actions = np.stack([np.full(one.action_space.shape, 0.5), np.full(one.action_space.shape, -0.5)])
+        for _ in range(20):
+            obs_one, reward_one, _, _ = one.step(actions)
+            obs_pool, reward_pool, _, _ = pool.step(actions)
+            assert np.array_equal(obs_one, obs_pool)
+            # DummyVecEnv keeps rewards as float32, SubprocVecEnv as the env's float64: the same at float32.
+            assert np.array_equal(reward_one, reward_pool.astype(np.float32))
+        assert not np.array_equal(obs_one[0], obs_one[1])  # the two envs did differ
+    finally:
+        one.close()
+        pool.close()
+    with pytest.raises(ValueError, match="subproc"):
+        make_vec(config, seed=0, vec_env="threads")

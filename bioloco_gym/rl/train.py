@@ -15,19 +15,31 @@ from typing import Any
 import gymnasium as gym
 
 from bioloco_gym.rl.callbacks import GaitEvalCallback
-from bioloco_gym.rl.config import RunConfig, load_config
+from bioloco_gym.rl.config import VEC_ENVS, RunConfig, load_config
+from bioloco_gym.validation import require_choice
 
 
-def make_vec(config: RunConfig, seed: int) -> Any:
-    """The sync-vectorised training envs (process pools do not pay on two cores)."""
+def make_vec(config: RunConfig, seed: int, vec_env: str = "dummy") -> Any:
+    """The training envs: stepped in turn in this process (``dummy``), or each in its own process (``subproc``).
+
+    The env step is Python-bound (README, Benchmarks), so on a machine with cores to spare ``subproc`` multiplies the
+    sampling rate; on two cores the process pool does not pay. Both give the same rollouts for one seed.
+
+    Raises:
+        ValueError: on an unknown ``vec_env``.
+    """
     from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
-    import bioloco_gym  # noqa: F401  (registers the ids)
+    require_choice("vec_env", vec_env, VEC_ENVS)
 
     def make() -> gym.Env[Any, Any]:
+        import bioloco_gym  # noqa: F401  (registers the ids, also in a worker process)
+
         return gym.make(config.env_id, max_episode_steps=config.max_episode_steps, **config.env_kwargs)
 
-    return make_vec_env(make, n_envs=config.n_envs, seed=seed)
+    vec_env_cls = SubprocVecEnv if vec_env == "subproc" else DummyVecEnv
+    return make_vec_env(make, n_envs=config.n_envs, seed=seed, vec_env_cls=vec_env_cls)
 
 
 def train(
@@ -38,6 +50,7 @@ def train(
     timesteps: int | None = None,
     seed: int = 0,
     n_envs: int | None = None,
+    vec_env: str = "dummy",
     eval_freq: int = 10_000,
     eval_episodes: int = 2,
     eval_seconds: float = 20.0,
@@ -47,11 +60,12 @@ def train(
     """Train and save; returns the final gait evaluation summary.
 
     Raises:
-        ValueError: on an unknown algorithm or env id (from :func:`load_config`).
+        ValueError: on an unknown algorithm or env id (from :func:`load_config`), or ``vec_env`` (:func:`make_vec`).
     """
     from stable_baselines3 import PPO, SAC
     from stable_baselines3.common.vec_env import VecNormalize
 
+    require_choice("vec_env", vec_env, VEC_ENVS)
     config = load_config(algo, env_id, conf_dir)
     if n_envs is not None:
         config = replace(config, n_envs=n_envs)
@@ -61,7 +75,7 @@ def train(
     out.mkdir(parents=True, exist_ok=True)
     (out / "config.yaml").write_text(config.to_yaml() + f"seed: {seed}\n")
 
-    venv = make_vec(config, seed)
+    venv = make_vec(config, seed, vec_env)
     if config.normalize:
         venv = VecNormalize(venv, gamma=config.algo_kwargs.get("gamma", 0.99))
     cls = {"ppo": PPO, "sac": SAC}[algo]
