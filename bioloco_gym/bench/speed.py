@@ -4,7 +4,9 @@ The ratio that matters (ARCHITECTURE.md section 5) is physics steps per second i
 physics steps per second of a bare ``mj_step`` loop on the same compiled model, both timed in turn within each
 repeat; every figure is a median over ``repeats``. The bare loop replays the env's own trajectory (its start
 state and the controls it held), because the cost of a MuJoCo step depends on the state: a standing robot has
-other contacts than a walking one.
+other contacts than a walking one. The model is the env's own: where the env samples inside ``mj_step``
+(:mod:`bioloco_gym.envs.sample_history`), it carries the recording sensors, which make a bare step a few per cent
+dearer (Lilibot: ~4 %), so the ratio there is that much kinder than against the model without them.
 """
 
 from __future__ import annotations
