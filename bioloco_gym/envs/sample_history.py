@@ -14,10 +14,11 @@ The ring records every substep rather than using MuJoCo's ``interval`` sampling,
 by comparing the accumulated ``data.time`` with multiples of the interval, and the rounding of the accumulated time
 shifts a sample by a substep now and then (measured: in most env steps of a 150 s Lilibot run).
 
-The decoding below relies on the layout of a history block in ``mjData.history`` (MuJoCo 3.5 and later): two header
+The decoding below relies on the layout of a history block in ``mjData.history`` (as of MuJoCo 4.1): two header
 values, the second the index of the newest entry, then ``nsample`` times, then ``nsample`` values (scalar sensors).
 :meth:`SampleHistory.read` checks the newest entry's time against ``data.time`` every call, so a change of layout
-raises instead of handing on wrong samples.
+raises instead of handing on wrong samples. A MuJoCo without sensor history (an older release) builds the models without
+the recording sensors, and the envs sample in the Python loop (:data:`AVAILABLE`).
 """
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+#: Whether this MuJoCo keeps sensor histories (``nsample``); without them the envs sample in the Python loop.
+AVAILABLE: bool = hasattr(mujoco.MjsSensor, "nsample")
 #: Name prefix of the recording sensors of the actuators: ``sampled/force/<i>``, ``sampled/velocity/<i>``.
 PREFIX = "sampled/"
 
