@@ -14,9 +14,9 @@ from bioloco_gym.validation import require_choice
 
 ALGOS = ("ppo", "sac")
 #: Zoo keys that configure the run rather than the algorithm's constructor.
+RUN_KEYS = ("n_envs", "n_timesteps", "policy", "normalize")
 #: Vectorisation of the training envs, named as RL Zoo's ``--vec-env``: one process (``dummy``) or one per env.
 VEC_ENVS = ("dummy", "subproc")
-RUN_KEYS = ("n_envs", "n_timesteps", "policy", "normalize")
 
 
 @dataclass(frozen=True)
