@@ -20,6 +20,14 @@ def test_belt_schedule_ramps_and_interpolates():
             BeltSchedule(bad)
 
 
+def test_a_constant_belt_gives_the_speeds_of_the_same_schedule_as_keyframes():
+    # The constant schedule skips np.interp; a two-key schedule with one speed goes through it.
+    constant, keyed = BeltSchedule(0.37), BeltSchedule([(0.0, 0.37), (100.0, 0.37)])
+    times = np.linspace(0.0, 50.0, 2001)
+    assert [constant(t) for t in times] == [keyed(t) for t in times]
+    assert constant(0.5) == pytest.approx(0.37 * 0.25) and constant(3.0) == 0.37
+
+
 def test_treadmill_belt_follows_schedule():
     env = gym.make("BioLoco/DACBOTBody-v0", belt_speed=0.3)
     env.reset(seed=0)
