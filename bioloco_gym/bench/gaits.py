@@ -207,6 +207,11 @@ def _fmt(x: Any, digits: int = 2) -> str:
     return str(x)
 
 
+def _run_order(result: dict[str, Any]) -> tuple[str, str, int]:
+    """Sort key of the report's rows: env, condition, seed."""
+    return result["env_id"], result["condition"], result["seed"]
+
+
 def _label_counts(runs: list[dict[str, Any]], key: str) -> str:
     """``"pace 2/3, irregular 1/3"``: how many of ``runs`` have each value of ``key`` ("-" if none has one)."""
     labels = [r.get(key) for r in runs]
@@ -223,7 +228,7 @@ def _summary(results: list[dict[str, Any]]) -> list[str]:
         "|---|---|---|---|---|---|",
     ]
     groups: dict[tuple[str, str], list[dict[str, Any]]] = {}
-    for r in sorted(results, key=lambda r: (r["env_id"], r["condition"], r["seed"])):
+    for r in sorted(results, key=_run_order):
         groups.setdefault((r["env_id"], r["condition"]), []).append(r)
     for (env_id, condition), runs in groups.items():
         counts, cpg_counts = _label_counts(runs, "label"), _label_counts(runs, "cpg_label")
@@ -264,7 +269,7 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
         "| CPG gait [paper] | fell |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    for r in sorted(results, key=lambda r: (r["env_id"], r["condition"], r["seed"])):
+    for r in sorted(results, key=_run_order):
 
         def paper(key: str, p: dict[str, Any] = r["paper"]) -> str:
             return f" [{_fmt(p[key])}]" if key in p else ""
