@@ -42,10 +42,8 @@ def _bench_speed(args: argparse.Namespace) -> None:
 def _render(args: argparse.Namespace) -> None:
     from bioloco_gym.bench.render import render_video
 
-    if args.policy != "hand-tuned":
-        raise SystemExit("only --policy hand-tuned is available yet")
     kwargs = json.loads(args.env_kwargs) if args.env_kwargs else {}
-    print(render_video(args.env_id, args.out, seconds=args.seconds, seed=args.seed, **kwargs))
+    print(render_video(args.env_id, args.out, policy=args.policy, seconds=args.seconds, seed=args.seed, **kwargs))
 
 
 def _train(args: argparse.Namespace) -> None:
@@ -119,74 +117,91 @@ def _list(_: argparse.Namespace) -> None:
         print(env_id)
 
 
+class _DefaultsHelp(argparse.HelpFormatter):
+    """Help lines end with the option's default, where it has one worth showing (not None or a bare flag's False)."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        hidden = action.default is None or action.default is False or action.default == argparse.SUPPRESS
+        if hidden or "%(default)" in text or not action.option_strings:
+            return text
+        return f"{text} (default: %(default)s)"
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``bioloco``."""
     parser = argparse.ArgumentParser(prog="bioloco", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
 
     bench = sub.add_parser("bench", help="benchmarks").add_subparsers(dest="bench", required=True)
-    gaits = bench.add_parser("gaits", help="gait-emergence benchmark (report with gait diagrams)")
-    gaits.add_argument("--out", default="bench_out/gaits")
+    gaits = bench.add_parser(
+        "gaits", help="gait-emergence benchmark (report with gait diagrams)", formatter_class=_DefaultsHelp
+    )
+    gaits.add_argument("--out", default="bench_out/gaits", help="folder for report.md, results.json/.csv, figures")
     gaits.add_argument("--env", action="append", help="env id (repeatable; default: all controller envs)")
     gaits.add_argument("--quick", action="store_true", help="one seed, 20 s per run")
-    gaits.add_argument("--seeds", type=int, nargs="*")
-    gaits.add_argument("--seconds", type=float)
-    gaits.add_argument("--workers", type=int, default=os.cpu_count() or 1)
-    gaits.add_argument("--backend", choices=["process", "ray"], default="process")
+    gaits.add_argument("--seeds", type=int, nargs="*", help="seeds per condition (default 0 1 2; --quick: 0)")
+    gaits.add_argument("--seconds", type=float, help="simulated seconds per run (default 30; --quick: 20)")
+    gaits.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel runs")
+    gaits.add_argument("--backend", choices=["process", "ray"], default="process", help="how runs are spread")
     gaits.set_defaults(func=_bench_gaits)
 
-    speed = bench.add_parser("speed", help="env throughput against raw mj_step")
-    speed.add_argument("--env", action="append")
-    speed.add_argument("--out", default="bench_out/speed.json")
-    speed.add_argument("--steps", type=int, default=500)
-    speed.add_argument("--repeats", type=int, default=5)
-    speed.add_argument("--vec", type=int, nargs="*", default=[1, 4, 16])
-    speed.add_argument("--vec-steps", type=int, default=100)
+    speed = bench.add_parser("speed", help="env throughput against raw mj_step", formatter_class=_DefaultsHelp)
+    speed.add_argument("--env", action="append", help="env id (repeatable; default: every registered id)")
+    speed.add_argument("--out", default="bench_out/speed.json", help="JSON of the table")
+    speed.add_argument("--steps", type=int, default=500, help="env steps per timed repeat")
+    speed.add_argument("--repeats", type=int, default=5, help="timed repeats (the best is reported)")
+    speed.add_argument("--vec", type=int, nargs="*", default=[1, 4, 16], help="vector env sizes to time")
+    speed.add_argument("--vec-steps", type=int, default=100, help="vector steps per size")
     speed.set_defaults(func=_bench_speed)
 
-    render = sub.add_parser("render", help="headless MP4 of an env")
-    render.add_argument("env_id")
-    render.add_argument("--policy", default="hand-tuned")
-    render.add_argument("--seconds", type=float, default=10.0)
-    render.add_argument("--seed", type=int, default=0)
-    render.add_argument("--out", default="run.mp4")
+    render = sub.add_parser("render", help="headless MP4 of an env", formatter_class=_DefaultsHelp)
+    render.add_argument("env_id", help="a registered id (bioloco list)")
+    render.add_argument("--policy", default="hand-tuned", help="'hand-tuned', a run folder, or a shipped agent name")
+    render.add_argument("--seconds", type=float, default=10.0, help="simulated seconds")
+    render.add_argument("--seed", type=int, default=0, help="reset seed")
+    render.add_argument("--out", default="run.mp4", help="MP4 to write")
     render.add_argument("--env-kwargs", help='JSON, e.g. \'{"leg_config": "inward"}\'')
     render.set_defaults(func=_render)
 
-    train = sub.add_parser("train", help="train an SB3 agent with the hyperparameters of agents/")
-    train.add_argument("--algo", choices=["ppo", "sac"], default="ppo")
-    train.add_argument("--env", default="BioLoco/Lilibot-v0")
-    train.add_argument("--timesteps", type=int)
-    train.add_argument("--seed", type=int, default=0)
-    train.add_argument("--n-envs", type=int)
+    train = sub.add_parser(
+        "train", help="train an SB3 agent with the hyperparameters of agents/", formatter_class=_DefaultsHelp
+    )
+    train.add_argument("--algo", choices=["ppo", "sac"], default="ppo", help="agents/<algo>.yml holds its settings")
+    train.add_argument("--env", default="BioLoco/Lilibot-v0", help="env id (an entry of agents/envs.yml)")
+    train.add_argument("--timesteps", type=int, help="env steps (default: the hyperparameter file's)")
+    train.add_argument("--seed", type=int, default=0, help="training seed")
+    train.add_argument("--n-envs", type=int, help="parallel training envs (default: the hyperparameter file's)")
     train.add_argument("--vec-env", choices=VEC_ENVS, default="dummy", help="one process, or one per env (as RL Zoo)")
-    train.add_argument("--out", default="runs/ppo_lilibot")
-    train.add_argument("--eval-freq", type=int, default=10_000)
-    train.add_argument("--eval-episodes", type=int, default=2)
+    train.add_argument("--out", default="runs/ppo_lilibot", help="run folder: model, config, statistics, logs")
+    train.add_argument("--eval-freq", type=int, default=10_000, help="env steps between evaluations")
+    train.add_argument("--eval-episodes", type=int, default=2, help="episodes per evaluation")
     train.add_argument("--threads", type=int, default=1, help="torch threads")
-    train.add_argument("--no-progress", action="store_true")
+    train.add_argument("--no-progress", action="store_true", help="no progress bar")
     train.set_defaults(func=_train)
 
-    evaluate = sub.add_parser("evaluate", help="speed, cost of transport, gait, convergence, falls")
-    evaluate.add_argument("--env", default="BioLoco/Lilibot-v0")
+    evaluate = sub.add_parser(
+        "evaluate", help="speed, cost of transport, gait, convergence, falls", formatter_class=_DefaultsHelp
+    )
+    evaluate.add_argument("--env", default="BioLoco/Lilibot-v0", help="env id")
     evaluate.add_argument(
         "--policy",
         action="append",
         default=None,
-        help="'hand-tuned', a run folder, or a shipped agent name (repeatable)",
+        help="'hand-tuned' (the default), a run folder, or a shipped agent name (repeatable)",
     )
-    evaluate.add_argument("--seeds", type=int, nargs="*", default=[0, 1, 2, 3, 4])
-    evaluate.add_argument("--seconds", type=float, default=20.0)
-    evaluate.add_argument("--env-kwargs")
+    evaluate.add_argument("--seeds", type=int, nargs="*", default=[0, 1, 2, 3, 4], help="one episode per seed")
+    evaluate.add_argument("--seconds", type=float, default=20.0, help="simulated seconds per episode")
+    evaluate.add_argument("--env-kwargs", help="JSON, e.g. '{\"payload_kg\": 1.25}'")
     evaluate.add_argument("--gait-diagram", help="folder for one gait diagram per policy")
     evaluate.add_argument("--json", help="write the table as JSON")
     evaluate.set_defaults(func=_evaluate)
 
-    curves = sub.add_parser("plot-curves", help="learning curves from TensorBoard logs")
+    curves = sub.add_parser("plot-curves", help="learning curves from TensorBoard logs", formatter_class=_DefaultsHelp)
     curves.add_argument("--run", action="append", required=True, help="NAME=RUN_DIR (repeatable)")
-    curves.add_argument("--tag", default="gait/speed")
-    curves.add_argument("--reference", type=float)
-    curves.add_argument("--out", default="curves.png")
+    curves.add_argument("--tag", default="gait/speed", help="TensorBoard scalar to plot")
+    curves.add_argument("--reference", type=float, help="a horizontal line, e.g. the hand-tuned value")
+    curves.add_argument("--out", default="curves.png", help="figure to write")
     curves.set_defaults(func=_plot_curves)
 
     sub.add_parser("list", help="registered env ids").set_defaults(func=_list)

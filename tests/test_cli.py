@@ -149,3 +149,42 @@ def test_ray_backend_gives_the_same_results_as_the_process_pool(tmp_path):
     pool = json.loads((tmp_path / "pool" / "results.json").read_text())
     ray_results = json.loads((tmp_path / "ray" / "results.json").read_text())
     assert pool == ray_results and len(pool) == 8
+
+
+def test_render_a_shipped_agent(tmp_path):
+    from bioloco_gym.bench.render import render_video
+
+    out = render_video("BioLoco/Lilibot-v0", tmp_path / "agent.mp4", policy="ppo_lilibot", seconds=1.0)
+    import imageio.v2 as imageio
+
+    reader = imageio.get_reader(out)
+    assert reader.count_frames() >= 15
+    reader.close()
+
+
+@pytest.mark.parametrize("policy", ["no_such_agent", "ppo_dacbot"])  # unknown; trained on other observations
+def test_render_with_an_unusable_policy_is_a_clear_error_and_writes_nothing(tmp_path, policy):
+    from bioloco_gym.bench.render import render_video
+
+    with pytest.raises(ValueError, match="ppo_lilibot" if policy == "no_such_agent" else "trained on"):
+        render_video("BioLoco/Lilibot-v0", tmp_path / "x.mp4", policy=policy, seconds=1.0)
+    assert not (tmp_path / "x.mp4").exists()
+
+
+def _options_of(parser):
+    import argparse
+
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for name, sub in action.choices.items():
+                yield from ((f"{name} {path}", a) for path, a in _options_of(sub))
+        elif action.option_strings and action.dest != "help":
+            yield action.option_strings[0], action
+
+
+def test_every_cli_option_says_what_it_does():
+    from bioloco_gym.cli import build_parser
+
+    options = list(_options_of(build_parser()))
+    assert len(options) > 30
+    assert not [path for path, action in options if not action.help], "options without help"
