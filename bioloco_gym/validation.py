@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from typing import TypeVar
+
+import numpy as np
 
 T = TypeVar("T")
 
@@ -22,6 +24,39 @@ def require_choice(name: str, value: object, choices: Iterable[str]) -> None:
         raise ValueError(f"{name} must be one of {valid}, got {value!r}")
 
 
+def flag(name: str, value: object) -> bool:
+    """``value`` if it is a bool, otherwise a ``ValueError``.
+
+    A switch such as ``feedback`` takes True or False only: a string "False" (from a config file or a command
+    line) would otherwise be truthy and switch the mechanism on.
+
+    Args:
+        name: The argument's name, as the user typed it.
+        value: What the user passed.
+    """
+    if not isinstance(value, bool | np.bool_):
+        raise ValueError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
+def finite_number(name: str, value: object, requirement: str = "") -> float:
+    """``value`` as a float, or a ``ValueError`` unless it is a finite real number (not a bool or a string).
+
+    Args:
+        name: The argument's name, as the user typed it.
+        value: What the user passed.
+        requirement: The range the caller checks next (e.g. ">= 0"), named in the message.
+    """
+    number = (
+        float(value)
+        if isinstance(value, int | float | np.integer | np.floating) and not isinstance(value, bool)
+        else math.nan
+    )
+    if not math.isfinite(number):
+        raise ValueError(f"{name} must be a finite number{' ' + requirement if requirement else ''}, got {value!r}")
+    return number
+
+
 def non_negative(name: str, value: object) -> float:
     """``value`` as a float, or a ``ValueError`` unless it is a finite number >= 0.
 
@@ -29,13 +64,44 @@ def non_negative(name: str, value: object) -> float:
         name: The argument's name, as the user typed it.
         value: What the user passed.
     """
-    try:
-        number = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        number = float("nan")
-    if not (math.isfinite(number) and number >= 0):
+    number = finite_number(name, value, ">= 0")
+    if number < 0:
         raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
     return number
+
+
+def non_negative_pair(name: str, value: object) -> tuple[float, float]:
+    """``value`` as a (left, right) pair of floats, or a ``ValueError`` unless it is two finite numbers >= 0.
+
+    Args:
+        name: The argument's name, as the user typed it.
+        value: What the user passed.
+    """
+    if isinstance(value, str) or not isinstance(value, Iterable) or len(pair := list(value)) != 2:
+        raise ValueError(f"{name} must be a (left, right) pair of finite numbers >= 0, got {value!r}")
+    left, right = (non_negative(f"{name} ({side})", v) for side, v in zip(("left", "right"), pair, strict=True))
+    return left, right
+
+
+def keyframes(name: str, value: object, columns: Sequence[str], *, strictly_rising: bool) -> np.ndarray:
+    """``value`` as a float table of rows ``(time_s, ...)``, or a ``ValueError`` naming the expected layout.
+
+    Args:
+        name: The argument's name, as the user typed it.
+        value: What the user passed: a sequence of rows.
+        columns: The name of each column, the first being the time (shown in the message).
+        strictly_rising: Times must increase from row to row (otherwise they may repeat, for a step change).
+    """
+    try:
+        table = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        table = np.empty((0, 0))
+    if table.ndim != 2 or table.shape[1] != len(columns) or len(table) == 0 or not np.isfinite(table).all():
+        raise ValueError(f"{name} must be rows ({', '.join(columns)}) of finite numbers, got {value!r}")
+    steps = np.diff(table[:, 0])
+    if np.any(steps <= 0) if strictly_rising else np.any(steps < 0):
+        raise ValueError(f"{name} must have {'strictly ' if strictly_rising else ''}rising times, got {value!r}")
+    return table
 
 
 def instance_or_default(name: str, value: object, cls: type[T]) -> T:

@@ -1,5 +1,6 @@
 """ARCHITECTURE.md section 3, over every registered id."""
 
+import ast
 import pickle
 import warnings
 
@@ -150,14 +151,15 @@ def test_bad_kwargs_raise_value_error(kwargs, needle):
     "env_id, kwargs, needle",
     [
         ("BioLoco/DACBOT-v0", {"controller": "cpg_only"}, "adaptive"),
-        ("BioLoco/DACBOT-v0", {"belt_speed": -0.2}, "belt speeds"),
+        ("BioLoco/DACBOT-v0", {"belt_speed": -0.2}, "belt_speed"),
+        ("BioLoco/DACBOT-v0", {"belt_speed": [(0.0, 0.2), (5.0, -0.1)]}, "speeds >= 0"),
         ("BioLoco/DACBOT-v0", {"sensor_failure_time": -1.0}, "sensor_failure_time"),
         ("BioLoco/DACBOT-v0", {"sensor_filter": 1.0}, "sensor_filter"),
         ("BioLoco/DACBOT-v0", {"added_mass": (-0.1, 0.0)}, "added_mass"),
         ("BioLoco/PneumaticQuadruped-v0", {"coupling": "medium"}, "weak"),
         ("BioLoco/PneumaticQuadruped-v0", {"motor_map": "paper"}, "paper_touchdown"),
         ("BioLoco/PneumaticQuadruped-v0", {"cpg_init": "random"}, "perturbed"),
-        ("BioLoco/PneumaticQuadruped-v0", {"belt_speed": [(0.0, 1.0), (0.0, 0.5)]}, "increasing"),
+        ("BioLoco/PneumaticQuadruped-v0", {"belt_speed": [(0.0, 1.0), (0.0, 0.5)]}, "strictly rising"),
         ("BioLoco/PneumaticQuadruped-v0", {"grf_noise_n": -1.0}, "grf_noise_n"),
         ("BioLoco/DACBOT-v0", {"terrain": "flat"}, "treadmill"),
         ("BioLoco/PneumaticQuadruped-v0", {"terrain": "slope"}, "treadmill"),
@@ -167,6 +169,24 @@ def test_bad_kwargs_raise_value_error(kwargs, needle):
 def test_bad_kwargs_of_the_other_robots_raise_value_error(env_id, kwargs, needle):
     with pytest.raises(ValueError, match=needle):
         gym.make(env_id, **kwargs)
+
+
+def _keywords_of(env_id):
+    with pytest.raises(ValueError, match="valid: ") as err:
+        gym.make(env_id, no_such_keyword=1)
+    return ast.literal_eval(str(err.value).split("valid: ")[1])
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
+def test_every_keyword_turns_a_value_of_the_wrong_kind_into_a_value_error_that_names_it(env_id):
+    # Not a TypeError from deep inside the model builder, and not silently taken (a string "False" for a switch
+    # is truthy and would switch the mechanism on).
+    keywords = _keywords_of(env_id)
+    assert len(keywords) >= 8
+    for keyword in keywords:
+        for wrong in ("junk", [1.0, 2.0, 3.0], float("nan"), {"a": 1}):
+            with pytest.raises(ValueError, match=keyword):
+                gym.make(env_id, **{keyword: wrong})
 
 
 def test_coupling_kwarg_chooses_the_papers_network_for_hand_tuned():

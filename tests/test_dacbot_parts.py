@@ -15,7 +15,7 @@ def test_belt_schedule_ramps_and_interpolates():
     belt = BeltSchedule([(0.0, 0.21), (30.0, 0.21), (31.0, 0.37)], ramp_s=2.0)
     assert belt(0.0) == 0.0 and belt(1.0) == pytest.approx(0.105) and belt(10.0) == pytest.approx(0.21)
     assert belt(30.5) == pytest.approx(0.29) and belt(60.0) == pytest.approx(0.37)
-    for bad in (-0.1, [(0.0, 0.2), (0.0, 0.3)], [[1.0]]):
+    for bad in (-0.1, float("nan"), float("inf"), [(0.0, 0.2), (float("nan"), 0.3)], [(0.0, 0.2), (0.0, 0.3)], [[1.0]]):
         with pytest.raises(ValueError):
             BeltSchedule(bad)
 

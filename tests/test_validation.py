@@ -2,9 +2,18 @@
 
 from dataclasses import dataclass
 
+import numpy as np
 import pytest
 
-from bioloco_gym.validation import instance_or_default, non_negative, require_choice
+from bioloco_gym.validation import (
+    finite_number,
+    flag,
+    instance_or_default,
+    keyframes,
+    non_negative,
+    non_negative_pair,
+    require_choice,
+)
 
 
 def test_require_choice_names_every_valid_choice():
@@ -31,3 +40,39 @@ def test_non_negative_takes_finite_numbers_from_zero_up_and_names_the_argument()
     for bad in (-1e-9, float("nan"), float("inf"), "0.1x", None):
         with pytest.raises(ValueError, match="scale must be a finite number >= 0"):
             non_negative("scale", bad)
+
+
+def test_flag_takes_booleans_only():
+    assert flag("feedback", True) is True and flag("feedback", np.bool_(False)) is False
+    for bad in ("False", 0, 1, None, 0.0):
+        with pytest.raises(ValueError, match="feedback must be True or False"):
+            flag("feedback", bad)
+
+
+def test_finite_number_refuses_bools_strings_and_non_finite_values():
+    assert finite_number("speed", -0.5) == -0.5 and finite_number("speed", np.float32(2.0)) == 2.0
+    for bad in (True, "0.1", None, float("nan"), float("-inf"), [1.0]):
+        with pytest.raises(ValueError, match="speed must be a finite number in"):
+            finite_number("speed", bad, "in [0, 1]")
+
+
+def test_non_negative_pair_names_the_side_at_fault():
+    assert non_negative_pair("added_mass", (0, 0.197)) == (0.0, 0.197)
+    assert non_negative_pair("added_mass", np.array([0.1, 0.0])) == (0.1, 0.0)
+    for bad in (0.2, "ab", (0.1,), (0.1, 0.2, 0.3)):
+        with pytest.raises(ValueError, match="added_mass must be a"):
+            non_negative_pair("added_mass", bad)
+    with pytest.raises(ValueError, match=r"added_mass \(right\) must be a finite number >= 0"):
+        non_negative_pair("added_mass", (0.0, -0.1))
+
+
+def test_keyframes_checks_layout_finiteness_and_time_order():
+    table = keyframes("tilt", [(0, 0, 0), (4, 10, 0), (4, 0, 10)], ("t", "pitch", "roll"), strictly_rising=False)
+    assert table.shape == (3, 3) and table.dtype == np.float64
+    for bad in ("junk", [[1.0, 2.0]], [], [(0, 0, float("nan"))], {"a": 1}):
+        with pytest.raises(ValueError, match=r"tilt must be rows \(t, pitch, roll\)"):
+            keyframes("tilt", bad, ("t", "pitch", "roll"), strictly_rising=False)
+    with pytest.raises(ValueError, match="tilt must have rising times"):
+        keyframes("tilt", [(1, 0, 0), (0, 0, 0)], ("t", "pitch", "roll"), strictly_rising=False)
+    with pytest.raises(ValueError, match="belt must have strictly rising times"):
+        keyframes("belt", [(0, 0.2), (0, 0.3)], ("t", "v"), strictly_rising=True)

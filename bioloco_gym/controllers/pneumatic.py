@@ -60,7 +60,7 @@ from bioloco_gym.neural.two_level_cpg import (
     two_level_initial_state,
     two_level_step,
 )
-from bioloco_gym.validation import require_choice
+from bioloco_gym.validation import flag, require_choice
 
 COUPLINGS = ("weak", "strong")
 
@@ -124,7 +124,7 @@ class PneumaticQuadrupedController(ControllerWrapper):
         if not isinstance(env.unwrapped, PneumaticQuadrupedBodyEnv):
             raise TypeError("PneumaticQuadrupedController wraps a PneumaticQuadrupedBodyEnv")
         self.quadruped: PneumaticQuadrupedBodyEnv = env.unwrapped
-        self.feedback = bool(feedback)
+        self.feedback = flag("feedback", feedback)
         self.coupling = coupling
         self.motor_map = motor_map
         #: The preset ``hand_tuned`` applies: the paper's weak network or its strong one.

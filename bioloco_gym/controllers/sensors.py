@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from bioloco_gym.validation import non_negative
+
 
 class LowPass:
     """First-order recurrent low-pass neuron y_t = w_r y_{t-1} + w_i s_t (DACBOT, seed 002, eq. 1: 0.8, 0.2).
@@ -43,9 +45,7 @@ class SensorFailure:
     """
 
     def __init__(self, time_s: float | None) -> None:
-        if time_s is not None and not time_s >= 0:
-            raise ValueError(f"sensor_failure_time must be None or >= 0 s, got {time_s}")
-        self.time_s = time_s
+        self.time_s = None if time_s is None else non_negative("sensor_failure_time (s, or None)", time_s)
         self._frozen: np.ndarray | None = None
 
     def reset(self) -> None:

@@ -31,7 +31,7 @@ from bioloco_gym.assets import asset_path
 from bioloco_gym.envs.sample_history import AVAILABLE as SENSOR_HISTORY_AVAILABLE
 from bioloco_gym.envs.sample_history import PREFIX as HISTORY_PREFIX
 from bioloco_gym.envs.sample_history import HistoryRequest, SampleHistory, add_history_sensors
-from bioloco_gym.validation import non_negative
+from bioloco_gym.validation import finite_number, non_negative
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -117,9 +117,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self.reset_noise_scale = non_negative("reset_noise_scale", reset_noise_scale)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
-        if target_speed is not None and not np.isfinite(target_speed):
-            raise ValueError(f"target_speed must be a finite speed in m/s or None, got {target_speed}")
-        self.target_speed = target_speed
+        self.target_speed = None if target_speed is None else finite_number("target_speed (m/s, or None)", target_speed)
         self.model = model
         self.data = mujoco.MjData(model)
         self.clock = clock

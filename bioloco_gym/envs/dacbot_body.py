@@ -52,7 +52,7 @@ import numpy as np
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
 from bioloco_gym.envs.dacbot_model import LEG_NAMES, DacbotDesign, robot_xml
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
-from bioloco_gym.validation import instance_or_default, require_choice
+from bioloco_gym.validation import finite_number, instance_or_default, non_negative_pair, require_choice
 
 #: Paper convention offsets: hip 90 deg = vertical; knee 180 deg = straight.
 HIP_ZERO_DEG = 90.0
@@ -88,13 +88,13 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         reset_noise_scale: float = 0.0,
     ) -> None:
         require_choice("terrain", terrain, TERRAINS)
-        if contact_threshold_n <= 0:
+        if finite_number("contact_threshold_n", contact_threshold_n, "> 0") <= 0:
             raise ValueError(f"contact_threshold_n must be > 0, got {contact_threshold_n}")
         self.design = instance_or_default("design", design, DacbotDesign)
         self.belt = BeltSchedule(belt_speed)
-        self.added_mass = tuple(float(m) for m in added_mass)
-        self.elastic_band = tuple(float(k) for k in elastic_band)
-        xml = robot_xml(added_mass=self.added_mass, elastic_band=self.elastic_band, design=self.design)  # type: ignore[arg-type]
+        self.added_mass = non_negative_pair("added_mass (kg)", added_mass)
+        self.elastic_band = non_negative_pair("elastic_band (N/m)", elastic_band)
+        xml = robot_xml(added_mass=self.added_mass, elastic_band=self.elastic_band, design=self.design)
         model = load_scene("dacbot", terrain, xml)
         super().__init__(
             model=model,

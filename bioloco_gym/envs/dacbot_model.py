@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from bioloco_gym.envs.mjcf import mjcf_header
+from bioloco_gym.validation import non_negative_pair
 
 LEG_NAMES: tuple[str, ...] = ("L", "R")
 
@@ -162,12 +163,12 @@ def robot_xml(
         design: Legs, torso, frame and motors (default: the model card's).
 
     Raises:
-        ValueError: on negative masses or stiffnesses.
+        ValueError: unless the masses and stiffnesses are (left, right) pairs of finite numbers >= 0.
     """
     design = design or DacbotDesign()
     leg, torso = design.leg, design.torso
-    if min(added_mass) < 0 or min(elastic_band) < 0 or len(added_mass) != 2 or len(elastic_band) != 2:
-        raise ValueError("added_mass and elastic_band are (left, right) pairs of non-negative numbers")
+    added_mass = non_negative_pair("added_mass (kg)", added_mass)
+    elastic_band = non_negative_pair("elastic_band (N/m)", elastic_band)
     w, d, h = torso.size
     hip_z = leg.thigh + leg.shank + 0.012
     legs, tendons = [], []

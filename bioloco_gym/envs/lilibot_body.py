@@ -63,7 +63,7 @@ import numpy as np
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, roll_pitch
 from bioloco_gym.envs.lilibot_model import LEG_NAMES, LilibotDesign, knee_directions, robot_xml
 from bioloco_gym.envs.sample_history import HistoryRequest
-from bioloco_gym.validation import instance_or_default, non_negative, require_choice
+from bioloco_gym.validation import finite_number, instance_or_default, keyframes, non_negative, require_choice
 
 #: Motor torque constant (N·m/A) and standby current (A) of an XM430-W350 (the supply voltage is the servo's).
 TORQUE_CONSTANT = 1.78
@@ -115,12 +115,14 @@ class LilibotBodyEnv(MujocoBodyEnv):
         self.leg_config = leg_config
         self.knee_direction = knee_directions(leg_config)
         self.terrain = terrain
-        self.payload_kg = float(payload_kg)
+        self.payload_kg = finite_number("payload_kg", payload_kg, "in [0, 1.25]")
         self.grf_noise_n = non_negative("grf_noise_n", grf_noise_n)
-        schedule = np.asarray(tilt_schedule or DEFAULT_TILT_SCHEDULE, dtype=np.float64)
-        if schedule.ndim != 2 or schedule.shape[1] != 3 or np.any(np.diff(schedule[:, 0]) < 0):
-            raise ValueError("tilt_schedule must be rows (time_s, pitch_deg, roll_deg) with rising times")
-        self.tilt_schedule = schedule
+        self.tilt_schedule = keyframes(
+            "tilt_schedule",
+            DEFAULT_TILT_SCHEDULE if tilt_schedule is None else tilt_schedule,
+            ("time_s", "pitch_deg", "roll_deg"),
+            strictly_rising=False,
+        )
         self.drives_scene = terrain == "tilt_plane"
         # Where nothing in the scene moves between samples, MuJoCo records the samples (envs.sample_history).
         history = (
@@ -132,7 +134,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
                 substeps_per_step=CLOCK.substeps_per_step,
             )
         )
-        xml = robot_xml(leg_config, payload_kg=payload_kg, design=self.design)
+        xml = robot_xml(leg_config, payload_kg=self.payload_kg, design=self.design)
         model = load_scene("lilibot", terrain, xml, history=history)
         super().__init__(
             model=model,

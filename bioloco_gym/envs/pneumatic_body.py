@@ -66,7 +66,7 @@ from bioloco_gym.envs.pneumatic_model import (
 )
 from bioloco_gym.envs.pneumatics import mckibben_force, pressure_step, valve_open
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
-from bioloco_gym.validation import instance_or_default, non_negative, require_choice
+from bioloco_gym.validation import flag, instance_or_default, non_negative, require_choice
 
 #: Volume of one muscle (m^3): 30 mm diameter x 0.25 m, for the pneumatic power.
 MUSCLE_VOLUME = 0.15e-3
@@ -100,7 +100,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
         require_choice("terrain", terrain, TERRAINS)
         self.design = instance_or_default("design", design, PneumaticDesign)
         self.belt = BeltSchedule(belt_speed)
-        self.suspended = bool(suspended)
+        self.suspended = flag("suspended", suspended)
         self.grf_noise_n = non_negative("grf_noise_n", grf_noise_n)
         model = load_scene(
             "pneumatic_quadruped",

@@ -11,6 +11,8 @@ from collections.abc import Sequence
 import mujoco
 import numpy as np
 
+from bioloco_gym.validation import keyframes, non_negative
+
 BeltSpeed = float | Sequence[Sequence[float]]
 
 
@@ -21,18 +23,16 @@ class BeltSchedule:
     instantly moving belt is swept off its feet; the prototype needed the ramp).
 
     Raises:
-        ValueError: on negative speeds, non-increasing times or a malformed schedule.
+        ValueError: on negative or non-finite speeds or times, non-increasing times or a malformed schedule.
     """
 
     def __init__(self, speed: BeltSpeed, ramp_s: float = 2.0) -> None:
-        if isinstance(speed, int | float):
-            keys = np.array([[0.0, float(speed)]])
+        if np.ndim(speed) == 0:
+            keys = np.array([[0.0, non_negative("belt_speed (m/s)", speed)]])
         else:
-            keys = np.asarray(speed, dtype=float)
-            if keys.ndim != 2 or keys.shape[1] != 2 or len(keys) == 0:
-                raise ValueError("belt_speed must be a speed in m/s or a list of (time_s, speed_m_s) pairs")
-        if np.any(keys[:, 1] < 0) or np.any(np.diff(keys[:, 0]) <= 0):
-            raise ValueError("belt speeds must be >= 0 and their times strictly increasing")
+            keys = keyframes("belt_speed", speed, ("time_s", "speed_m_s"), strictly_rising=True)
+            if np.any(keys[:, 1] < 0):
+                raise ValueError(f"belt_speed must have speeds >= 0, got {speed!r}")
         self.keys = keys
         self.ramp_s = float(ramp_s)
         # A constant belt skips np.interp (called every sensor sample; it returns the one speed for any t).
