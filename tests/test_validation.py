@@ -76,3 +76,17 @@ def test_keyframes_checks_layout_finiteness_and_time_order():
         keyframes("tilt", [(1, 0, 0), (0, 0, 0)], ("t", "pitch", "roll"), strictly_rising=False)
     with pytest.raises(ValueError, match="belt must have strictly rising times"):
         keyframes("belt", [(0, 0.2), (0, 0.3)], ("t", "v"), strictly_rising=True)
+
+
+def test_the_mujoco_requirement_is_the_one_the_package_checks():
+    from pathlib import Path
+
+    from bioloco_gym.compat import MIN_MUJOCO, require_mujoco
+
+    pyproject = (Path(__file__).parents[1] / "pyproject.toml").read_text()  # text: tomllib is 3.11+
+    need = ".".join(map(str, MIN_MUJOCO))
+    assert f'"mujoco>={need}",' in pyproject
+    require_mujoco(need + ".0")
+    require_mujoco("4.1.0")
+    with pytest.raises(ImportError, match=f"mujoco >= {need}"):
+        require_mujoco("3.11.0")
