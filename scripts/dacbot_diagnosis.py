@@ -7,8 +7,9 @@ Prints, for the reflex controller alone (the rhythm the CPGs learn):
    (the network's role switch, controllers.md 3.3);
 2. the cadence at belt 0.21 / 0.29 / 0.37 m/s for body variants the model card lists as tried: a support frame
    that carries more of the weight, faster or slower motors, a frame stiff in z, softer or stiffer frame springs
-   in pitch and fore-aft; for the controller's sensor preprocessing (eq. 1) with less lag or none; and for a
-   role switch that asks less of the landing knee than the lab's 170 degrees.
+   in pitch and fore-aft; for the controller's sensor preprocessing (eq. 1) with less lag or none; for a
+   role switch that asks less of the landing knee than the lab's 170 degrees; and for the knees driven by the lab
+   code's three rules (``knee_control="state_machine"``) instead of their motor neurons.
 
 All runs are seed 0; the env has no random element. Numbers go on the model card (envs_assets/dacbot/README.md).
 """
@@ -38,7 +39,7 @@ BELTS = (0.21, 0.29, 0.37)
 SWITCH_KNEE_DEG = 170.0
 
 
-def reflex_run(seconds: float, belt: float, design: DacbotDesign | None = None, **kwargs: float) -> Rollout:
+def reflex_run(seconds: float, belt: float, design: DacbotDesign | None = None, **kwargs: object) -> Rollout:
     record = ("foot_reach", "foot_slip", "foot_contact", "joint_angles_deg", "reflex_stance")
     return preset_run(
         "BioLoco/DACBOT-v0", seconds, record=record, controller="reflex", belt_speed=belt, design=design, **kwargs
@@ -102,11 +103,13 @@ def switch_knee_cadence(stance_knee: float) -> str:
     return " / ".join(hz)
 
 
-def cadence(design: DacbotDesign | None, **kwargs: float) -> str:
+def cadence(design: DacbotDesign | None, *, labels: bool = False, **kwargs: object) -> str:
+    """Stride frequency (Hz) on each belt of :data:`BELTS`, 30-50 s; with ``labels``, each with its gait label."""
     hz = []
     for belt in BELTS:
         report = reflex_run(50.0, belt, design, **kwargs).gait_between(30.0, 50.0)
-        hz.append(f"{1.0 / report.period:.3f}" if report.stepping else "none")
+        text = f"{1.0 / report.period:.3f}" if report.stepping else "none"
+        hz.append(f"{text} ({report.label})" if labels else text)
     return " / ".join(hz)
 
 
@@ -153,6 +156,11 @@ def main() -> None:
         print(f"  sensor filter w_r {w_r}: {cadence(None, sensor_filter=w_r)}")
     for knee in (150.0, 130.0, 100.0):
         print(f"  roles switch once the landing knee passes {knee:.0f} deg (lab: 170): {switch_knee_cadence(knee)}")
+    # The lab code's DACBOT knee rules instead of the knee motor neurons (controllers.md 3.3), with the paper's
+    # filter and with less lag (the lab code filters its angles with 0.55 on top of its input).
+    for w_r in (0.8, 0.55, 0.3):
+        rules = cadence(None, labels=True, knee_control="state_machine", sensor_filter=w_r)
+        print(f"  knee state machine, sensor filter w_r {w_r}: {rules}")
 
 
 if __name__ == "__main__":

@@ -67,6 +67,36 @@ def test_reflex_drives_stance_hip_back_and_swing_hip_forward():
     assert l_hip < -1.0 and r_hip > 1.0 and r_knee < -1.0 and abs(l_knee) < 0.5
 
 
+def test_knee_state_machine_follows_the_labs_three_rules():
+    # controllers.md 3.3, DACBOT variant. Left leg in stance (initial), right foot off the belt (no role change).
+    params = ReflexParams(knee_control="state_machine")
+    state = reflex_initial_state(np.array([80.0, 80.0]))
+    knee_gain = params.knee_gain
+
+    def tick(r_hip: float) -> float:
+        nonlocal state
+        state, u = reflex_step(state, params, np.array([80.0, 178.0, r_hip, 150.0]), np.array([1.0, 0.0]))
+        return float(u[3])
+
+    assert tick(80.0) == 0.0  # no rule has fired yet: no command
+    assert tick(85.0) == -knee_gain  # hip forward, below Theta_A, other leg in stance: flex
+    assert tick(85.0) == -knee_gain  # hip still: keeps its command
+    assert tick(96.0) == knee_gain  # hip beyond Theta_A (95): extend
+    assert tick(97.0) == knee_gain  # beyond Theta_A and moving forward: still extend
+    assert tick(90.0) == knee_gain  # hip moving backward: extend ("holding power")
+    assert tick(92.0) == -knee_gain  # forward again below Theta_A: flex
+    # The default network drives the same knee from its motor neurons instead: a graded voltage.
+    _, u = reflex_step(
+        reflex_initial_state(np.array([80.0, 80.0])),
+        ReflexParams(),
+        np.array([80, 178, 85, 150.0]),
+        np.array([1.0, 0.0]),
+    )
+    assert abs(u[3]) not in (0.0, knee_gain)
+    with pytest.raises(ValueError, match="state_machine"):
+        ReflexParams(knee_control="rules")
+
+
 def test_reflex_aea_extends_the_swing_knee_and_contact_passes_stance():
     state, _ = _settle(reflex_initial_state(np.array([85.0, 85.0])), [85, 178, 85, 150], [1, 0])
     state, u = _settle(state, [80, 178, 100, 150], [1, 0])  # R hip beyond its AEA (95 deg)

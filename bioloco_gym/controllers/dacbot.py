@@ -31,7 +31,9 @@ Arguments (besides the body's): ``controller`` (``"adaptive"``, ``"reflex"``), `
 None: from then on the contacts read off and the joint angles freeze, as in the paper), ``feedback`` (False: the
 controller reads no sensors at all, as after a failure at t = 0), ``sensor_filter`` (the recurrent weight w_r of
 the preprocessing neuron, eq. 1, with input weight 1 - w_r; paper 0.8, i.e. a 0.22 s lag at 20 Hz; 0 = raw
-sensors; for studies of the filter's lag, see the model card).
+sensors; for studies of the filter's lag, see the model card), ``knee_control`` (``"neurons"``, default: the knees
+driven by their motor neurons like the hips, the RunBot II network of the paper's Fig. 4; ``"state_machine"``: the
+three knee rules of the lab's DACBOT code, controllers.md 3.3; measured against each other on the model card).
 
 Version history: v0, first release.
 """
@@ -72,6 +74,7 @@ class DACBOTController(ControllerWrapper):
         sensor_failure_time: float | None = None,
         feedback: bool = True,
         sensor_filter: float = 0.8,
+        knee_control: str = "neurons",
     ) -> None:
         require_choice("controller", controller, CONTROLLERS)
         if not 0.0 <= finite_number("sensor_filter", sensor_filter, "in [0, 1)") < 1.0:
@@ -87,7 +90,7 @@ class DACBOTController(ControllerWrapper):
         input_weight = round(1.0 - self.sensor_filter, 12)
         self.angle_filter = LowPass(self.sensor_filter, input_weight)
         self.contact_filter = LowPass(self.sensor_filter, input_weight)
-        self.reflex = ReflexParams()
+        self.reflex = ReflexParams(knee_control=knee_control)  # ValueError naming the choices for a bad one
         self.afdc = AFDCParams()
         self._state: ReflexState = reflex_initial_state(np.full(2, 90.0))
         self._cpg: AFDCState = afdc_initial_state(2, self.afdc)
@@ -101,6 +104,7 @@ class DACBOTController(ControllerWrapper):
             sensor_failure_time=sensor_failure_time,
             feedback=feedback,
             sensor_filter=sensor_filter,
+            knee_control=knee_control,
         )
 
     def reset_controller(self, rng: np.random.Generator) -> None:

@@ -19,10 +19,16 @@ logic runs in scalar arithmetic (two values each, cheaper than array calls).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
+
+from bioloco_gym.validation import require_choice
+
+#: How the knees are driven: ``"neurons"``, by their motor neurons like the hips (RunBot II's network); or
+#: ``"state_machine"``, by the three rules of the lab's DACBOT code (controllers.md 3.3, "DACBOT variant").
+KNEE_CONTROLS = ("neurons", "state_machine")
 
 #: Joint order of every per-joint array.
 JOINTS: tuple[str, ...] = ("L_hip", "L_knee", "R_hip", "R_knee")
@@ -45,6 +51,7 @@ class ReflexParams:
         knee_gain: G for the knee motors (1.8).
         threshold: theta_N of interneurons and motor neurons (5).
         retention: T, the per-tick retention of the neuron state (exp(-1)).
+        knee_control: A key of :data:`KNEE_CONTROLS`.
     """
 
     hip_range: tuple[float, float] = (75.0, 95.0)
@@ -58,8 +65,10 @@ class ReflexParams:
     knee_gain: float = 1.8
     threshold: float = 5.0
     retention: float = float(np.exp(-1.0))
+    knee_control: str = "neurons"
 
     def __post_init__(self) -> None:
+        require_choice("knee_control", self.knee_control, KNEE_CONTROLS)
         for name in ("hip_range", "knee_range"):
             lo, hi = getattr(self, name)
             if not lo < hi:
@@ -88,12 +97,14 @@ class ReflexState:
         stance: (2,) ground-contact neurons G_L, G_R (1 = that leg is the stance leg).
         aea: (2,) AEA receptor outputs (latched while the leg swings).
         last_hip: (2,) hip angles of the previous tick (for "moving forward").
+        knee_command: (2,) the knee state machine's command, +1 extend, -1 flex, 0 none yet (L, R).
     """
 
     neurons: np.ndarray
     stance: np.ndarray
     aea: np.ndarray
     last_hip: np.ndarray
+    knee_command: np.ndarray = field(default_factory=lambda: np.zeros(2))
 
 
 def reflex_initial_state(hip_angles: np.ndarray) -> ReflexState:
@@ -187,5 +198,28 @@ def reflex_step(
 
     knee_gain = params.knee_gain * g_hip / params.hip_gain
     voltage = np.array([g_hip, knee_gain, g_hip, knee_gain]) * (r_motor[:, 0] - r_motor[:, 1])
-    new_state = ReflexState(neurons, np.array(stance), np.array(aea), hip.copy())
+    knee_command = state.knee_command
+    if params.knee_control == "state_machine":
+        knee_command = _knee_rules(knee_command.tolist(), hips, last_hip, theta_a, stance)
+        voltage[1::2] = knee_gain * knee_command
+    new_state = ReflexState(neurons, np.array(stance), np.array(aea), hip.copy(), knee_command)
     return new_state, voltage
+
+
+def _knee_rules(
+    command: list[float], hips: list[float], last_hip: list[float], theta_a: float, stance: list[float]
+) -> np.ndarray:
+    """The lab's DACBOT knee state machine (controllers.md 3.3), applied in its order, later rules winning.
+
+    Per leg: the knee extends while its hip is beyond Theta_A; it extends ("holding power") while its hip moves
+    backward; it flexes while its hip moves forward below Theta_A and the other leg is the stance leg. Otherwise
+    it keeps its last command. Hip angles are the preprocessed ones of this and the previous tick.
+    """
+    for leg in (0, 1):
+        if hips[leg] > theta_a:
+            command[leg] = 1.0
+        if hips[leg] < last_hip[leg]:
+            command[leg] = 1.0
+        if hips[leg] > last_hip[leg] and hips[leg] < theta_a and stance[1 - leg] > 0.5:
+            command[leg] = -1.0
+    return np.array(command)
