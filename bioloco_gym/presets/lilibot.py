@@ -23,7 +23,7 @@ LILIBOT_SUN_2020 = register_preset(
             "(0.1-0.3) and in the middle of the 0.24-0.26 band where the sweep settled fastest; at 0.28 the "
             "all-elbow CPGs freeze in stance",
             "hip_amplitude": "controllers.md 5.4: VRN input 0.04 gives hip +-0.115 rad, the Lilibot demo node "
-            "+-0.2 rad; 0.18 rad lies between (modelling-notes.md prototype value)",
+            "+-0.2 rad; 0.15 rad lies between (modelling-notes.md prototype value)",
             "knee_amplitude": "controllers.md 5.4: Lilibot demo node +-0.15 rad",
             "vestibular_gain": "controllers.md 5.5: the lab's reflex weights at scale 1",
         },
