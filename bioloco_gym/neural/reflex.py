@@ -12,6 +12,10 @@ stretch receptor (A) at the hip.
 with T = exp(-1) per tick (tau = 1 tick), alpha_N = 1, theta_N = 5. Angles are in the paper's degrees: hip 90 =
 vertical and larger = forward; knee 180 = straight. U > 0 drives a hip forward and a knee into extension.
 
+The knees are driven by their motor neurons like the hips (the network of the paper's Fig. 4, the default), or,
+with ``ReflexParams(knee_control="state_machine")``, by the three rules of the lab's DACBOT code
+(:func:`knee_state_machine`), which computes the knee neurons but does not use them.
+
 Name mapping: ``extensor_gain`` = G of eq. 3 for the hips (the knees use ``knee_gain``); ``aea_threshold`` =
 Theta_A. Batch axis: none (one robot); the joint axis is vectorised, and the two legs' ground-contact and AEA
 logic runs in scalar arithmetic (two values each, cheaper than array calls).
@@ -200,13 +204,13 @@ def reflex_step(
     voltage = np.array([g_hip, knee_gain, g_hip, knee_gain]) * (r_motor[:, 0] - r_motor[:, 1])
     knee_command = state.knee_command
     if params.knee_control == "state_machine":
-        knee_command = _knee_rules(knee_command.tolist(), hips, last_hip, theta_a, stance)
+        knee_command = knee_state_machine(knee_command.tolist(), hips, last_hip, theta_a, stance)
         voltage[1::2] = knee_gain * knee_command
     new_state = ReflexState(neurons, np.array(stance), np.array(aea), hip.copy(), knee_command)
     return new_state, voltage
 
 
-def _knee_rules(
+def knee_state_machine(
     command: list[float], hips: list[float], last_hip: list[float], theta_a: float, stance: list[float]
 ) -> np.ndarray:
     """The lab's DACBOT knee state machine (controllers.md 3.3), applied in its order, later rules winning.
