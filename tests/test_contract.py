@@ -68,12 +68,19 @@ def test_same_seed_same_rollout(env_id):
 
 @pytest.mark.parametrize("env_id", ALL_IDS)
 def test_pickle_round_trip_continues_identically(env_id):
+    # Mid-episode (neural state, filters, sensor-noise generator and all) and for many steps, under changing actions:
+    # what a checkpoint or a SubprocVecEnv worker relies on.
     env = gym.make(env_id)
     env.reset(seed=1)
-    env.step(np.zeros(env.action_space.shape))
+    rng = np.random.default_rng(0)
+    for _ in range(30):
+        env.step(rng.uniform(-1, 1, env.action_space.shape))
     clone = pickle.loads(pickle.dumps(env))
-    action = np.full(env.action_space.shape, 0.3)
-    np.testing.assert_array_equal(env.step(action)[0], clone.step(action)[0])
+    for _ in range(40):
+        action = rng.uniform(-1, 1, env.action_space.shape)
+        (obs, reward, *_), (clone_obs, clone_reward, *_) = env.step(action), clone.step(action)
+        np.testing.assert_array_equal(obs, clone_obs)
+        assert reward == clone_reward
 
 
 @pytest.mark.parametrize("env_id", ALL_IDS)
