@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 #: The oldest MuJoCo the models compile on: Lilibot's servos and DACBOT's motors are ``dcmotor`` actuators, which
-#: MuJoCo 3.11 and older reject ("unrecognized element"). ``pyproject.toml`` asks for the same (a test checks).
+#: MuJoCo 3.11 and older reject ("unrecognized element"); it also keeps the sensor histories the envs sample from
+#: (``envs.sample_history``). ``pyproject.toml`` asks for the same (a test checks).
 MIN_MUJOCO = (3, 12)
 
 

@@ -11,10 +11,8 @@ import bioloco_gym  # noqa: F401  (registers the ids)
 from bioloco_gym.envs.base import load_scene
 from bioloco_gym.envs.lilibot_body import CLOCK, LilibotBodyEnv
 from bioloco_gym.envs.lilibot_model import robot_xml
-from bioloco_gym.envs.sample_history import AVAILABLE, HistoryRequest
+from bioloco_gym.envs.sample_history import HistoryRequest
 from bioloco_gym.policies import default_policy
-
-pytestmark = pytest.mark.skipif(not AVAILABLE, reason="this MuJoCo keeps no sensor history")
 
 SAMPLED = ("foot_contact_samples", "power", "x_velocity", "foot_force", "grf_knee_current")
 

@@ -28,7 +28,6 @@ import numpy as np
 from gymnasium import spaces
 
 from bioloco_gym.assets import asset_path
-from bioloco_gym.envs.sample_history import AVAILABLE as SENSOR_HISTORY_AVAILABLE
 from bioloco_gym.envs.sample_history import PREFIX as HISTORY_PREFIX
 from bioloco_gym.envs.sample_history import HistoryRequest, SampleHistory, add_history_sensors
 from bioloco_gym.validation import finite_number, non_negative
@@ -544,7 +543,7 @@ def load_scene(robot: str, scene: str, robot_xml: str, *, history: HistoryReques
     (the physics is the same: sensors do not act on the simulation).
     """
     path = asset_path(robot, f"scene_{scene}.xml")
-    if history is None or not SENSOR_HISTORY_AVAILABLE:
+    if history is None:
         return mujoco.MjModel.from_xml_string(path.read_text(), assets={f"{robot}.xml": robot_xml.encode()})
     spec = mujoco.MjSpec.from_string(path.read_text(), include={f"{robot}.xml": robot_xml.encode()})
     add_history_sensors(spec, history)

@@ -17,8 +17,8 @@ shifts a sample by a substep now and then (measured: in most env steps of a 150 
 The decoding below relies on the layout of a history block in ``mjData.history`` (as of MuJoCo 4.1): two header
 values, the second the index of the newest entry, then ``nsample`` times, then ``nsample`` values (scalar sensors).
 :meth:`SampleHistory.read` checks the newest entry's time against ``data.time`` every call, so a change of layout
-raises instead of handing on wrong samples. A MuJoCo without sensor history (an older release) builds the models without
-the recording sensors, and the envs sample in the Python loop (:data:`AVAILABLE`).
+raises instead of handing on wrong samples. Every MuJoCo the package supports keeps sensor histories
+(:data:`bioloco_gym.compat.MIN_MUJOCO`, 3.12, has ``nsample``; the tests of this module pass on it).
 """
 
 from __future__ import annotations
@@ -28,8 +28,6 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-#: Whether this MuJoCo keeps sensor histories (``nsample``); without them the envs sample in the Python loop.
-AVAILABLE: bool = hasattr(mujoco.MjsSensor, "nsample")
 #: Name prefix of the recording sensors of the actuators: ``sampled/force/<i>``, ``sampled/velocity/<i>``.
 PREFIX = "sampled/"
 
