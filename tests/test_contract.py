@@ -84,6 +84,23 @@ def test_pickle_round_trip_continues_identically(env_id):
 
 
 @pytest.mark.parametrize("env_id", ALL_IDS)
+def test_extreme_actions_keep_the_physics_stable(env_id):
+    # What an RL agent explores first: every parameter (or command) at its bound, and random bang-bang switching
+    # between the bounds. The robot may fall (an episode end), but MuJoCo must not go unstable.
+    env = gym.make(env_id)
+    n, rng = env.action_space.shape[0], np.random.default_rng(0)
+    for pattern in ("high", "low", "bang-bang"):
+        env.reset(seed=0)
+        for i in range(100):
+            action = {"high": np.ones(n), "low": -np.ones(n)}.get(pattern, rng.choice([-1.0, 1.0], n))
+            obs, reward, terminated, truncated, info = env.step(action)
+            assert not info["physics_unstable"], (pattern, i)
+            assert np.isfinite(obs).all() and np.isfinite(reward)
+            if terminated or truncated:
+                env.reset(seed=i)
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
 def test_nan_action_raises(env_id):
     env = gym.make(env_id)
     env.reset(seed=0)
