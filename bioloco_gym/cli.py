@@ -110,6 +110,12 @@ def _plot_curves(args: argparse.Namespace) -> None:
     print(plot_curves(runs, args.out, tag=args.tag, reference=args.reference))
 
 
+def _info(args: argparse.Namespace) -> None:
+    from bioloco_gym.cards import env_card
+
+    print(env_card(args.env_id))
+
+
 def _list(_: argparse.Namespace) -> None:
     from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
 
@@ -203,6 +209,10 @@ def build_parser() -> argparse.ArgumentParser:
     curves.add_argument("--reference", type=float, help="a horizontal line, e.g. the hand-tuned value")
     curves.add_argument("--out", default="curves.png", help="figure to write")
     curves.set_defaults(func=_plot_curves)
+
+    info = sub.add_parser("info", help="an env's card: spaces, clocks, parameters and preset, keywords, info keys")
+    info.add_argument("env_id", help="a registered id (bioloco list)")
+    info.set_defaults(func=_info)
 
     sub.add_parser("list", help="registered env ids").set_defaults(func=_list)
     return parser

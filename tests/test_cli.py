@@ -188,3 +188,39 @@ def test_every_cli_option_says_what_it_does():
     options = list(_options_of(build_parser()))
     assert len(options) > 30
     assert not [path for path, action in options if not action.help], "options without help"
+
+
+@pytest.mark.parametrize("env_id", [*bioloco_gym.CONTROLLER_ENVS, *bioloco_gym.BODY_ENVS])
+def test_env_card_lists_every_action_component_and_keyword(env_id):
+    from bioloco_gym.cards import env_card
+    from bioloco_gym.envs.base import body_of
+
+    card = env_card(env_id)
+    env = gym.make(env_id)
+    assert str(env.observation_space) in card and str(env.action_space) in card
+    if env_id in bioloco_gym.CONTROLLER_ENVS:
+        preset = bioloco_gym.hand_tuned(env).preset
+        assert f"preset `{preset.name}`" in card
+        for name in env.get_wrapper_attr("param_names"):  # each with its preset value in its row
+            row = next(line for line in card.splitlines() if line.startswith("| ") and f"`{name}`" in line)
+            assert f"| {preset.values[name]:g} |" in row, row
+    else:
+        body = body_of(env)
+        assert all(f"`{body.model.actuator(i).name}`" in card for i in range(body.nu))
+    with pytest.raises(ValueError, match="valid: ") as err:  # the keywords gym.make takes, each on the card
+        gym.make(env_id, no_such_keyword=1)
+    for keyword in err.value.args[0].split("valid: ")[1].strip("[]").replace("'", "").split(", "):
+        assert f"- `{keyword}` = " in card, keyword
+    env.close()
+
+
+def test_env_card_of_an_unknown_id_lists_the_registered_ones():
+    from bioloco_gym.cards import env_card
+
+    with pytest.raises(ValueError, match="BioLoco/DACBOT-v0"):
+        env_card("BioLoco/Dacbot-v0")
+
+
+def test_info_cli_prints_the_card():
+    out = bioloco("info", "BioLoco/DACBOT-v0").stdout
+    assert out.startswith("# BioLoco/DACBOT-v0") and "`knee_control` = 'neurons'" in out and "Env card" in out

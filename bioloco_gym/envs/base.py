@@ -506,7 +506,16 @@ BodyT = TypeVar("BodyT", bound=MujocoBodyEnv)
 
 def keyword_names(cls: type, *skip: str) -> set[str]:
     """Keyword argument names of a class's constructor (minus ``self`` and ``skip``)."""
-    return set(inspect.signature(cls).parameters) - {"self", *skip}
+    return set(keyword_defaults(cls, *skip))
+
+
+def keyword_defaults(cls: type, *skip: str) -> dict[str, Any]:
+    """Keyword arguments of a class's constructor (minus ``self`` and ``skip``) with their defaults.
+
+    A parameter without a default maps to ``inspect.Parameter.empty``.
+    """
+    parameters = inspect.signature(cls).parameters
+    return {name: p.default for name, p in parameters.items() if name not in {"self", *skip}}
 
 
 def check_keywords(given: dict[str, Any], valid: set[str]) -> None:
