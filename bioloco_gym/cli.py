@@ -1,4 +1,4 @@
-"""The ``bioloco`` command: benchmarks, rendering and env listing (thin shims over importable functions)."""
+"""The ``bioloco`` command: benchmarks, training, evaluation, videos, env cards (shims over importable functions)."""
 
 from __future__ import annotations
 
