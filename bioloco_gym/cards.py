@@ -15,8 +15,9 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from bioloco_gym.controllers.base import ControllerWrapper
+from bioloco_gym.controllers.base import ControllerWrapper, controller_of
 from bioloco_gym.envs.base import body_of, keyword_defaults
+from bioloco_gym.policies import hand_tuned
 from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
 
 
@@ -37,7 +38,7 @@ def env_card(env_id: str) -> str:
 
 
 def _card_lines(env_id: str, env: gym.Env[Any, Any]) -> list[str]:
-    body, controller = body_of(env), _controller_of(env)
+    body, controller = body_of(env), controller_of(env)
     spec = env.spec
     lines = [f"# {env_id}", "", f"entry point `{spec.entry_point if spec else '?'}`", ""]
     lines += [
@@ -62,15 +63,6 @@ def _card_lines(env_id: str, env: gym.Env[Any, Any]) -> list[str]:
     return lines
 
 
-def _controller_of(env: gym.Env[Any, Any]) -> ControllerWrapper | None:
-    layer: Any = env
-    while isinstance(layer, gym.Wrapper):
-        if isinstance(layer, ControllerWrapper):
-            return layer
-        layer = layer.env
-    return None
-
-
 def _action_lines(env: gym.Env[Any, Any], body: Any, controller: ControllerWrapper | None) -> list[str]:
     if controller is None:
         lines = ["## Action: normalised actuator commands, -1..1 onto each control range", ""]
@@ -79,8 +71,6 @@ def _action_lines(env: gym.Env[Any, Any], body: Any, controller: ControllerWrapp
             lo, hi = body.model.actuator_ctrlrange[i]
             lines.append(f"| {i} | `{body.model.actuator(i).name}` | {lo:g} .. {hi:g} |")
         return lines
-    from bioloco_gym.policies import hand_tuned
-
     preset = hand_tuned(env).preset
     lines = [
         f"## Action: controller parameters, -1..1 onto each range (preset `{preset.name}`: `bioloco_gym.hand_tuned`)",

@@ -57,6 +57,39 @@ def finite_number(name: str, value: object, requirement: str = "") -> float:
     return number
 
 
+def number_in(
+    name: str,
+    value: object,
+    low: float = -math.inf,
+    high: float = math.inf,
+    *,
+    low_open: bool = False,
+    high_open: bool = False,
+) -> float:
+    """``value`` as a float, or a ``ValueError`` unless it is a finite number in the range, which the message names.
+
+    Args:
+        name: The argument's name, as the user typed it.
+        value: What the user passed.
+        low: Lower bound (included unless ``low_open``); -inf for none.
+        high: Upper bound (included unless ``high_open``); inf for none.
+        low_open: Exclude ``low`` itself.
+        high_open: Exclude ``high`` itself.
+    """
+    if math.isinf(high):
+        requirement = f"{'>' if low_open else '>='} {low:g}"
+    elif math.isinf(low):
+        requirement = f"{'<' if high_open else '<='} {high:g}"
+    else:
+        requirement = f"in {'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
+    number = finite_number(name, value, requirement)
+    above = number > low if low_open else number >= low
+    below = number < high if high_open else number <= high
+    if not (above and below):
+        raise ValueError(f"{name} must be a finite number {requirement}, got {value!r}")
+    return number
+
+
 def non_negative(name: str, value: object) -> float:
     """``value`` as a float, or a ``ValueError`` unless it is a finite number >= 0.
 
@@ -64,10 +97,7 @@ def non_negative(name: str, value: object) -> float:
         name: The argument's name, as the user typed it.
         value: What the user passed.
     """
-    number = finite_number(name, value, ">= 0")
-    if number < 0:
-        raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
-    return number
+    return number_in(name, value, 0.0)
 
 
 def non_negative_pair(name: str, value: object) -> tuple[float, float]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ast
 from functools import lru_cache
 
 import gymnasium as gym
@@ -31,6 +32,15 @@ def preset_run(
         return rollout(env, preset_policy(env, values), seconds, seed=seed, record=record)
     finally:
         env.close()
+
+
+def keywords_of(env_id: str) -> list[str]:
+    """The keywords ``gym.make(env_id, ...)`` accepts, as its error for an unknown one lists them."""
+    try:
+        gym.make(env_id, no_such_keyword=1)
+    except ValueError as err:
+        return ast.literal_eval(str(err).split("valid: ")[1])
+    raise AssertionError(f"{env_id} accepted an unknown keyword")
 
 
 def preset_policy(env: gym.Env, values: tuple[tuple[str, float], ...] = ()) -> HandTunedPolicy:

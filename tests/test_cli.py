@@ -8,6 +8,7 @@ import sys
 import gymnasium as gym
 import numpy as np
 import pytest
+from helpers import keywords_of
 
 import bioloco_gym
 
@@ -207,9 +208,7 @@ def test_env_card_lists_every_action_component_and_keyword(env_id):
     else:
         body = body_of(env)
         assert all(f"`{body.model.actuator(i).name}`" in card for i in range(body.nu))
-    with pytest.raises(ValueError, match="valid: ") as err:  # the keywords gym.make takes, each on the card
-        gym.make(env_id, no_such_keyword=1)
-    for keyword in err.value.args[0].split("valid: ")[1].strip("[]").replace("'", "").split(", "):
+    for keyword in keywords_of(env_id):  # the keywords gym.make takes, each on the card
         assert f"- `{keyword}` = " in card, keyword
     env.close()
 

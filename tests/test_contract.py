@@ -1,6 +1,5 @@
 """ARCHITECTURE.md section 3, over every registered id."""
 
-import ast
 import pickle
 import warnings
 
@@ -9,10 +8,11 @@ import mujoco
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env as gym_check_env
+from helpers import keywords_of
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import bioloco_gym
-from bioloco_gym.controllers.base import ControllerWrapper
+from bioloco_gym.controllers.base import controller_of
 from bioloco_gym.envs.base import body_of
 from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
 
@@ -39,11 +39,9 @@ WRAPPED_WARNING = "is different from the unwrapped version"
 @pytest.mark.parametrize("env_id", ALL_IDS)
 def test_gymnasium_checker(env_id):
     env = gym.make(env_id)
-    target = env.unwrapped
-    if env_id in CONTROLLER_ENVS:  # the controller wrapper, below gym.make's own wrappers
-        target = env
-        while not isinstance(target, ControllerWrapper):
-            target = target.env
+    # The controller wrapper, below gym.make's own wrappers; a body env's own class.
+    target = controller_of(env) if env_id in CONTROLLER_ENVS else env.unwrapped
+    assert target is not None
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         gym_check_env(target, skip_render_check=True)
@@ -195,17 +193,11 @@ def test_bad_kwargs_of_the_other_robots_raise_value_error(env_id, kwargs, needle
         gym.make(env_id, **kwargs)
 
 
-def _keywords_of(env_id):
-    with pytest.raises(ValueError, match="valid: ") as err:
-        gym.make(env_id, no_such_keyword=1)
-    return ast.literal_eval(str(err.value).split("valid: ")[1])
-
-
 @pytest.mark.parametrize("env_id", ALL_IDS)
 def test_every_keyword_turns_a_value_of_the_wrong_kind_into_a_value_error_that_names_it(env_id):
     # Not a TypeError from deep inside the model builder, and not silently taken (a string "False" for a switch
     # is truthy and would switch the mechanism on).
-    keywords = _keywords_of(env_id)
+    keywords = keywords_of(env_id)
     assert len(keywords) >= 8
     for keyword in keywords:
         for wrong in ("junk", [1.0, 2.0, 3.0], float("nan"), {"a": 1}):

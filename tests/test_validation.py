@@ -90,3 +90,17 @@ def test_the_mujoco_requirement_is_the_one_the_package_checks():
     require_mujoco("4.1.0")
     with pytest.raises(ImportError, match=f"mujoco >= {need}"):
         require_mujoco("3.11.0")
+
+
+def test_number_in_names_the_range_with_its_open_and_closed_ends():
+    from bioloco_gym.validation import number_in
+
+    assert (
+        number_in("w_r", 0.0, 0.0, 1.0, high_open=True) == 0.0 and number_in("g", 1.0, 0.0, 1.0, low_open=True) == 1.0
+    )
+    with pytest.raises(ValueError, match=r"w_r must be a finite number in \[0, 1\), got 1.0"):
+        number_in("w_r", 1.0, 0.0, 1.0, high_open=True)
+    with pytest.raises(ValueError, match=r"g must be a finite number in \(0, 1\], got 0"):
+        number_in("g", 0, 0.0, 1.0, low_open=True)
+    with pytest.raises(ValueError, match="f must be a finite number > 0, got 'a'"):
+        number_in("f", "a", 0.0, low_open=True)

@@ -39,13 +39,11 @@ def _controller_cost_us(env: gym.Env[Any, Any], run_env: Any, steps: int) -> flo
 
     Times ``control_tick`` (CPGs, reflexes, their feedback and output mapping) over ``steps`` env steps.
     """
-    from bioloco_gym.controllers.base import ControllerWrapper
+    from bioloco_gym.controllers.base import controller_of
 
-    layer: Any = env
-    while not isinstance(layer, ControllerWrapper):
-        if not hasattr(layer, "env"):
-            return None
-        layer = layer.env
+    layer = controller_of(env)
+    if layer is None:
+        return None
     tick = layer.control_tick
     spent = [0.0]
 

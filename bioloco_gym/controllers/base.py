@@ -161,6 +161,16 @@ class ControllerWrapper(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarr
 ControllerT = TypeVar("ControllerT", bound=ControllerWrapper)
 
 
+def controller_of(env: gym.Env[Any, Any]) -> ControllerWrapper | None:
+    """The controller wrapper inside a stack of wrappers (gym.make's and a user's), or None for a body env."""
+    layer: Any = env
+    while isinstance(layer, gym.Wrapper):
+        if isinstance(layer, ControllerWrapper):
+            return layer
+        layer = layer.env
+    return None
+
+
 def make_stack(body_cls: type[MujocoBodyEnv], controller_cls: type[ControllerT], **kwargs: Any) -> ControllerT:
     """Build a controller env: each keyword goes to the body or the controller, whichever takes it.
 

@@ -51,7 +51,7 @@ from bioloco_gym.envs.dacbot_body import DACBOTBodyEnv
 from bioloco_gym.neural.afdc import AFDCParams, AFDCState, afdc_initial_state, afdc_step
 from bioloco_gym.neural.reflex import ReflexParams, ReflexState, reflex_initial_state, reflex_step
 from bioloco_gym.neural.stage_mapping import SelectionState, select, stage_voltages, stages
-from bioloco_gym.validation import finite_number, flag, require_choice
+from bioloco_gym.validation import flag, number_in, require_choice
 
 CONTROLLERS = ("adaptive", "reflex")
 
@@ -77,15 +77,13 @@ class DACBOTController(ControllerWrapper):
         knee_control: str = "neurons",
     ) -> None:
         require_choice("controller", controller, CONTROLLERS)
-        if not 0.0 <= finite_number("sensor_filter", sensor_filter, "in [0, 1)") < 1.0:
-            raise ValueError(f"sensor_filter (w_r of eq. 1) must lie in [0, 1), got {sensor_filter}")
         if not isinstance(env.unwrapped, DACBOTBodyEnv):
             raise TypeError("DACBOTController wraps a DACBOTBodyEnv")
         self.dacbot: DACBOTBodyEnv = env.unwrapped
         self.controller = controller
         self.feedback = flag("feedback", feedback)
         self.failure = SensorFailure(0.0 if not self.feedback else sensor_failure_time)
-        self.sensor_filter = float(sensor_filter)
+        self.sensor_filter = number_in("sensor_filter (w_r of eq. 1)", sensor_filter, 0.0, 1.0, high_open=True)
         # Rounded so that the paper's w_r = 0.8 gives its w_i = 0.2 exactly (1 - 0.8 is 0.19999999999999996).
         input_weight = round(1.0 - self.sensor_filter, 12)
         self.angle_filter = LowPass(self.sensor_filter, input_weight)

@@ -51,7 +51,7 @@ from bioloco_gym.controllers.base import ControllerWrapper, ParamSpec, make_stac
 from bioloco_gym.envs.lilibot_body import LilibotBodyEnv
 from bioloco_gym.neural.so2 import SO2Params, so2_initial_outputs, so2_step
 from bioloco_gym.neural.vestibular import VestibularParams, vestibular_step
-from bioloco_gym.validation import finite_number, flag, require_choice
+from bioloco_gym.validation import flag, number_in, require_choice
 
 CPG_INITS = ("in_phase", "random")
 GRF_SOURCES = ("foot_sensor", "knee_current")
@@ -80,8 +80,6 @@ class LilibotController(ControllerWrapper):
     ) -> None:
         require_choice("cpg_init", cpg_init, CPG_INITS)
         require_choice("grf_source", grf_source, GRF_SOURCES)
-        if not 0.0 < finite_number("grf_filter", grf_filter, "in (0, 1]") <= 1.0:
-            raise ValueError(f"grf_filter must lie in (0, 1], got {grf_filter}")
         if not isinstance(env.unwrapped, LilibotBodyEnv):
             raise TypeError("LilibotController wraps a LilibotBodyEnv")
         self.lilibot: LilibotBodyEnv = env.unwrapped
@@ -89,7 +87,7 @@ class LilibotController(ControllerWrapper):
         self.cpg_init = cpg_init
         self.vestibular = flag("vestibular", vestibular)
         self.grf_source = grf_source
-        self.grf_filter = float(grf_filter)
+        self.grf_filter = number_in("grf_filter", grf_filter, 0.0, 1.0, low_open=True)
         self.so2 = SO2Params()
         self.reflex = VestibularParams()
         legs = self.lilibot.leg_names

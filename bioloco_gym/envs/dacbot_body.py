@@ -52,7 +52,7 @@ import numpy as np
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
 from bioloco_gym.envs.dacbot_model import LEG_NAMES, DacbotDesign, robot_xml
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
-from bioloco_gym.validation import finite_number, instance_or_default, non_negative_pair, require_choice
+from bioloco_gym.validation import instance_or_default, non_negative_pair, number_in, require_choice
 
 #: Paper convention offsets: hip 90 deg = vertical; knee 180 deg = straight.
 HIP_ZERO_DEG = 90.0
@@ -88,8 +88,6 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         reset_noise_scale: float = 0.0,
     ) -> None:
         require_choice("terrain", terrain, TERRAINS)
-        if finite_number("contact_threshold_n", contact_threshold_n, "> 0") <= 0:
-            raise ValueError(f"contact_threshold_n must be > 0, got {contact_threshold_n}")
         self.design = instance_or_default("design", design, DacbotDesign)
         self.belt = BeltSchedule(belt_speed)
         self.added_mass = non_negative_pair("added_mass (kg)", added_mass)
@@ -117,7 +115,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         self._root_z = joint("root_z")
         self._pitch = joint("root_pitch")
         touch = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, f"{s}_contact") for s in LEG_NAMES]
-        self.contact_threshold_n = float(contact_threshold_n)
+        self.contact_threshold_n = number_in("contact_threshold_n", contact_threshold_n, 0.0, low_open=True)
         self.configure_sampling(model.sensor_adr[touch], 0.0)
         self._contact_force = np.zeros(len(LEG_NAMES))
         self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")

@@ -61,9 +61,9 @@ import mujoco
 import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, roll_pitch
-from bioloco_gym.envs.lilibot_model import LEG_NAMES, LilibotDesign, knee_directions, robot_xml
+from bioloco_gym.envs.lilibot_model import LEG_NAMES, PAYLOAD_MAX_KG, LilibotDesign, knee_directions, robot_xml
 from bioloco_gym.envs.sample_history import HistoryRequest
-from bioloco_gym.validation import finite_number, instance_or_default, keyframes, non_negative, require_choice
+from bioloco_gym.validation import instance_or_default, keyframes, non_negative, number_in, require_choice
 
 #: Motor torque constant (N·m/A) and standby current (A) of an XM430-W350 (the supply voltage is the servo's).
 TORQUE_CONSTANT = 1.78
@@ -115,7 +115,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         self.leg_config = leg_config
         self.knee_direction = knee_directions(leg_config)
         self.terrain = terrain
-        self.payload_kg = finite_number("payload_kg", payload_kg, "in [0, 1.25]")
+        self.payload_kg = number_in("payload_kg (the paper's payload)", payload_kg, 0.0, PAYLOAD_MAX_KG)
         self.grf_noise_n = non_negative("grf_noise_n", grf_noise_n)
         self.tilt_schedule = keyframes(
             "tilt_schedule",

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from bioloco_gym.envs.mjcf import mjcf_header
-from bioloco_gym.validation import require_choice
+from bioloco_gym.validation import number_in, require_choice
 
 KneeDirection = Literal["back", "forward"]
 
@@ -82,6 +82,8 @@ class LegGeometry:
         return self.hip_mass + self.femur_mass + self.tibia_mass
 
 
+#: The paper's payload (kg): "with a payload of approximately 1.25 kg, Lilibot can walk" (section 2.2.1).
+PAYLOAD_MAX_KG = 1.25
 #: Half-sizes (m) of the payload box strapped on the trunk top (model card choice 15: 12 x 10 x 4 cm).
 PAYLOAD_HALF_SIZE = (0.06, 0.05, 0.02)
 
@@ -249,8 +251,7 @@ def robot_xml(
     """
     design = design or LilibotDesign()
     leg, trunk, servo = design.leg, design.trunk, design.servo
-    if not 0.0 <= payload_kg <= 1.25:
-        raise ValueError(f"payload_kg must lie in [0, 1.25] (paper's payload), got {payload_kg}")
+    payload_kg = number_in("payload_kg (the paper's payload)", payload_kg, 0.0, PAYLOAD_MAX_KG)
     knees = knee_directions(leg_config)
     legs = "".join(_leg_xml(n, knees[n], leg, trunk, servo) for n in LEG_NAMES)
     lx, ly, lz = (0.5 * v for v in trunk.size)
