@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from types import MappingProxyType
 from typing import Any
 
 import gymnasium as gym
@@ -16,11 +18,13 @@ class HandTunedPolicy:
     Args:
         action: The normalised action that encodes the preset.
         preset: The preset it encodes.
+        overrides: Physical values that replace the preset's for some parameters (empty: the preset as published).
     """
 
-    def __init__(self, action: np.ndarray, preset: Preset) -> None:
+    def __init__(self, action: np.ndarray, preset: Preset, overrides: Mapping[str, float] | None = None) -> None:
         self.action = np.asarray(action, dtype=np.float32)
         self.preset = preset
+        self.overrides: Mapping[str, float] = MappingProxyType(dict(overrides or {}))
 
     def predict(
         self,
@@ -36,15 +40,21 @@ class HandTunedPolicy:
         return self.action.copy(), state
 
 
-def hand_tuned(env: gym.Env[Any, Any]) -> HandTunedPolicy:
+def hand_tuned(env: gym.Env[Any, Any], overrides: Mapping[str, float] | None = None) -> HandTunedPolicy:
     """The paper's hand-tuned parameters for a controller env, as an SB3-style policy.
 
     A controller that offers several of the paper's settings names the one its keyword arguments chose in a
     ``preset_name`` attribute (e.g. the pneumatic quadruped's weak or strong network); otherwise the env id's
     default preset applies.
 
+    Args:
+        env: A controller env made with ``gym.make``.
+        overrides: Physical values (units of ``env.params``) that replace the preset's for some parameters, e.g.
+            ``{"motor_gain": 2.1}`` to test a claim in a neighbourhood of the paper's values.
+
     Raises:
-        ValueError: if the env is a body env or has no preset.
+        ValueError: if the env is a body env or has no preset, or an override names an unknown parameter (the
+            message lists the env's parameters) or lies outside its range.
     """
     if env.spec is None:
         raise ValueError("hand_tuned needs an env made with gym.make (it looks the preset up by id)")
@@ -53,7 +63,8 @@ def hand_tuned(env: gym.Env[Any, Any]) -> HandTunedPolicy:
     except AttributeError:
         preset = preset_for(env.spec.id)
     param_map = env.get_wrapper_attr("params")
-    return HandTunedPolicy(param_map.to_action(dict(preset.values)), preset)
+    values = {**preset.values, **(overrides or {})}
+    return HandTunedPolicy(param_map.to_action(values), preset, overrides)
 
 
 def default_policy(env: gym.Env[Any, Any]) -> HandTunedPolicy:

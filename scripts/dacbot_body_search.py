@@ -18,20 +18,15 @@ Numbers go on the model card (envs_assets/dacbot/README.md, "Belt speed and the 
 
 from __future__ import annotations
 
-import sys
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
+from body_search import Ranges, random_bodies
+from dacbot_diagnosis import reflex_run
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from body_search import Ranges, random_bodies  # noqa: E402
-from dacbot_diagnosis import reflex_run  # noqa: E402
-from helpers import BELT_CHANGE, belt_change_response, dacbot_run  # noqa: E402
-
-from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN, DacbotDesign  # noqa: E402
+from bioloco_gym.claims.dacbot import BELT_CHANGE, belt_change_response, dacbot_run
+from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN, DacbotDesign
 
 #: Search ranges: (low, high, log-uniform) per parameter.
 RANGES: Ranges = {

@@ -1,15 +1,11 @@
 """Measure DACBOT's README numbers in one run: python scripts/dacbot_claims.py (about a minute on two cores)."""
 
-import sys
-from pathlib import Path
+from typing import Any
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from helpers import dacbot_run  # noqa: E402
-from test_dacbot_claims import NEIGHBOURHOOD, cpg_hz, leg_step_hz, stepping_hz  # noqa: E402
-
-from bioloco_gym.analysis.oscillators import oscillator_phases  # noqa: E402
+from bioloco_gym.analysis.oscillators import oscillator_phases
+from bioloco_gym.claims.dacbot import NEIGHBOURHOOD, cpg_hz, dacbot_run, leg_step_hz, stepping_hz
 
 
 def gait_line(run, t0, t1):
@@ -48,12 +44,13 @@ def main():
     print(
         f"belt 0.21 -> 0.37: CPG Hz at 60 / 72 / 100 s {[np.round(cpg_hz(belt, t), 3).tolist() for t in (60, 72, 100)]}"
     )
-    for name, kwargs in (
+    asymmetries: tuple[tuple[str, dict[str, Any]], ...] = (
         ("197 g left shank", {"added_mass": (0.197, 0.0)}),
         ("197 g right shank", {"added_mass": (0.0, 0.197)}),
         ("band left thigh", {"elastic_band": (39.4, 0.0)}),
         ("band right thigh", {"elastic_band": (0.0, 39.4)}),
-    ):
+    )
+    for name, kwargs in asymmetries:
         run = dacbot_run(60.0, **kwargs)
         steps = ", ".join(f"{hz:.3f}" for hz in leg_step_hz(run))
         print(f"{name}: {gait_line(run, 30, 60)}; left, right steps {steps} Hz")

@@ -16,23 +16,19 @@ All runs are seed 0; the env has no random element. Numbers go on the model card
 
 from __future__ import annotations
 
-import sys
 import warnings
 from dataclasses import replace
-from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-import gymnasium as gym  # noqa: E402
-from helpers import preset_run  # noqa: E402
-
-import bioloco_gym  # noqa: E402
-from bioloco_gym.analysis.gait import debounce, leading_touchdowns  # noqa: E402
-from bioloco_gym.bench.rollout import Rollout, rollout  # noqa: E402
-from bioloco_gym.envs.dacbot_body import HIP_ZERO_DEG, KNEE_ZERO_DEG  # noqa: E402
-from bioloco_gym.envs.dacbot_model import BipedTorso, DacbotDesign, VoltageMotor  # noqa: E402
-from bioloco_gym.neural.reflex import ReflexParams  # noqa: E402
+import bioloco_gym
+from bioloco_gym.analysis.gait import debounce, leading_touchdowns
+from bioloco_gym.bench.rollout import Rollout, rollout
+from bioloco_gym.claims.runs import preset_run
+from bioloco_gym.envs.dacbot_body import HIP_ZERO_DEG, KNEE_ZERO_DEG
+from bioloco_gym.envs.dacbot_model import BipedTorso, DacbotDesign, VoltageMotor
+from bioloco_gym.neural.reflex import ReflexParams
 
 BELTS = (0.21, 0.29, 0.37)
 #: The switch threshold of the network (controllers.md 3.3): a leg becomes the stance leg past this knee angle.

@@ -10,11 +10,13 @@ import gymnasium as gym
 import numpy as np
 
 import bioloco_gym
+from bioloco_gym.analysis.criteria import TROT
 from bioloco_gym.analysis.energy import specific_resistance
 from bioloco_gym.analysis.gait import circular_distance
 from bioloco_gym.analysis.oscillators import oscillator_phases, phase_differences
 from bioloco_gym.bench.conditions import CONDITIONS
 from bioloco_gym.bench.rollout import rollout
+from bioloco_gym.claims.lilibot import lilibot_run
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, LilibotDesign
 
 #: Payload centres along the trunk (m; 0 the trunk's middle, the default; -0.022 over the trunk's centre of mass).
@@ -25,23 +27,6 @@ PAPER_EPS = {
 }
 
 
-def trot_deviation(phase):
-    lf, rf, lh, rh = phase
-    return max(
-        circular_distance(lf, rh),
-        circular_distance(rf, lh),
-        abs(circular_distance(lf, lh) - 0.5),
-        abs(circular_distance(rf, rh) - 0.5),
-    )
-
-
-def run(seconds=20.0, seed=0, **kwargs):
-    env = gym.make("BioLoco/Lilibot-v0", **kwargs)
-    r = rollout(env, bioloco_gym.hand_tuned(env), seconds, seed=seed)
-    env.close()
-    return r, r.gait(window_s=5.0)
-
-
 def main():
     print(
         "| orientation | gait | phases RF, LH, RH (cycles after LF) | max deviation from trot | settled at (s) "
@@ -49,11 +34,11 @@ def main():
     )
     print("|---|---|---|---|---|---|---|---|---|")
     for cfg in LEG_CONFIGS:
-        r, g = run(leg_config=cfg)
+        r, g = lilibot_run(leg_config=cfg)
         eps = specific_resistance(r.power, r.step_dt, r.distance, r.weight)
         print(
             f"| {cfg} | {g.label} | {', '.join(f'{p:.2f}' for p in g.relative_phase[1:])} "
-            f"| {trot_deviation(g.relative_phase):.3f} | {g.converged_at:.1f} | {g.period:.2f} "
+            f"| {TROT.deviation(g.relative_phase):.3f} | {g.converged_at:.1f} | {g.period:.2f} "
             f"| {' '.join(f'{d:.2f}' for d in g.duty_factor)} | {r.distance / r.duration:.3f} "
             f"| {eps:.1f} [{PAPER_EPS[cfg]}] |"
         )
@@ -64,14 +49,16 @@ def main():
     )
     print("|---|---|---|---|---|")
     for cfg in LEG_CONFIGS:
-        devs = [trot_deviation(run(leg_config=cfg, cpg_init="random", seed=s)[1].relative_phase) for s in range(6)]
-        off, goff = run(leg_config=cfg, feedback=False)
+        devs = [
+            TROT.deviation(lilibot_run(leg_config=cfg, cpg_init="random", seed=s)[1].relative_phase) for s in range(6)
+        ]
+        off, goff = lilibot_run(leg_config=cfg, feedback=False)
         drift = float(np.max(circular_distance(phase_differences(oscillator_phases(off.cpg)), 0.0)))
-        pay, gpay = run(leg_config=cfg, payload_kg=1.25)
+        pay, gpay = lilibot_run(leg_config=cfg, payload_kg=1.25)
         print(
             f"| {cfg} | {sum(d <= 0.12 for d in devs)} | {' '.join(f'{d:.3f}' for d in devs)} "
             f"| {sum(gpay_s for gpay_s in goff.stepping)}, {drift:.4f} | {gpay.label}, "
-            f"{trot_deviation(gpay.relative_phase):.3f} |"
+            f"{TROT.deviation(gpay.relative_phase):.3f} |"
         )
     print()
     for vest in (True, False):
@@ -103,8 +90,8 @@ def print_payload_placements(seeds: tuple[int, ...] = (0, 1)) -> None:
         cells = []
         for x in PAYLOAD_PLACEMENTS:
             design = replace(base, trunk=replace(base.trunk, payload_x=x))
-            runs = [run(leg_config=cfg, payload_kg=1.25, design=design, seed=s) for s in seeds]
-            devs = [trot_deviation(g.relative_phase) for _, g in runs]
+            runs = [lilibot_run(leg_config=cfg, payload_kg=1.25, design=design, seed=s) for s in seeds]
+            devs = [TROT.deviation(g.relative_phase) for _, g in runs]
             fell = any(r.fallen for r, _ in runs)
             cells.append(" / ".join(f"{d:.3f}" for d in devs) + (" (fell)" if fell else ""))
         print(f"| {cfg} | " + " | ".join(cells) + " |")

@@ -36,21 +36,19 @@ from __future__ import annotations
 
 import sys
 from concurrent.futures import ProcessPoolExecutor
-from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pneumatic_body_search as search
+from body_search import Ranges, random_bodies
+from pneumatic_synergy_search import BodyClaims, feedback_values, preset_w_claims, pronks_at_own_cycle
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-import pneumatic_body_search as search  # noqa: E402
-from body_search import Ranges, random_bodies  # noqa: E402
-from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
-from pneumatic_synergy_search import BodyClaims, feedback_values, preset_w_claims, pronks_at_own_cycle  # noqa: E402
-from test_pneumatic_claims import (  # noqa: E402
+from bioloco_gym.analysis.criteria import is_pace, is_pronk
+from bioloco_gym.claims.pneumatic import (
     OWN_CYCLE_S,
     cpg_cycle_s,
     lift_above_hanging_and_feet_share,
+    pneumatic_run,
     roll_period_s,
     stance_share_in_extensor_phase,
 )

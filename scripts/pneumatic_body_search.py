@@ -16,20 +16,16 @@ Numbers go on the model card (envs_assets/pneumatic_quadruped/README.md, "Body s
 from __future__ import annotations
 
 import math
-import sys
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
+from body_search import Ranges, random_bodies
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from body_search import Ranges, random_bodies  # noqa: E402
-from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
-from test_pneumatic_claims import OWN_CYCLE_S  # noqa: E402
-
-from bioloco_gym.analysis.gait import circular_distance  # noqa: E402
-from bioloco_gym.envs.pneumatic_model import PneumaticDesign, PneumaticLeg  # noqa: E402
+from bioloco_gym.analysis.criteria import is_pace, is_pronk
+from bioloco_gym.analysis.gait import circular_distance
+from bioloco_gym.claims.pneumatic import OWN_CYCLE_S, pneumatic_run
+from bioloco_gym.envs.pneumatic_model import PneumaticDesign, PneumaticLeg
 
 #: Search ranges: (low, high, log-uniform) per parameter.
 RANGES: Ranges = {

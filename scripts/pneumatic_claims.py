@@ -4,15 +4,12 @@ Last, the same body with the seed's touch-down synergy (``motor_map="paper_touch
 correlation with the foot force, and the pace runs over a range of the feedback gain w (a fill-in).
 """
 
-import sys
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from helpers import is_pace, leg_load_correlation, pneumatic_run  # noqa: E402
-from test_pneumatic_claims import PACE_SEEDS, cpg_cycle_s, roll_period_s  # noqa: E402
+from bioloco_gym.analysis.criteria import is_pace
+from bioloco_gym.claims.pneumatic import PACE_SEEDS, cpg_cycle_s, leg_load_correlation, pneumatic_run, roll_period_s
 
 CONDITIONS: dict[str, dict[str, Any]] = {
     "no feedback, belt 1.0 m/s": {"feedback": False, "belt_speed": 1.0},

@@ -18,15 +18,18 @@ fifth session tried: harder and softer joint stops (``PneumaticDesign`` through 
 judged by the tests' pace and pronk criteria.
 """
 
-import sys
 from dataclasses import replace
-from pathlib import Path
 
 import gymnasium as gym
 import mujoco
 import numpy as np
 
+from bioloco_gym import hand_tuned
+from bioloco_gym.analysis.criteria import is_pace, is_pronk
 from bioloco_gym.analysis.oscillators import true_runs
+from bioloco_gym.claims.pneumatic import OWN_CYCLE_S, PACE_SEEDS, pneumatic_run
+from bioloco_gym.claims.two_level_cpg import extensor_phase_ms, gated_feedback_run, period_ms
+from bioloco_gym.claims.two_level_cpg import network_run as network_alone
 from bioloco_gym.controllers.pneumatic import extensor_phase
 from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
 from bioloco_gym.envs.pneumatic_model import (
@@ -39,12 +42,6 @@ from bioloco_gym.envs.pneumatic_model import (
     standing_torso_height,
 )
 from bioloco_gym.neural.two_level_cpg import IDX, NEURONS
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from helpers import is_pace, is_pronk, pneumatic_run, preset_policy  # noqa: E402
-from test_pneumatic_claims import OWN_CYCLE_S, PACE_SEEDS  # noqa: E402
-from test_two_level_cpg import extensor_phase_ms, gated_feedback_run, period_ms  # noqa: E402
-from test_two_level_cpg import run as network_alone  # noqa: E402
 
 
 def record_ticks(
@@ -68,7 +65,7 @@ def record_ticks(
         design=design or PneumaticDesign(),
         motor_map=motor_map,
     )
-    policy = preset_policy(env, values)
+    policy = hand_tuned(env, dict(values))
     env.reset(seed=seed)
     body = env.unwrapped
     assert isinstance(body, PneumaticQuadrupedBodyEnv)
@@ -134,6 +131,7 @@ def lengthening_alone(drive: float = 1.9) -> None:
     lands late and stays until the switch); the fifths are of the phase's length without feedback."""
     own = gated_feedback_run(0.0, drive=drive)
     own_ms = period_ms(own[0])
+    assert own_ms is not None, f"no rhythm without feedback at drive {drive}"
     extensor_ms = extensor_phase_ms(*own)
     windows = {"whole phase": (0.0, np.inf), "first 4/5": (0.0, 0.8), "last fifth on": (0.8, np.inf)}
     for gain in (0.03, 0.05, 0.07, 0.1):

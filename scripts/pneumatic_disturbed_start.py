@@ -29,12 +29,10 @@ from typing import Any
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from helpers import is_pace, is_pronk, pneumatic_run  # noqa: E402
-from test_pneumatic_claims import body_roll_sd_deg, roll_period_s  # noqa: E402
-
-from bioloco_gym.analysis.plots import time_series_panels  # noqa: E402
-from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign, PneumaticTorso  # noqa: E402
+from bioloco_gym.analysis.criteria import is_pace, is_pronk
+from bioloco_gym.analysis.plots import time_series_panels
+from bioloco_gym.claims.pneumatic import body_roll_sd_deg, pneumatic_run, roll_period_s
+from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign, PneumaticTorso
 
 FIGURE = Path(__file__).resolve().parents[1] / "docs" / "pneumatic_disturbed_roll.png"
 

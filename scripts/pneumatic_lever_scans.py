@@ -73,29 +73,28 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+import pneumatic_body_search as search
+from pneumatic_alignment_search import BODY_X, NEAR_X_PACER, STRONG_PACERS, body_values
+from pneumatic_diagnosis import TICK_S, gate_at_extensor_end, record_ticks
+from pneumatic_synergy_search import BodyClaims, design_claims, feedback_values
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-import pneumatic_body_search as search  # noqa: E402
-from helpers import is_pace, leg_load_correlation, pneumatic_run  # noqa: E402
-from pneumatic_alignment_search import BODY_X, NEAR_X_PACER, STRONG_PACERS, body_values  # noqa: E402
-from pneumatic_diagnosis import TICK_S, gate_at_extensor_end, record_ticks  # noqa: E402
-from pneumatic_synergy_search import BodyClaims, design_claims, feedback_values  # noqa: E402
-from test_pneumatic_claims import (  # noqa: E402
+from bioloco_gym.analysis.criteria import is_pace
+from bioloco_gym.analysis.gait import GaitReport
+from bioloco_gym.analysis.oscillators import cycle_averages, true_runs
+from bioloco_gym.analysis.plots import cycle_profiles
+from bioloco_gym.bench.rollout import Rollout
+from bioloco_gym.claims.pneumatic import (
     OWN_CYCLE_S,
     lean_onto_stance,
+    leg_load_correlation,
     lift_above_hanging_and_feet_share,
+    pneumatic_run,
     roll_period_s,
 )
-from test_two_level_cpg import period_ms  # noqa: E402
-
-from bioloco_gym.analysis.gait import GaitReport  # noqa: E402
-from bioloco_gym.analysis.oscillators import cycle_averages, true_runs  # noqa: E402
-from bioloco_gym.analysis.plots import cycle_profiles  # noqa: E402
-from bioloco_gym.bench.rollout import Rollout  # noqa: E402
-from bioloco_gym.controllers.pneumatic import extensor_phase  # noqa: E402
-from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N  # noqa: E402
-from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign  # noqa: E402
+from bioloco_gym.claims.two_level_cpg import period_ms
+from bioloco_gym.controllers.pneumatic import extensor_phase
+from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N
+from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign
 
 #: The quick bodies and the feedback gain each is run with (body X paced with the fill-in map at w 0.1 in a scratch
 #: run of the seventh session; NEAR_X_PACER carries its own drawn w).
@@ -436,7 +435,9 @@ def gate_timing(
         seed=seed,
     )
     at_end, before = gate_at_extensor_end(run)
-    cycle = period_ms(run["rg"][:, 0, 1]) * TICK_S  # period_ms counts samples: here 2 ms ticks
+    ticks = period_ms(run["rg"][:, 0, 1])  # period_ms counts samples: here 2 ms ticks
+    assert ticks is not None, "LF's CPG holds no rhythm in this run"
+    cycle = ticks * TICK_S
     extensor = extensor_phase(run["rg"])
     line = (
         f"{label}, seed {seed}: {'fell, ' if run['fell'] else ''}CPG cycle {cycle:.3f} s (x{cycle / OWN_CYCLE_S:.2f} "

@@ -23,26 +23,24 @@ from __future__ import annotations
 import sys
 from concurrent.futures import ProcessPoolExecutor
 from functools import partial
-from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
+import pneumatic_body_search as search
+from body_search import random_bodies
 
+from bioloco_gym.analysis.criteria import is_pace, is_pronk
 from bioloco_gym.analysis.gait import GaitReport
 from bioloco_gym.bench.rollout import Rollout
-from bioloco_gym.envs.pneumatic_model import PneumaticDesign
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-import pneumatic_body_search as search  # noqa: E402
-from body_search import random_bodies  # noqa: E402
-from helpers import is_pace, is_pronk, leg_load_correlation, pneumatic_run  # noqa: E402
-from test_pneumatic_claims import (  # noqa: E402
+from bioloco_gym.claims.pneumatic import (
     OWN_CYCLE_S,
     cpg_cycle_s,
+    leg_load_correlation,
+    pneumatic_run,
     roll_period_s,
     stance_share_in_extensor_phase,
 )
+from bioloco_gym.envs.pneumatic_model import PneumaticDesign
 
 #: The seed's touch-down synergy (``bioloco_gym.neural.two_level_cpg.PAPER_TOUCHDOWN_MOTOR_MAP``), every run here.
 MAP = "paper_touchdown"

@@ -1,10 +1,11 @@
-"""gait_report on synthetic contact patterns with jitter, flicker and a missed step."""
+"""gait_report on synthetic contact patterns with jitter, flicker and a missed step; the claims' gait criteria."""
 
 import numpy as np
 import pytest
 
+from bioloco_gym.analysis.criteria import PRONK, TROT, alternates, is_pace, is_pronk, is_trot
 from bioloco_gym.analysis.energy import specific_resistance
-from bioloco_gym.analysis.gait import circular_distance, gait_report, leading_touchdowns, touchdowns
+from bioloco_gym.analysis.gait import GaitReport, circular_distance, gait_report, leading_touchdowns, touchdowns
 from bioloco_gym.analysis.oscillators import cycle_averages, oscillator_phases, phase_differences, true_runs
 
 DT = 0.005
@@ -186,3 +187,59 @@ def test_cycle_averages_lock_a_signal_to_its_cycle():
     profile = cycle_averages(signal, start, bins=4)
     np.testing.assert_allclose(profile, [[0, 1, 0, 0], [0, 0, 0, 1]])
     assert np.isnan(cycle_averages(signal[:30], start[:30], bins=4)).all()  # no whole cycle
+
+
+def _report_with(relative_phase, label="irregular"):
+    legs = len(relative_phase)
+    return GaitReport(
+        period=1.0,
+        duty_factor=(0.6,) * legs,
+        relative_phase=tuple(relative_phase),
+        label=label,
+        converged_at=None,
+        phase_spread=(0.0,) * legs,
+        stepping=(True,) * legs,
+        n_strides=10,
+    )
+
+
+@pytest.mark.parametrize(
+    "phases, trot, pace, pronk",
+    [
+        ((0.0, 0.5, 0.5, 0.0), True, False, False),
+        ((0.0, 0.5, 0.0, 0.5), False, True, False),
+        ((0.0, 0.0, 0.0, 0.0), False, False, True),
+        ((0.0, 0.55, 0.45, 0.05), True, False, False),  # every pair within 0.1 of the trot
+        ((0.0, 0.5, 0.0, 0.5), False, True, False),
+    ],
+)
+def test_gait_criteria_check_the_leg_pairs(phases, trot, pace, pronk):
+    report = _report_with(phases)
+    assert (is_trot(report), is_pace(report), is_pronk(report)) == (trot, pace, pronk)
+
+
+def test_trot_criterion_tolerance_is_on_the_worst_pair():
+    # RF is 0.15 off its relation to LH and to RH, the other pairs within 0.1: the worst pair decides.
+    report = _report_with((0.0, 0.45, 0.6, 0.1))
+    assert TROT.deviation(report.relative_phase) == pytest.approx(0.15)
+    assert not is_trot(report) and is_trot(report, tol=0.16)
+
+
+def test_pronk_criterion_is_every_pair_not_every_leg_against_the_first():
+    # RF 0.06 after LF and LH 0.06 before it: each within 0.1 of LF, but RF and LH are 0.12 apart.
+    report = _report_with((0.0, 0.06, 0.94, 0.0))
+    assert max(circular_distance(p, 0.0) for p in report.relative_phase) < 0.1
+    assert PRONK.deviation(report.relative_phase) == pytest.approx(0.12)
+    assert not is_pronk(report)
+
+
+def test_a_leg_that_does_not_step_meets_no_criterion():
+    report = _report_with((0.0, 0.5, float("nan"), 0.0))
+    assert np.isnan(TROT.deviation(report.relative_phase))
+    assert not (is_trot(report) or is_pace(report) or is_pronk(report))
+
+
+def test_alternation_needs_the_label_and_the_half_cycle():
+    assert alternates(_report_with((0.0, 0.55), label="alternating"))
+    assert not alternates(_report_with((0.0, 0.65), label="alternating"))
+    assert not alternates(_report_with((0.0, 0.5), label="irregular"))  # strides that do not hold it

@@ -37,3 +37,33 @@ def test_installed_package_works_from_any_directory(tmp_path):
     )
     proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
+
+
+def test_every_script_imports_with_the_package_alone():
+    # Scripts print the README's numbers with the package's claims measures (bioloco_gym.claims); none may reach into
+    # tests/ (which a user's install lacks) or break when the package's modules move.
+    scripts = sorted(p.stem for p in (ROOT / "scripts").glob("*.py"))
+    code = (
+        "import importlib, pathlib, sys\n"
+        "for name in sys.argv[1:]:\n"
+        "    importlib.import_module(name)\n"
+        "tests = pathlib.Path('..', 'tests').resolve()\n"
+        "files = [pathlib.Path(f).resolve() for m in list(sys.modules.values()) if (f := getattr(m, '__file__', ''))]\n"
+        "print([str(f) for f in files if tests in f.parents])\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code, *scripts], cwd=ROOT / "scripts", capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "[]", proc.stdout  # no module from tests/ was imported
+
+
+def _readme_python_blocks() -> list[str]:
+    text = (ROOT / "README.md").read_text()
+    return [block.split("```", 1)[0] for block in text.split("```python\n")[1:]]
+
+
+@pytest.mark.parametrize("index", range(len(_readme_python_blocks())))
+def test_readme_python_examples_run(index):
+    # The README's examples are what users paste first; an API change that breaks one fails here.
+    code = _readme_python_blocks()[index]
+    proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr

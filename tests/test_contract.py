@@ -286,6 +286,32 @@ def test_hand_tuned_has_sb3_predict_and_cites_sources(env_id):
     assert batch.shape == (2, *env.action_space.shape)
 
 
+def test_hand_tuned_overrides_replace_only_the_named_values():
+    env = gym.make("BioLoco/DACBOT-v0")
+    params = env.get_wrapper_attr("params")
+    paper = bioloco_gym.hand_tuned(env)
+    varied = bioloco_gym.hand_tuned(env, {"motor_gain": 2.1})
+    names = list(env.get_wrapper_attr("param_names"))
+    changed = np.flatnonzero(varied.action != paper.action)
+    assert [names[i] for i in changed] == ["motor_gain"]
+    assert varied.action[changed[0]] == params.to_action({**paper.preset.values, "motor_gain": 2.1})[changed[0]]
+    assert dict(varied.overrides) == {"motor_gain": 2.1} and dict(paper.overrides) == {}
+    assert varied.preset is paper.preset  # the published preset stays as it is
+
+
+@pytest.mark.parametrize(
+    "overrides, message",
+    [
+        ({"no_such_parameter": 1.0}, "motor_gain"),
+        ({"motor_gain": float("nan")}, "motor_gain"),
+        ({"motor_gain": 1e6}, "outside"),
+    ],
+)
+def test_hand_tuned_refuses_bad_overrides(overrides, message):
+    with pytest.raises(ValueError, match=message):
+        bioloco_gym.hand_tuned(gym.make("BioLoco/DACBOT-v0"), overrides)
+
+
 def test_hand_tuned_refuses_body_env():
     with pytest.raises(ValueError, match="Lilibot-v0"):
         bioloco_gym.hand_tuned(gym.make("BioLoco/LilibotBody-v0"))

@@ -2,29 +2,27 @@
 
 Runs use the preset ``dacbot_ras2020`` on the 0.21 m/s belt unless stated; gait metrics come from the foot
 switches (``info["foot_contact_samples"]``) with DACBOT's contact debounce, CPG frequencies from ``info["cpg"]``.
+Measures and runs: :mod:`bioloco_gym.claims.dacbot`.
 """
 
 import numpy as np
 import pytest
-from helpers import BELT_CHANGE, belt_change_response, cpg_hz, dacbot_run
 
-from bioloco_gym.analysis.gait import GaitReport, debounce, leading_touchdowns
+from bioloco_gym.analysis.criteria import alternates
 from bioloco_gym.analysis.oscillators import oscillator_phases
 from bioloco_gym.bench.rollout import Rollout
-from bioloco_gym.envs.dacbot_body import HIP_ZERO_DEG
+from bioloco_gym.claims.dacbot import (
+    BELT,
+    BELT_CHANGE,
+    NEIGHBOURHOOD,
+    belt_change_response,
+    cpg_hz,
+    dacbot_run,
+    leg_step_hz,
+    stance_slip,
+    stepping_hz,
+)
 from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN
-
-BELT = 0.21
-#: A neighbourhood of reflex parameters around the preset (G 2.2, Theta_A 95 deg): claims must hold across it.
-NEIGHBOURHOOD = [(g, a) for g in (2.1, 2.2, 2.3) for a in (90.0, 95.0, 100.0)]
-
-
-def stepping_hz(report: GaitReport) -> float:
-    return 1.0 / report.period
-
-
-def alternates(report: GaitReport, tol: float = 0.1) -> bool:
-    return report.label == "alternating" and abs(report.relative_phase[1] - 0.5) <= tol
 
 
 # ------------------------------------------------------------------------------------------- reflex alone
@@ -51,12 +49,6 @@ def test_reflex_gait_holds_across_parameters(gain, aea):
     run = dacbot_run(60.0, values=(("motor_gain", gain), ("aea_threshold", aea)), controller="reflex")
     assert not run.fallen
     assert alternates(run.gait_between(40.0, 60.0)), (gain, aea)
-
-
-def stance_slip(run: Rollout, seconds: float = 20.0) -> float:
-    """Mean speed (m/s) of the feet in contact over the belt during the last ``seconds``."""
-    n = int(seconds / run.step_dt)
-    return float(np.abs(run.infos["foot_slip"][-n:][run.infos["foot_contact"][-n:]]).mean())
 
 
 def test_reflex_is_paralysed_after_sensor_failure():
@@ -129,20 +121,6 @@ def test_in_the_belt_adaptive_body_the_cpgs_speed_up_with_the_belt():
 
 
 # ------------------------------------------------------------------------------------------- asymmetries
-def leg_step_hz(run: Rollout, t0: float = 30.0) -> list[float]:
-    """Each leg's stride frequency (Hz) after ``t0`` from its own steps.
-
-    Steps are touchdowns with the leg ahead of the hip (hip angle past vertical, from the encoder the robot has),
-    so that a trailing foot brushing the belt as it lifts off is not a second step (modelling notes, DACBOT).
-    """
-    rows = slice(int(t0 / run.sample_dt), None)
-    per_step = int(round(run.step_dt / run.sample_dt))
-    hips = np.asarray(run.infos["joint_angles_deg"])[:, 0::2]
-    forward = np.repeat(hips, per_step, axis=0)[: len(run.contacts)] > HIP_ZERO_DEG
-    steps = leading_touchdowns(debounce(run.contacts[rows], run.sample_dt, *run.debounce), forward[rows])
-    return [float(1.0 / (np.median(np.diff(e)) * run.sample_dt)) if len(e) > 1 else float("nan") for e in steps]
-
-
 def _both_legs_step_at_one_frequency(run: Rollout) -> None:
     assert not run.fallen and run.duration == pytest.approx(60.0)
     report = run.gait_between(30.0, 60.0)

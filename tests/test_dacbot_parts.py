@@ -3,9 +3,9 @@
 import gymnasium as gym
 import numpy as np
 import pytest
-from helpers import dacbot_run
 
 import bioloco_gym  # noqa: F401
+from bioloco_gym.claims.dacbot import dacbot_run
 from bioloco_gym.controllers.sensors import LowPass, SensorFailure
 from bioloco_gym.envs.treadmill import BeltSchedule
 from bioloco_gym.neural.reflex import ReflexParams, reflex_initial_state, reflex_step

@@ -3,12 +3,13 @@
 import gymnasium as gym
 import numpy as np
 import pytest
-from helpers import is_trot, lilibot_run
 
 import bioloco_gym
+from bioloco_gym.analysis.criteria import is_trot
 from bioloco_gym.analysis.gait import circular_distance
 from bioloco_gym.analysis.oscillators import oscillator_phases, phase_differences
 from bioloco_gym.bench.rollout import rollout
+from bioloco_gym.claims.lilibot import lilibot_run
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
 ORIENTATIONS = sorted(LEG_CONFIGS)

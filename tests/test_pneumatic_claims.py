@@ -2,28 +2,31 @@
 
 20 s runs of ``BioLoco/PneumaticQuadruped-v0`` under the preset (weak network, alpha -0.02, beta +0.02) unless
 stated; gait metrics from the foot switches over the last 10 s; the CPG cycle from the RG-F outputs.
+Measures and runs: :mod:`bioloco_gym.claims.pneumatic`.
 """
 
 from dataclasses import replace
 
 import numpy as np
 import pytest
-from helpers import LF, LH, RF, RH, is_pace, is_pronk, leg_load_correlation, pneumatic_run
 
-from bioloco_gym.analysis.gait import GaitReport, gait_report
-from bioloco_gym.bench.rollout import Rollout
-from bioloco_gym.controllers.pneumatic import extensor_phase
+from bioloco_gym.analysis.criteria import is_pace, is_pronk
+from bioloco_gym.claims.pneumatic import (
+    DISTURBANCE,
+    OWN_CYCLE_S,
+    PACE_SEEDS,
+    body_roll_sd_deg,
+    cpg_cycle_s,
+    lean_onto_stance,
+    leg_load_correlation,
+    lift_above_hanging_and_feet_share,
+    loaded_stance_run,
+    neural_gait,
+    pneumatic_run,
+    roll_period_s,
+    stance_share_in_extensor_phase,
+)
 from bioloco_gym.envs.pneumatic_model import FIRST_BODY_DESIGN, LOADED_STANCE_DESIGN, PneumaticDesign
-
-#: The CPG's own cycle at the preset drive (paper 0.47 s; tests/test_two_level_cpg.py measures the model).
-OWN_CYCLE_S = 0.471
-
-
-def cpg_cycle_s(run: Rollout) -> float:
-    """Mean cycle of the LF RG-F output over the second half of the run (upward crossings of 0.1)."""
-    rg_f = run.cpg[len(run.cpg) // 2 :, 0, 0]
-    up = np.flatnonzero((rg_f[:-1] < 0.1) & (rg_f[1:] >= 0.1))
-    return float(np.mean(np.diff(up))) * run.step_dt if len(up) > 2 else float("nan")
 
 
 # ------------------------------------------------------------------------------------- without feedback
@@ -70,22 +73,6 @@ def test_suspended_the_feedback_stays_silent_and_the_legs_stay_in_phase():
     assert np.ptp(run.cpg[:, :, 0], axis=1).max() < 1e-9
 
 
-def roll_period_s(run: Rollout) -> float:
-    """Period of the strongest oscillation of the body roll over the last 10 s (FFT peak, DC excluded)."""
-    roll = run.infos["roll"][-200:]
-    spectrum = np.abs(np.fft.rfft(roll - roll.mean()))
-    freq = np.fft.rfftfreq(len(roll), run.step_dt)
-    return float(1.0 / freq[1 + np.argmax(spectrum[1:])])
-
-
-PACE_SEEDS = (0, 1, 2, 3)
-
-
-def neural_gait(run: Rollout) -> GaitReport:
-    """The CPGs' own 'gait': each leg's extensor phase (f(RG-E) > f(RG-F)) as its stance, over the last 10 s."""
-    return gait_report(extensor_phase(run.cpg), run.step_dt, window_s=10.0)
-
-
 @pytest.mark.parametrize("seed", PACE_SEEDS)
 def test_suspended_the_weak_network_swings_the_legs_in_phase_and_the_strong_one_at_a_pace(seed):
     # Sections 3 and 3.2: suspended in the air, the strong network (alpha -0.1, beta +0.1) "swung its four legs at a
@@ -122,16 +109,6 @@ def test_the_pace_is_steady_stride_by_stride():
 def test_the_body_roll_oscillates_with_the_pace_cycle(seed):
     run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75)
     assert roll_period_s(run) == pytest.approx(report.period, rel=0.1)
-
-
-def lean_onto_stance(run: Rollout, seconds: float = 10.0) -> float:
-    """Correlation, over the last ``seconds``, of the body roll (right side down positive) with how many more right
-    than left feet are on the belt (per env step, from the foot switches)."""
-    per_step = int(round(run.step_dt / run.sample_dt))
-    steps = int(seconds / run.step_dt)
-    on_belt = run.contacts[: len(run.cpg) * per_step].reshape(-1, per_step, 4).mean(axis=1)[-steps:]
-    right_minus_left = on_belt[:, RF] + on_belt[:, RH] - on_belt[:, LF] - on_belt[:, LH]
-    return float(np.corrcoef(run.infos["roll"][-steps:], right_minus_left)[0, 1])
 
 
 @pytest.mark.parametrize("seed", PACE_SEEDS)
@@ -172,16 +149,6 @@ def test_strong_coupling_does_not_hold_a_steady_pace():
 
 
 # ------------------------------------------------------------------------------------ legs and their CPGs
-def stance_share_in_extensor_phase(run: Rollout, seconds: float = 10.0) -> np.ndarray:
-    """(legs,) Of each foot's time on the belt (foot switch) over the last ``seconds``, the share during its CPG's
-    extensor phase (f(RG-E) > f(RG-F) at the end of the env step the sample belongs to)."""
-    per_step = int(round(run.step_dt / run.sample_dt))
-    steps = int(seconds / run.step_dt)
-    extensor = np.repeat(extensor_phase(run.cpg[-steps:]), per_step, axis=0)
-    contact = run.contacts[: len(run.cpg) * per_step][-steps * per_step :]
-    return (contact & extensor).sum(axis=0) / np.maximum(contact.sum(axis=0), 1)
-
-
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (README, pneumatic quadruped): the feet are on the belt mostly in the neural flexor phase: of "
@@ -199,16 +166,6 @@ def test_the_feet_are_on_the_belt_in_the_extensor_phase(feedback, belt_speed):
 
 
 # ---------------------------------------------------------------------------------- the legs carry the body
-def lift_above_hanging_and_feet_share(
-    run: Rollout, design: PneumaticDesign | None = None, seconds: float = 10.0
-) -> tuple[float, float]:
-    """Mean torso height over the last ``seconds`` above the height at which the strings alone would hold it (m; the
-    run's ``design``, default the shipped one), and the mean share of the weight on the feet (foot switches' force)."""
-    steps = int(seconds / run.step_dt)
-    lift = float(np.mean(run.infos["torso_height"][-steps:])) - (design or PneumaticDesign()).hanging_height
-    return lift, float(np.mean(run.infos["foot_force"][-steps:].sum(axis=1)) / run.weight)
-
-
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (README, pneumatic quadruped): pacing, the torso runs 21-22 mm above its hanging height (paper "
@@ -250,11 +207,6 @@ def test_with_the_papers_touch_down_synergy_the_load_estimate_rises_with_the_loa
 
 
 # --------------------------------------------------------------- legs whose feet stay loaded (an option)
-def loaded_stance_run(seconds: float = 20.0, **kwargs) -> tuple[Rollout, GaitReport]:
-    """A run of ``LOADED_STANCE_DESIGN`` with the seed's touch-down synergy, under the preset."""
-    return pneumatic_run(seconds=seconds, design=LOADED_STANCE_DESIGN, motor_map="paper_touchdown", **kwargs)
-
-
 def test_on_loaded_stance_legs_the_pronk_turns_into_a_pace_with_the_papers_lengthened_cycle():
     # The paper's whole sequence (sections 3.1-3.2) in the option body whose feet stay on the belt into the end of
     # their extensor phase, where eq. A5 can hold the stance (model card, "Where the load falls in the extensor
@@ -288,12 +240,6 @@ def test_on_loaded_stance_legs_the_body_leans_onto_the_side_whose_legs_stand():
 
 
 # ------------------------------------------------------------------------------- from a disturbed start
-#: The start disturbance of the claims below (``reset_noise_scale``): every joint angle off by up to 0.01 rad, every
-#: joint and torso velocity by up to 0.01 rad/s or m/s. The model is built left-right symmetric and, undisturbed,
-#: stays exactly so; a real robot is not (model card, "A disturbed start").
-DISTURBANCE = 0.01
-
-
 @pytest.mark.parametrize("seed", PACE_SEEDS)
 def test_from_a_disturbed_start_the_pace_still_emerges_with_feedback(seed):
     # Measured (seeds 0-3): the pace's phases 0.49-0.50, 0.94-0.95, 0.43-0.44 after LF, cycle 0.478-0.492 s.
@@ -313,11 +259,6 @@ def test_from_a_disturbed_start_the_pace_still_emerges_with_feedback(seed):
 def test_from_a_disturbed_start_the_pace_is_steady_stride_by_stride():
     _, report = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75, reset_noise_scale=DISTURBANCE)
     assert report.label == "pace", report
-
-
-def body_roll_sd_deg(run: Rollout, seconds: float = 10.0) -> float:
-    """Standard deviation of the body roll over the last ``seconds`` (deg)."""
-    return float(np.degrees(np.std(run.infos["roll"][-int(seconds / run.step_dt) :])))
 
 
 @pytest.mark.xfail(

@@ -1,8 +1,12 @@
-"""The two-level CPG of the pneumatic quadruped (seed 000, Appendix A) without a body: rhythm and pattern."""
+"""The two-level CPG of the pneumatic quadruped (seed 000, Appendix A) without a body: rhythm and pattern.
+
+Runs and measures: :mod:`bioloco_gym.claims.two_level_cpg`.
+"""
 
 import numpy as np
 import pytest
 
+from bioloco_gym.claims.two_level_cpg import extensor_phase_ms, gated_feedback_run, network_run, period_ms
 from bioloco_gym.neural.two_level_cpg import (
     IDX,
     MOTOR_MAPS,
@@ -13,42 +17,27 @@ from bioloco_gym.neural.two_level_cpg import (
 )
 
 
-def run(drive, ms=8000, legs=1, motor_map="fill_in"):
-    params = TwoLevelParams(drive=drive, motor_map=motor_map)
-    state = two_level_initial_state(legs)
-    out = []
-    for _ in range(ms):
-        state = two_level_step(state, params)
-        out.append(population_output(state.v, params.neuron))
-    return np.array(out)[3000:]  # drop the start-up
-
-
-def period_ms(trace):
-    up = np.flatnonzero((trace[:-1] < 0.25) & (trace[1:] >= 0.25))
-    return float(np.mean(np.diff(up))) if len(up) > 2 else None
-
-
 @pytest.mark.parametrize("drive, expected_ms", [(1.4, 640.0), (2.0, 440.0)])
 def test_rg_period_depends_on_tonic_drive_as_the_reference_states(drive, expected_ms):
     # controllers.md 1.3, sim-checked: d = 1.4 -> 0.64 s, d = 2.0 -> 0.44 s with tau_h,max(RG) = 300 ms.
-    out = run(drive)
+    out = network_run(drive)
     assert period_ms(out[:, 0, IDX["RG_F"]]) == pytest.approx(expected_ms, rel=0.05)
 
 
 def test_transition_neurons_burst_briefly_at_the_phase_switches():
-    out = run(1.4)[:, 0]
+    out = network_run(1.4)[:, 0]
     for name in ("PF_Td", "PF_Lo"):
         x = out[:, IDX[name]]
         assert 0.0 < np.mean(x > 0.5 * x.max()) < 0.15  # a burst, not a plateau over the phase
 
 
 def test_low_drive_is_quiescent():
-    out = run(1.0)  # reference: no oscillation, RG at about -42.5 mV
+    out = network_run(1.0)  # reference: no oscillation, RG at about -42.5 mV
     assert np.ptp(out[-2000:, 0, IDX["RG_F"]]) < 1e-3
 
 
 def test_rg_flexor_and_extensor_alternate():
-    out = run(1.4)
+    out = network_run(1.4)
     f, e = out[:, 0, IDX["RG_F"]], out[:, 0, IDX["RG_E"]]
     assert np.corrcoef(f, e)[0, 1] < -0.5
 
@@ -81,32 +70,6 @@ def test_given_outputs_give_the_same_step():
     assert not np.array_equal(plain.v, state.v)
 
 
-def gated_feedback_run(gain, ms=10000, drive=1.4, window=(0.0, np.inf), extensor_ms=1.0):
-    """Leg load fed back while the extensor leads (stance), as the robot's stance-gated load signal.
-
-    ``window`` limits the load to part of each extensor phase: from ``window[0]`` to ``window[1]`` x ``extensor_ms``
-    after the phase's onset (ms; the default: the whole phase), as a foot that lands late or lifts early.
-    """
-    params = TwoLevelParams(drive=drive, feedback_gain=gain)
-    state = two_level_initial_state(1)
-    ext, flex = [], []
-    since_onset = 0  # ms into the current extensor phase
-    for _ in range(ms):
-        out = population_output(state.v, params.neuron)[0]
-        extensor = out[IDX["RG_E"]] > out[IDX["RG_F"]]
-        since_onset = since_onset + 1 if extensor else 0
-        loaded = extensor and window[0] * extensor_ms <= since_onset < window[1] * extensor_ms
-        state = two_level_step(state, params, feedback=np.array([float(loaded)]))
-        ext.append(out[IDX["RG_E"]])
-        flex.append(out[IDX["RG_F"]])
-    return np.array(ext[3000:]), np.array(flex[3000:])
-
-
-def extensor_phase_ms(extensor, flexor):
-    """Mean length (ms) of an extensor phase (RG-E leading) of a 1 ms trace."""
-    return float(np.mean(extensor > flexor)) * period_ms(extensor)
-
-
 def test_leg_load_feedback_lengthens_stance_and_cycle_and_too_much_stops_it():
     e0, f0 = gated_feedback_run(0.0)
     e1, f1 = gated_feedback_run(0.02)
@@ -118,7 +81,7 @@ def test_leg_load_feedback_lengthens_stance_and_cycle_and_too_much_stops_it():
 
 def motoneurons_during_touch_down(motor_map):
     """Mean f(Mn1..Mn6) while PF_td bursts (above half its peak), neural model alone."""
-    out = run(1.4, motor_map=motor_map)[:, 0]
+    out = network_run(1.4, motor_map=motor_map)[:, 0]
     touch_down = out[:, IDX["PF_Td"]] > 0.5 * out[:, IDX["PF_Td"]].max()
     return {i: float(out[touch_down, IDX[f"Mn{i}"]].mean()) for i in range(1, 7)}
 
@@ -146,7 +109,7 @@ PF_ORDER = ("PF_Td", "PF_St", "PF_Lo", "PF_Sw")
 
 def _pf_bursts():
     """Per PF neuron, over one RG cycle from RG-E's rise: (onset, centre) of its activity above half its peak."""
-    out = run(1.4)[:, 0]
+    out = network_run(1.4)[:, 0]
     rg_e = out[:, IDX["RG_E"]]
     cycle = np.flatnonzero((rg_e[:-1] < 0.2) & (rg_e[1:] >= 0.2))
     a, b = cycle[1], cycle[2]

@@ -18,6 +18,7 @@ from gymnasium import spaces
 from gymnasium.utils import RecordConstructorArgs
 
 from bioloco_gym.envs.base import MujocoBodyEnv, check_keywords, keyword_names
+from bioloco_gym.validation import finite_number
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -69,13 +70,13 @@ class ParamMap:
         """Normalised action for named physical values (every parameter must be given).
 
         Raises:
-            ValueError: if a name is missing or unknown, or a value lies outside its range.
+            ValueError: if a name is missing or unknown, or a value is not a finite number or lies outside its range.
         """
         missing = set(self.names) - set(values)
         unknown = set(values) - set(self.names)
         if missing or unknown:
             raise ValueError(f"parameters must be exactly {list(self.names)}; missing {missing}, unknown {unknown}")
-        phys = np.array([values[n] for n in self.names])
+        phys = np.array([finite_number(n, values[n]) for n in self.names])
         action = 2.0 * (phys - self._low) / self._span - 1.0
         if np.any(np.abs(action) > 1.0 + 1e-9):
             raise ValueError(f"values {values} lie outside the parameter ranges")

@@ -1,0 +1,123 @@
+"""The pneumatic quadruped's claims (seed 000, section 3): a pronk without leg-load feedback, a pace with it.
+
+Runs of ``BioLoco/PneumaticQuadruped-v0`` under the preset (the weak network, alpha -0.02, beta +0.02) unless stated;
+gait metrics from the foot switches over the last :data:`GAIT_WINDOW_S`; the CPG cycle from the RG-F outputs.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from bioloco_gym.analysis.criteria import LF, LH, RF, RH
+from bioloco_gym.analysis.gait import GaitReport, gait_report
+from bioloco_gym.bench.rollout import Rollout
+from bioloco_gym.claims.runs import preset_run
+from bioloco_gym.controllers.pneumatic import extensor_phase
+from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign
+
+ENV_ID = "BioLoco/PneumaticQuadruped-v0"
+#: The CPG's own cycle at the preset drive, s (paper 0.47 s; the network alone: claims.two_level_cpg).
+OWN_CYCLE_S = 0.471
+#: The seeds every pace claim holds for.
+PACE_SEEDS = (0, 1, 2, 3)
+#: The start disturbance of the disturbed-start claims (``reset_noise_scale``): every joint angle off by up to 0.01 rad,
+#: every joint and torso velocity by up to 0.01 rad/s or m/s. The model is built left-right symmetric and, undisturbed,
+#: stays exactly so; a real robot is not (model card, "A disturbed start").
+DISTURBANCE = 0.01
+#: The gait analysis window at the end of a run, s.
+GAIT_WINDOW_S = 10.0
+#: What every claim run records beside the default series.
+RECORD = ("roll", "load_feedback", "torso_height", "foot_force")
+
+
+def pneumatic_run(seconds: float = 20.0, **kwargs: Any) -> tuple[Rollout, GaitReport]:
+    """A run under the preset (``kwargs``: ``seed``, ``gym.make``) and its gait over the last :data:`GAIT_WINDOW_S`."""
+    run = preset_run(ENV_ID, seconds, record=RECORD, **kwargs)
+    return run, run.gait(window_s=GAIT_WINDOW_S)
+
+
+def loaded_stance_run(seconds: float = 20.0, **kwargs: Any) -> tuple[Rollout, GaitReport]:
+    """A run of the option body ``LOADED_STANCE_DESIGN`` with the seed's touch-down synergy, under the preset."""
+    return pneumatic_run(seconds=seconds, design=LOADED_STANCE_DESIGN, motor_map="paper_touchdown", **kwargs)
+
+
+def leg_load_correlation(**kwargs: Any) -> list[float]:
+    """Per leg, the correlation of the leg-load estimate with the foot force (the load-sensor run).
+
+    The run: preset, feedback on the 0.75 m/s belt, 20 s (``kwargs`` for the env); the estimate is the two-joint
+    muscle's tension (section 2.1), correlated over the last 10 s.
+    """
+    run = preset_run(ENV_ID, 20.0, record=("leg_load", "foot_force"), feedback=True, belt_speed=0.75, **kwargs)
+    load, force = run.infos["leg_load"][-200:], run.infos["foot_force"][-200:]
+    return [float(np.corrcoef(load[:, leg], force[:, leg])[0, 1]) for leg in range(4)]
+
+
+def cpg_cycle_s(run: Rollout) -> float:
+    """Mean cycle of the LF RG-F output over the second half of the run (upward crossings of 0.1), s."""
+    rg_f = run.cpg[len(run.cpg) // 2 :, 0, 0]
+    up = np.flatnonzero((rg_f[:-1] < 0.1) & (rg_f[1:] >= 0.1))
+    return float(np.mean(np.diff(up))) * run.step_dt if len(up) > 2 else float("nan")
+
+
+def roll_period_s(run: Rollout) -> float:
+    """Period of the strongest oscillation of the body roll over the last 10 s (FFT peak, DC excluded), s."""
+    roll = run.infos["roll"][-200:]
+    spectrum = np.abs(np.fft.rfft(roll - roll.mean()))
+    freq = np.fft.rfftfreq(len(roll), run.step_dt)
+    return float(1.0 / freq[1 + np.argmax(spectrum[1:])])
+
+
+def body_roll_sd_deg(run: Rollout, seconds: float = 10.0) -> float:
+    """Standard deviation of the body roll over the last ``seconds``, deg."""
+    return float(np.degrees(np.std(run.infos["roll"][-int(seconds / run.step_dt) :])))
+
+
+def neural_gait(run: Rollout) -> GaitReport:
+    """The CPGs' own 'gait': each leg's extensor phase (f(RG-E) > f(RG-F)) as its stance, over the last 10 s."""
+    return gait_report(extensor_phase(run.cpg), run.step_dt, window_s=GAIT_WINDOW_S)
+
+
+def _contacts_per_step(run: Rollout) -> np.ndarray:
+    """(steps, legs, samples per step) the foot switches grouped by the env step they belong to."""
+    per_step = int(round(run.step_dt / run.sample_dt))
+    return run.contacts[: len(run.cpg) * per_step].reshape(len(run.cpg), per_step, -1).transpose(0, 2, 1)
+
+
+def lean_onto_stance(run: Rollout, seconds: float = 10.0) -> float:
+    """Correlation of the body roll with which side's feet are on the belt, over the last ``seconds``.
+
+    Roll is right side down positive; the side count is how many more right than left feet are on the belt (per env
+    step, from the foot switches). Fig. 10: the body leans onto the standing side.
+    """
+    steps = int(seconds / run.step_dt)
+    on_belt = _contacts_per_step(run).mean(axis=2)[-steps:]
+    right_minus_left = on_belt[:, RF] + on_belt[:, RH] - on_belt[:, LF] - on_belt[:, LH]
+    return float(np.corrcoef(run.infos["roll"][-steps:], right_minus_left)[0, 1])
+
+
+def stance_share_in_extensor_phase(run: Rollout, seconds: float = 10.0) -> np.ndarray:
+    """(legs,) Of each foot's time on the belt over the last ``seconds``, the share in its CPG's extensor phase.
+
+    Foot time from the foot switch; the extensor phase is f(RG-E) > f(RG-F) at the end of the env step the sample
+    belongs to.
+    """
+    steps = int(seconds / run.step_dt)
+    contact = _contacts_per_step(run)[-steps:]
+    extensor = extensor_phase(run.cpg[-steps:])[:, :, None]
+    return (contact & extensor).sum(axis=(0, 2)) / np.maximum(contact.sum(axis=(0, 2)), 1)
+
+
+def lift_above_hanging_and_feet_share(
+    run: Rollout, design: PneumaticDesign | None = None, seconds: float = 10.0
+) -> tuple[float, float]:
+    """How far the legs lift the torso above its hanging height (m), and the share of the weight on the feet.
+
+    Over the last ``seconds``: the mean torso height above the height at which the strings alone would hold it (the
+    run's ``design``, default the shipped one), and the mean share of the weight on the feet (foot switches' force).
+    Section 2.1: the torso runs ~50 mm above its hanging height, the legs carry the body.
+    """
+    steps = int(seconds / run.step_dt)
+    lift = float(np.mean(run.infos["torso_height"][-steps:])) - (design or PneumaticDesign()).hanging_height
+    return lift, float(np.mean(run.infos["foot_force"][-steps:].sum(axis=1)) / run.weight)

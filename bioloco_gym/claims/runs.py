@@ -1,0 +1,38 @@
+"""Rollouts of a controller env under its preset, the runs every claim is measured on."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Any
+
+import gymnasium as gym
+
+import bioloco_gym
+from bioloco_gym.bench.rollout import Rollout, rollout
+
+#: Parameter values that replace the preset's, as hashable (name, value) pairs.
+Overrides = tuple[tuple[str, float], ...]
+
+
+@lru_cache(maxsize=128)
+def preset_run(
+    env_id: str,
+    seconds: float,
+    seed: int = 0,
+    values: Overrides = (),
+    record: tuple[str, ...] = (),
+    **kwargs: Any,
+) -> Rollout:
+    """A rollout of ``env_id`` under its preset (:func:`bioloco_gym.hand_tuned`), some parameter ``values`` replaced.
+
+    ``record`` names extra ``info`` series, ``kwargs`` go to ``gym.make``.
+
+    Cached (up to 128 runs): envs are deterministic given the seed, so a claim and its mechanism-off control, or a
+    test and the script that prints its number, share one simulation. The returned rollout is shared between callers:
+    read it, do not change it. ``preset_run.cache_clear()`` frees the cache.
+    """
+    env = gym.make(env_id, max_episode_steps=10**6, **kwargs)
+    try:
+        return rollout(env, bioloco_gym.hand_tuned(env, dict(values)), seconds, seed=seed, record=record)
+    finally:
+        env.close()
