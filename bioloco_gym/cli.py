@@ -156,7 +156,7 @@ def build_parser() -> argparse.ArgumentParser:
     speed.add_argument("--env", action="append", help="env id (repeatable; default: every registered id)")
     speed.add_argument("--out", default="bench_out/speed.json", help="JSON of the table")
     speed.add_argument("--steps", type=int, default=500, help="env steps per timed repeat")
-    speed.add_argument("--repeats", type=int, default=5, help="timed repeats (the best is reported)")
+    speed.add_argument("--repeats", type=int, default=5, help="timed repeats (the median is reported)")
     speed.add_argument("--vec", type=int, nargs="*", default=[1, 4, 16], help="vector env sizes to time")
     speed.add_argument("--vec-steps", type=int, default=100, help="vector steps per size")
     speed.set_defaults(func=_bench_speed)
