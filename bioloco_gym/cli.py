@@ -1,4 +1,4 @@
-"""The ``bioloco`` command: benchmarks, training, evaluation, videos, env cards (shims over importable functions)."""
+"""The ``bioloco`` command: benchmarks, claim reports, training, evaluation, videos, env cards (thin shims)."""
 
 from __future__ import annotations
 
@@ -8,6 +8,10 @@ import os
 import sys
 
 from bioloco_gym.rl.config import VEC_ENVS
+
+#: ``bioloco claims`` reports (the keys of ``bioloco_gym.claims.reports.REPORTS``; a test keeps them equal), named
+#: here so that ``--help`` does not import the simulation stack.
+CLAIM_REPORTS = ("lilibot", "dacbot", "pneumatic")
 
 
 def _bench_gaits(args: argparse.Namespace) -> None:
@@ -24,6 +28,18 @@ def _bench_gaits(args: argparse.Namespace) -> None:
         backend=args.backend,
     )
     print(f"wrote {len(results)} runs to {args.out}/report.md, results.json, results.csv")
+
+
+def _claims(args: argparse.Namespace) -> None:
+    from bioloco_gym.claims.reports import REPORTS
+    from bioloco_gym.validation import require_choice
+
+    for name in args.robot:
+        require_choice("robot", name, CLAIM_REPORTS)
+    for name in args.robot or list(REPORTS):
+        print(f"## {name}", flush=True)
+        for line in REPORTS[name]():
+            print(line, flush=True)
 
 
 def _bench_speed(args: argparse.Namespace) -> None:
@@ -209,6 +225,18 @@ def build_parser() -> argparse.ArgumentParser:
     curves.add_argument("--reference", type=float, help="a horizontal line, e.g. the hand-tuned value")
     curves.add_argument("--out", default="curves.png", help="figure to write")
     curves.set_defaults(func=_plot_curves)
+
+    claims = sub.add_parser(
+        "claims",
+        help="measure every number of the README's claim sections (minutes per robot)",
+        formatter_class=_DefaultsHelp,
+    )
+    claims.add_argument(
+        "robot",
+        nargs="*",  # checked in _claims: argparse refuses an empty list against choices
+        help=f"which systems' claims, of {', '.join(CLAIM_REPORTS)} (default: all)",
+    )
+    claims.set_defaults(func=_claims)
 
     info = sub.add_parser("info", help="an env's card: spaces, clocks, parameters and preset, keywords, info keys")
     info.add_argument("env_id", help="a registered id (bioloco list)")

@@ -223,3 +223,35 @@ def test_env_card_of_an_unknown_id_lists_the_registered_ones():
 def test_info_cli_prints_the_card():
     out = bioloco("info", "BioLoco/DACBOT-v0").stdout
     assert out.startswith("# BioLoco/DACBOT-v0") and "`knee_control` = 'neurons'" in out and "Env card" in out
+
+
+def test_claims_cli_offers_every_report_and_refuses_an_unknown_one():
+    from bioloco_gym.claims.reports import REPORTS
+    from bioloco_gym.cli import CLAIM_REPORTS
+
+    assert tuple(REPORTS) == CLAIM_REPORTS
+    proc = subprocess.run(
+        [sys.executable, "-m", "bioloco_gym.cli", "claims", "lilibot", "walker"],
+        capture_output=True,
+        text=True,
+        env=ENV,
+    )
+    assert proc.returncode == 2 and "['lilibot', 'dacbot', 'pneumatic']" in proc.stderr and not proc.stdout
+
+
+@pytest.mark.parametrize(
+    "robot, lines, expected",
+    [
+        ("lilibot", 3, "| all_elbow | trot |"),
+        ("dacbot", 1, "reflex, 40-60 s: alternating"),
+        ("pneumatic", 1, ": pronk;"),
+    ],
+)
+def test_each_claims_report_starts_with_the_papers_first_claim(robot, lines, expected):
+    # The first measured line of each report: Lilibot's trot (all-elbow), DACBOT's reflex walk, the pneumatic pronk.
+    from itertools import islice
+
+    from bioloco_gym.claims.reports import REPORTS
+
+    first = list(islice(REPORTS[robot](), lines))
+    assert expected in first[-1], first

@@ -6,10 +6,8 @@ import pytest
 
 import bioloco_gym
 from bioloco_gym.analysis.criteria import is_trot
-from bioloco_gym.analysis.gait import circular_distance
-from bioloco_gym.analysis.oscillators import oscillator_phases, phase_differences
 from bioloco_gym.bench.rollout import rollout
-from bioloco_gym.claims.lilibot import lilibot_run
+from bioloco_gym.claims.lilibot import cpg_phase_drift, lilibot_run, specific_resistance_of, tilt_run
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
 ORIENTATIONS = sorted(LEG_CONFIGS)
@@ -44,8 +42,7 @@ def test_trot_emerges_from_random_phases_for_at_least_five_seeds(leg_config):
 def test_without_grf_feedback_cpgs_stay_in_phase_and_no_trot(leg_config):
     run, report = lilibot_run(leg_config=leg_config, feedback=False)
     assert not is_trot(report)
-    diffs = phase_differences(oscillator_phases(run.cpg))
-    assert float(np.max(circular_distance(diffs, 0.0))) < 0.02  # the in-phase start is kept
+    assert cpg_phase_drift(run) < 0.02  # the in-phase start is kept
 
 
 @pytest.mark.parametrize("leg_config", ORIENTATIONS)
@@ -82,41 +79,21 @@ def test_trot_with_paper_payload_in_every_orientation():
         assert is_trot(report), (leg_config, report)
 
 
-def _tilt_run(vestibular: bool):
-    env = gym.make("BioLoco/Lilibot-v0", terrain="tilt_plane", vestibular=vestibular, max_episode_steps=2000)
-
-    def pause_cpgs(_step, action):
-        paused = action.copy()
-        names = env.get_wrapper_attr("param_names")
-        paused[names.index("hip_amplitude")] = -1.0  # amplitude 0
-        paused[names.index("knee_amplitude")] = -1.0
-        return paused
-
-    run = rollout(env, bioloco_gym.hand_tuned(env), 32.0, seed=0, record=("roll", "pitch"), action_override=pause_cpgs)
-    env.close()
-    at = lambda t: int(t / run.step_dt)  # noqa: E731
-    # Default schedule: plane pitch 10 deg held over 4-14 s, roll 10 deg held over 20-30 s.
-    return np.rad2deg(run.infos["pitch"][at(13.5)]), np.rad2deg(run.infos["roll"][at(29.5)]), run
-
-
 def test_vestibular_reflex_levels_body_on_tilting_plane():
-    pitch, roll, run = _tilt_run(vestibular=True)
+    pitch, roll, run = tilt_run(vestibular=True)
     assert not run.fallen
     assert abs(pitch) < 3.0 and abs(roll) < 3.0
 
 
 def test_without_vestibular_reflex_body_follows_plane():
-    pitch, roll, run = _tilt_run(vestibular=False)
+    pitch, roll, run = tilt_run(vestibular=False)
     assert abs(pitch - 10.0) < 1.5 and abs(roll - 10.0) < 1.5
 
 
 def test_specific_resistance_is_finite_for_every_orientation():
-    from bioloco_gym.analysis.energy import specific_resistance
-
     for leg_config in ORIENTATIONS:
         run, _ = lilibot_run(leg_config=leg_config)
-        eps = specific_resistance(run.power, run.step_dt, run.distance, run.weight)
-        assert 0.5 < eps < 500.0
+        assert 0.5 < specific_resistance_of(run) < 500.0
 
 
 def test_knee_current_grf_estimate_tracks_foot_load():

@@ -1,0 +1,212 @@
+"""``bioloco claims <robot>``: every number of the README's claim sections, measured, as lines of text.
+
+Each report runs the claims' runs (:mod:`bioloco_gym.claims.runs`, shared with the tests through its cache when
+called in one process) and yields its lines as they are measured, so a long report shows progress. The README's
+tables are pasted from these lines. Times on one core: Lilibot ~20 s, DACBOT ~1 minute, pneumatic ~1.5 minutes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+
+from bioloco_gym.analysis.criteria import TROT, is_pace
+from bioloco_gym.analysis.oscillators import oscillator_phases
+from bioloco_gym.bench.conditions import CONDITIONS
+from bioloco_gym.bench.rollout import Rollout
+from bioloco_gym.claims import dacbot, lilibot, pneumatic
+from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, LilibotDesign
+
+#: Payload centres along Lilibot's trunk (m; 0 the trunk's middle, the default; -0.022 over the trunk's centre of
+#: mass): the paper does not say where its 1.25 kg sat.
+PAYLOAD_PLACEMENTS = (-0.04, -0.022, 0.0, 0.02, 0.04)
+
+
+def _fmt(values: Any, digits: int = 2, sep: str = ", ") -> str:
+    return sep.join(f"{v:.{digits}f}" for v in values)
+
+
+# --------------------------------------------------------------------------------------------------- Lilibot
+def lilibot_report() -> Iterator[str]:
+    """Seed 004's claims per leg orientation (markdown tables), the tilting plane, and the payload's placement."""
+    paper_eps = {c.kwargs["leg_config"]: c.paper["specific_resistance"] for c in CONDITIONS[lilibot.ENV_ID] if c.paper}
+    yield (
+        "| orientation | gait | phases RF, LH, RH (cycles after LF) | max deviation from trot | settled at (s) "
+        "| stride (s) | duty factors | speed (m/s) | specific resistance [paper] |"
+    )
+    yield "|---|---|---|---|---|---|---|---|---|"
+    for cfg in LEG_CONFIGS:
+        run, g = lilibot.lilibot_run(leg_config=cfg)
+        settled = "never" if g.converged_at is None else f"{g.converged_at:.1f}"
+        yield (
+            f"| {cfg} | {g.label} | {_fmt(g.relative_phase[1:])} | {TROT.deviation(g.relative_phase):.3f} "
+            f"| {settled} | {g.period:.2f} | {_fmt(g.duty_factor, sep=' ')} | {run.distance / run.duration:.3f} "
+            f"| {lilibot.specific_resistance_of(run):.1f} [{paper_eps[cfg]}] |"
+        )
+    yield ""
+    yield (
+        "| orientation | random-phase seeds trotting (of 6) | deviations | feedback off: stepping legs, "
+        "max CPG phase drift | payload 1.25 kg: gait, deviation |"
+    )
+    yield "|---|---|---|---|---|"
+    for cfg in LEG_CONFIGS:
+        deviations = [
+            TROT.deviation(lilibot.lilibot_run(leg_config=cfg, cpg_init="random", seed=s)[1].relative_phase)
+            for s in range(6)
+        ]
+        unfed, unfed_gait = lilibot.lilibot_run(leg_config=cfg, feedback=False)
+        _, loaded = lilibot.lilibot_run(leg_config=cfg, payload_kg=1.25)
+        yield (
+            f"| {cfg} | {sum(d <= 0.12 for d in deviations)} | {_fmt(deviations, 3, ' ')} "
+            f"| {sum(unfed_gait.stepping)}, {lilibot.cpg_phase_drift(unfed):.4f} "
+            f"| {loaded.label}, {TROT.deviation(loaded.relative_phase):.3f} |"
+        )
+    yield ""
+    for vestibular in (True, False):
+        pitch, roll, _ = lilibot.tilt_run(vestibular)
+        read_pitch, read_roll = lilibot.TILT_READ_S
+        yield (
+            f"tilting plane, vestibular={vestibular}: body pitch at {read_pitch} s (plane 10 deg) {pitch:.2f} deg, "
+            f"body roll at {read_roll} s (plane 10 deg) {roll:.2f} deg"
+        )
+    yield ""
+    yield from _payload_placements()
+
+
+def _payload_placements(seeds: tuple[int, ...] = (0, 1)) -> Iterator[str]:
+    """Max deviation from the trot (per seed) with the 1.25 kg payload at each of :data:`PAYLOAD_PLACEMENTS`."""
+    yield "| orientation | " + " | ".join(f"payload at x = {x * 100:+.1f} cm" for x in PAYLOAD_PLACEMENTS) + " |"
+    yield "|---|" + "---|" * len(PAYLOAD_PLACEMENTS)
+    base = LilibotDesign()
+    for cfg in LEG_CONFIGS:
+        cells = []
+        for x in PAYLOAD_PLACEMENTS:
+            design = replace(base, trunk=replace(base.trunk, payload_x=x))
+            runs = [lilibot.lilibot_run(leg_config=cfg, payload_kg=1.25, design=design, seed=s) for s in seeds]
+            deviations = [TROT.deviation(g.relative_phase) for _, g in runs]
+            fell = any(r.fallen for r, _ in runs)
+            cells.append(_fmt(deviations, 3, " / ") + (" (fell)" if fell else ""))
+        yield f"| {cfg} | " + " | ".join(cells) + " |"
+
+
+# ---------------------------------------------------------------------------------------------------- DACBOT
+def _dacbot_gait(run: Rollout, t0: float, t1: float) -> str:
+    g = run.gait_between(t0, t1)
+    return f"{g.label}, phase {g.relative_phase[1]:.2f}, {dacbot.stepping_hz(g):.3f} Hz, duty {g.duty_factor[0]:.2f}"
+
+
+def _hz(run: Rollout, times: tuple[float, ...]) -> list[list[float]]:
+    return [np.round(dacbot.cpg_hz(run, t), 3).tolist() for t in times]
+
+
+def dacbot_report() -> Iterator[str]:
+    """Seed 002's claims: the reflex alone, the adaptive CPGs, the sensor failure, the belt change, asymmetries."""
+    reflex = dacbot.dacbot_run(60.0, controller="reflex")
+    yield f"reflex, 40-60 s: {_dacbot_gait(reflex, 40, 60)}; fell {reflex.fallen}"
+    yield f"speed over the belt (last 20 s): {np.mean(reflex.x_velocity[-int(20.0 / reflex.step_dt) :]):.3f} m/s"
+    yield f"stance foot slip over the belt: {dacbot.stance_slip(reflex):.3f} m/s"
+    labels = [
+        dacbot.dacbot_run(60.0, values=(("motor_gain", g), ("aea_threshold", a)), controller="reflex")
+        .gait_between(40, 60)
+        .label
+        for g, a in dacbot.NEIGHBOURHOOD
+    ]
+    yield f"neighbourhood G x Theta_A: {labels.count('alternating')}/{len(labels)} alternating"
+    failed = dacbot.dacbot_run(60.0, controller="reflex", sensor_failure_time=30.0)
+    yield f"reflex after a sensor failure at 30 s: stepping {failed.gait_between(40, 60).stepping}"
+
+    adaptive = dacbot.dacbot_run(60.0)
+    yield f"adaptive: CPG Hz at 0 / 20 / 30 / 45 / 60 s: {_hz(adaptive, (0.05, 20, 30, 45, 60))}"
+    phases = oscillator_phases(adaptive.cpg[-100:, :, :2])
+    lag = np.mod(phases[:, 1] - phases[:, 0], 1.0)
+    yield f"adaptive: left-right CPG lag over the last 5 s {lag.min():.2f}-{lag.max():.2f} cycles"
+    frozen = dacbot.dacbot_run(60.0, values=(("learning_rate", 0.0),))
+    yield f"mu = 0: CPG Hz at 60 s {_hz(frozen, (60,))[0]}"
+    takeover = dacbot.dacbot_run(145.0, sensor_failure_time=110.0)
+    yield f"failure at 110 s: fell {takeover.fallen}; 112-145 s: {_dacbot_gait(takeover, 112, 145)}"
+    belt = dacbot.dacbot_run(100.0, belt_speed=dacbot.BELT_CHANGE)
+    yield f"belt 0.21 -> 0.37: stepping {_dacbot_gait(belt, 40, 60)} -> {_dacbot_gait(belt, 80, 100)}"
+    yield f"belt 0.21 -> 0.37: CPG Hz at 60 / 72 / 100 s {_hz(belt, (60, 72, 100))}"
+    asymmetries: tuple[tuple[str, dict[str, Any]], ...] = (
+        ("197 g left shank", {"added_mass": (0.197, 0.0)}),
+        ("197 g right shank", {"added_mass": (0.0, 0.197)}),
+        ("band left thigh", {"elastic_band": (39.4, 0.0)}),
+        ("band right thigh", {"elastic_band": (0.0, 39.4)}),
+    )
+    for name, kwargs in asymmetries:
+        run = dacbot.dacbot_run(60.0, **kwargs)
+        yield f"{name}: {_dacbot_gait(run, 30, 60)}; left, right steps {_fmt(dacbot.leg_step_hz(run), 3)} Hz"
+
+
+# ------------------------------------------------------------------------------------------ pneumatic quadruped
+#: The section-3 conditions of the first lines: name and ``gym.make`` keywords.
+PNEUMATIC_CONDITIONS: dict[str, dict[str, Any]] = {
+    "no feedback, belt 1.0 m/s": {"feedback": False, "belt_speed": 1.0},
+    "feedback, belt 0.75 m/s": {"feedback": True, "belt_speed": 0.75},
+    "feedback, suspended": {"feedback": True, "suspended": True},
+    "strong coupling, feedback, belt 0.75 m/s": {"feedback": True, "belt_speed": 0.75, "coupling": "strong"},
+}
+
+
+def _last_roll_deg(run: Rollout, seconds: float = 10.0) -> np.ndarray:
+    """The body roll over the last ``seconds``, deg."""
+    return np.rad2deg(run.infos["roll"][-int(seconds / run.step_dt) :])
+
+
+def pneumatic_report() -> Iterator[str]:
+    """Seed 000's claims: the four section-3 conditions, the pace runs per seed, then the seed's touch-down synergy.
+
+    The synergy lines (``motor_map="paper_touchdown"``): the load estimate, and the pace over a range of the fill-in
+    feedback gain w.
+    """
+    for name, kwargs in PNEUMATIC_CONDITIONS.items():
+        run, g = pneumatic.pneumatic_run(**kwargs)
+        spread = np.nanmax(g.phase_spread) if g.n_strides else float("nan")
+        yield (
+            f"{name}: {g.label}; RF, LH, RH after LF {_fmt(g.relative_phase[1:])} (spread {spread:.2f}); "
+            f"footfall cycle {g.period:.3f} s; CPG cycle {pneumatic.cpg_cycle_s(run):.3f} s; duty "
+            f"{_fmt(g.duty_factor, sep=' ')}; CPG RG-F spread {np.ptp(run.cpg[-100:, :, 0], axis=1).max():.3f}; "
+            f"roll std {np.std(_last_roll_deg(run)):.1f} deg; fell {run.fallen}"
+        )
+    # The pace test's runs: 30 s with feedback on the 0.75 m/s belt, one per seed.
+    for seed in pneumatic.PACE_SEEDS:
+        run, g = pneumatic.pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75)
+        yield (
+            f"pace run, seed {seed}: RF, LH, RH after LF {_fmt(g.relative_phase[1:])}; "
+            f"footfall cycle {g.period:.3f} s; CPG cycle {pneumatic.cpg_cycle_s(run):.3f} s; "
+            f"roll period {pneumatic.roll_period_s(run):.3f} s, "
+            f"peak-to-peak {np.ptp(_last_roll_deg(run)):.0f} deg; fell {run.fallen}"
+        )
+    for motor_map in ("fill_in", "paper_touchdown"):
+        correlation = np.round(pneumatic.leg_load_correlation(motor_map=motor_map), 2)
+        yield f"{motor_map}: leg-load vs foot-force correlation per leg {correlation}"
+    for gain in (0.01, 0.03, 0.05, 0.1, 0.2):
+        paces, cycles, rolls, roll_periods = 0, [], [], []
+        for seed in pneumatic.PACE_SEEDS:
+            run, g = pneumatic.pneumatic_run(
+                seconds=30.0,
+                seed=seed,
+                feedback=True,
+                belt_speed=0.75,
+                motor_map="paper_touchdown",
+                values=(("feedback_gain", gain),),
+            )
+            paces += is_pace(g) and not run.fallen
+            cycles.append(g.period)
+            rolls.append(np.ptp(_last_roll_deg(run)))
+            roll_periods.append(pneumatic.roll_period_s(run))
+        yield (
+            f"paper_touchdown, w {gain}: pace in {paces} of {len(pneumatic.PACE_SEEDS)} seeds; footfall cycles "
+            f"{np.round(cycles, 3)} s; roll peak-to-peak {np.round(rolls, 0)} deg, period {np.round(roll_periods, 2)} s"
+        )
+
+
+#: ``bioloco claims <name>``: the report of each system.
+REPORTS: dict[str, Callable[[], Iterator[str]]] = {
+    "lilibot": lilibot_report,
+    "dacbot": dacbot_report,
+    "pneumatic": pneumatic_report,
+}
