@@ -91,6 +91,17 @@ def test_every_checked_in_robot_file_is_the_generator_output_and_has_a_card(name
         assert asset_path(robot, doc).stat().st_size > 0
 
 
+#: The sections the project's standard asks of every model card, as headings.
+MODEL_CARD_SECTIONS = ("Provenance", "Modelling choices", "Masses and dimensions", "MuJoCo settings")
+
+
+@pytest.mark.parametrize("robot", sorted({name.split("/")[0] for name in _generated_files()}))
+def test_every_model_card_has_the_standard_sections(robot):
+    headings = [line for line in asset_path(robot, "README.md").read_text().splitlines() if line.startswith("## ")]
+    missing = [s for s in MODEL_CARD_SECTIONS if not any(h.startswith(f"## {s}") for h in headings)]
+    assert not missing, (robot, missing)
+
+
 @pytest.mark.parametrize("suspended", [False, True])
 def test_pneumatic_quadruped_matches_the_paper_and_runs_without_warnings(suspended):
     from bioloco_gym.envs.pneumatic_model import robot_xml as pneumatic_xml
