@@ -50,6 +50,18 @@ def test_bench_gaits_quick_writes_report_and_separates_feedback(tmp_path):
     assert len(list(tmp_path.glob("*_cpg.png"))) == len(results)
 
 
+def test_bench_summary_says_when_the_seeds_gave_one_run():
+    from bioloco_gym.bench.gaits import _summary
+
+    run = {"env_id": "E", "condition": "c", "label": "alternating", "cpg_label": None, "period": 2.3, "fallen": False}
+    run["paper"] = {}
+    same = [{**run, "seed": s} for s in (0, 1, 2)]
+    differing = [*same[:2], {**run, "seed": 2, "period": 2.4}]
+    assert "alternating 3/3 (every seed the same run)" in _summary(same)[2]
+    assert "alternating 3/3 |" in _summary(differing)[2]
+    assert "(every seed the same run)" not in _summary(same[:1])[2]  # one seed is no repeat
+
+
 def test_bench_gaits_bad_backend_is_a_clear_error(tmp_path):
     proc = subprocess.run(
         [

@@ -65,6 +65,17 @@ CONDITIONS: dict[str, list[Condition]] = {
         )
         for controller in ("reflex", "adaptive")
         for fault in ("sensors_ok", "sensor_failure")
+    ]
+    # DACBOT draws nothing from its seed (no sensor noise), so its seeds above repeat one run; from a slightly
+    # disturbed start (``reset_noise_scale``) each seed is its own robot.
+    + [
+        Condition(
+            name=f"{controller}/disturbed_start",
+            kwargs={"controller": controller, "reset_noise_scale": 0.01},
+            paper={"label": "alternating", "period": round(1 / 0.45, 2), "source": "seed 002 sections 3.1-3.2"},
+            min_seconds=60.0,
+        )
+        for controller in ("reflex", "adaptive")
     ],
     # Pneumatic quadruped (seed 000, section 3): without leg-load feedback a pronk at 1.0 m/s with the CPG's own
     # 0.47 s cycle; with it a pace at 0.75 m/s, cycle 0.58 s; suspended, the legs stay in phase; the strong

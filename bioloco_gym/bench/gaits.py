@@ -220,6 +220,20 @@ def _label_counts(runs: list[dict[str, Any]], key: str) -> str:
     return ", ".join(f"{label} {labels.count(label)}/{len(runs)}" for label in sorted(set(map(str, labels))))
 
 
+def _same_run(runs: list[dict[str, Any]]) -> bool:
+    """Whether several seeds gave the same run, metric for metric.
+
+    So it is where nothing the seed draws reaches the robot (DACBOT from its exact start: it has no sensor noise;
+    Lilibot without feedback, whose foot-sensor noise has no path to its CPGs): a count over such seeds is one run,
+    not a sign of robustness, and the summary says so.
+    """
+
+    def metrics(r: dict[str, Any]) -> dict[str, Any]:
+        return {k: v for k, v in r.items() if k != "seed"}
+
+    return len(runs) > 1 and all(metrics(r) == metrics(runs[0]) for r in runs[1:])
+
+
 def _summary(results: list[dict[str, Any]]) -> list[str]:
     """One row per env and condition: how many seeds gave each gait, the median cycle and the falls."""
     lines = [
@@ -232,6 +246,8 @@ def _summary(results: list[dict[str, Any]]) -> list[str]:
         groups.setdefault((r["env_id"], r["condition"]), []).append(r)
     for (env_id, condition), runs in groups.items():
         counts, cpg_counts = _label_counts(runs, "label"), _label_counts(runs, "cpg_label")
+        if _same_run(runs):
+            counts += " (every seed the same run)"
         periods = sorted(r["period"] for r in runs if r["period"] is not None)
         cycle = _fmt(statistics.median(periods)) if periods else "-"
         paper = runs[0]["paper"]
