@@ -179,7 +179,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     render = sub.add_parser("render", help="headless MP4 of an env", formatter_class=_DefaultsHelp)
     render.add_argument("env_id", help="a registered id (bioloco list)")
-    render.add_argument("--policy", default="hand-tuned", help="'hand-tuned', a run folder, or a shipped agent name")
+    render.add_argument(
+        "--policy",
+        default="hand-tuned",
+        help="'hand-tuned' ('hand-tuned:name=value,...' replaces some preset values), a run folder, or a shipped agent",
+    )
     render.add_argument("--seconds", type=float, default=10.0, help="simulated seconds")
     render.add_argument("--seed", type=int, default=0, help="reset seed")
     render.add_argument("--out", default="run.mp4", help="MP4 to write")
@@ -210,7 +214,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--policy",
         action="append",
         default=None,
-        help="'hand-tuned' (the default), a run folder, or a shipped agent name (repeatable)",
+        help="'hand-tuned' (the default; 'hand-tuned:name=value,...' replaces some preset values), a run folder, or a "
+        "shipped agent name (repeatable)",
     )
     evaluate.add_argument("--seeds", type=int, nargs="*", default=[0, 1, 2, 3, 4], help="one episode per seed")
     evaluate.add_argument("--seconds", type=float, default=20.0, help="simulated seconds per episode")

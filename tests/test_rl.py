@@ -175,3 +175,39 @@ def test_envs_in_worker_processes_give_the_same_rollouts_as_in_one():
         pool.close()
     with pytest.raises(ValueError, match="subproc"):
         make_vec(config, seed=0, vec_env="threads")
+
+
+@pytest.mark.parametrize(
+    "spec, expected",
+    [
+        ("hand-tuned", {}),
+        ("hand-tuned:motor_gain=2.1", {"motor_gain": 2.1}),
+        ("hand-tuned: motor_gain = 2.1 , aea_threshold=90,", {"motor_gain": 2.1, "aea_threshold": 90.0}),
+        ("ppo_dacbot", None),
+    ],
+)
+def test_a_hand_tuned_spec_names_its_overrides(spec, expected):
+    from bioloco_gym.rl.policies import preset_overrides
+
+    assert preset_overrides(spec) == expected
+
+
+@pytest.mark.parametrize("spec", ["hand-tuned:motor_gain", "hand-tuned:=2", "hand-tuned:motor_gain=fast"])
+def test_a_malformed_hand_tuned_spec_shows_the_form(spec):
+    from bioloco_gym.rl.policies import preset_overrides
+
+    with pytest.raises(ValueError, match="name=value"):
+        preset_overrides(spec)
+
+
+def test_evaluate_compares_the_preset_with_a_varied_preset():
+    # The same table, the paper's values beside the preset with two of them replaced; only those differ.
+    from bioloco_gym.rl.policies import policy_for
+
+    env = gym.make("BioLoco/DACBOT-v0")
+    paper, varied = policy_for(env, "hand-tuned"), policy_for(env, "hand-tuned:motor_gain=2.1,aea_threshold=90")
+    names = env.get_wrapper_attr("param_names")
+    assert [names[i] for i in np.flatnonzero(paper.action != varied.action)] == ["motor_gain", "aea_threshold"]
+    spec = "hand-tuned:motor_gain=2.1"
+    out = bioloco("evaluate", "--env", "BioLoco/DACBOT-v0", "--policy", "hand-tuned", "--policy", spec, "--seeds", "0")
+    assert "| hand-tuned |" in out.stdout and f"| {spec} |" in out.stdout

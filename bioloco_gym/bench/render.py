@@ -24,8 +24,9 @@ def render_video(
     Args:
         env_id: A registered id.
         out: The MP4 to write (its folder is created).
-        policy: ``"hand-tuned"`` (the paper's preset; zero actions on a body env, which has none), a run folder of
-            ``bioloco train`` or a shipped agent's name (``bioloco_gym.rl.policies.policy_for``).
+        policy: ``"hand-tuned"`` (the paper's preset; zero actions on a body env, which has none),
+            ``"hand-tuned:name=value,..."`` (the preset with some values replaced), a run folder of ``bioloco train``
+            or a shipped agent's name (``bioloco_gym.rl.policies.policy_for``).
         seconds: Simulated time.
         seed: Reset seed.
         fps: Frames per simulated second.
@@ -42,12 +43,12 @@ def render_video(
 
     from bioloco_gym.envs.base import body_of
     from bioloco_gym.policies import default_policy
-    from bioloco_gym.rl.policies import policy_for
+    from bioloco_gym.rl.policies import HAND_TUNED, policy_for
 
     env = gym.make(env_id, render_mode="rgb_array", **env_kwargs)
     out = Path(out)
     try:
-        actor = default_policy(env) if policy == "hand-tuned" else policy_for(env, policy)
+        actor = default_policy(env) if policy == HAND_TUNED else policy_for(env, policy)
         out.parent.mkdir(parents=True, exist_ok=True)
         obs, _ = env.reset(seed=seed)
         every = max(1, int(round(1.0 / (fps * body_of(env).dt))))

@@ -85,12 +85,45 @@ def load_trained(spec: str) -> TrainedPolicy:
     return TrainedPolicy(model)
 
 
+#: The spec of the paper's preset; ``"hand-tuned:name=value,..."`` replaces some of its values.
+HAND_TUNED = "hand-tuned"
+
+
+def preset_overrides(spec: str) -> dict[str, float] | None:
+    """The overrides of a hand-tuned spec (``{}`` for the plain preset), or None if ``spec`` names a trained model.
+
+    ``"hand-tuned:motor_gain=2.1,aea_threshold=90"`` gives ``{"motor_gain": 2.1, "aea_threshold": 90.0}``.
+
+    Raises:
+        ValueError: for a malformed override list (the message shows the form it takes).
+    """
+    name, _, overrides = spec.partition(":")
+    if name != HAND_TUNED:
+        return None
+    values: dict[str, float] = {}
+    for item in filter(None, (part.strip() for part in overrides.split(","))):
+        key, _, value = item.partition("=")
+        try:
+            number = float(value)
+        except ValueError:
+            number = None
+        if not key.strip() or number is None:
+            raise ValueError(f"{spec!r}: overrides take the form 'hand-tuned:name=value,name=value'")
+        values[key.strip()] = number
+    return values
+
+
 def policy_for(env: gym.Env[Any, Any], spec: str) -> Any:
-    """``"hand-tuned"`` (the paper's preset) or a trained model's folder or shipped name."""
-    if spec == "hand-tuned":
+    """The policy a spec names: the paper's preset, the preset with some values replaced, or a trained model.
+
+    ``"hand-tuned"``, ``"hand-tuned:name=value,..."`` (:func:`preset_overrides`), or a trained model's run folder or
+    shipped name.
+    """
+    overrides = preset_overrides(spec)
+    if overrides is not None:
         from bioloco_gym.policies import hand_tuned
 
-        return hand_tuned(env)
+        return hand_tuned(env, overrides)
     policy = load_trained(spec)
     expected = policy.model.observation_space.shape
     if expected != env.observation_space.shape:
