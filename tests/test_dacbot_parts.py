@@ -161,3 +161,13 @@ def test_sensor_filter_is_eq_1_and_its_lag_lengthens_the_step():
     raw = dacbot_run(50.0, controller="reflex", sensor_filter=0.0).gait_between(30.0, 50.0)
     assert all(paper.stepping) and all(raw.stepping)
     assert raw.period < 0.9 * paper.period  # measured 1.95 s against 2.30 s
+
+
+def test_cpg_frequency_is_read_only_within_the_run():
+    from bioloco_gym.claims.dacbot import cpg_hz
+
+    run = dacbot_run(2.0)
+    assert np.allclose(cpg_hz(run, run.step_dt), 0.8)  # after the first step: the CPGs' start, ~0.77 Hz in the paper
+    for t in (0.0, 2.5):  # before the first step's end (an index of -1 read the last step), after the run
+        with pytest.raises(ValueError, match="must lie in"):
+            cpg_hz(run, t)

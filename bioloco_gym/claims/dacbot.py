@@ -33,8 +33,15 @@ def dacbot_run(seconds: float = 60.0, values: Overrides = (), **kwargs: Any) -> 
 
 
 def cpg_hz(run: Rollout, t: float) -> np.ndarray:
-    """(2,) The CPG frequencies (Hz) at time ``t`` (s; ``info["cpg"]``'s third column)."""
-    return run.cpg[int(t / run.step_dt) - 1, :, 2]
+    """(2,) The CPG frequencies (Hz) after the env step that ends at time ``t`` (s), ``info["cpg"]``'s third column.
+
+    Raises:
+        ValueError: for a ``t`` before the first step's end or after the run (an index there would wrap around).
+    """
+    step = int(t / run.step_dt) - 1
+    if not 0 <= step < len(run.cpg):
+        raise ValueError(f"t must lie in [{run.step_dt}, {run.duration}] s, the ends of the run's steps; got {t}")
+    return run.cpg[step, :, 2]
 
 
 def stepping_hz(report: GaitReport) -> float:

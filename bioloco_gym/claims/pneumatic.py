@@ -50,7 +50,8 @@ def leg_load_correlation(**kwargs: Any) -> list[float]:
     muscle's tension (section 2.1), correlated over the last 10 s.
     """
     run = preset_run(ENV_ID, 20.0, record=("leg_load", "foot_force"), feedback=True, belt_speed=0.75, **kwargs)
-    load, force = run.infos["leg_load"][-200:], run.infos["foot_force"][-200:]
+    last = int(10.0 / run.step_dt)
+    load, force = run.infos["leg_load"][-last:], run.infos["foot_force"][-last:]
     return [float(np.corrcoef(load[:, leg], force[:, leg])[0, 1]) for leg in range(4)]
 
 
@@ -61,9 +62,9 @@ def cpg_cycle_s(run: Rollout) -> float:
     return float(np.mean(np.diff(up))) * run.step_dt if len(up) > 2 else float("nan")
 
 
-def roll_period_s(run: Rollout) -> float:
-    """Period of the strongest oscillation of the body roll over the last 10 s (FFT peak, DC excluded), s."""
-    roll = run.infos["roll"][-200:]
+def roll_period_s(run: Rollout, seconds: float = 10.0) -> float:
+    """Period of the strongest oscillation of the body roll over the last ``seconds`` (FFT peak, DC excluded), s."""
+    roll = run.infos["roll"][-int(seconds / run.step_dt) :]
     spectrum = np.abs(np.fft.rfft(roll - roll.mean()))
     freq = np.fft.rfftfreq(len(roll), run.step_dt)
     return float(1.0 / freq[1 + np.argmax(spectrum[1:])])
