@@ -1,7 +1,11 @@
 """bioloco_gym: published bio-inspired locomotion controllers as Gymnasium envs on MuJoCo.
 
 ``import bioloco_gym`` registers every id (``BioLoco/Lilibot-v0``, ``BioLoco/LilibotBody-v0``, ...).
-``bioloco_gym.hand_tuned(env)`` returns the paper's parameter values as an SB3-style policy.
+``bioloco_gym.hand_tuned(env)`` returns the paper's parameter values as an SB3-style policy (``hand_tuned(env,
+{"name": value})`` with some replaced). Where to go next: ``bioloco_gym.claims`` measures each paper's claims (the
+README's numbers; ``bioloco claims`` prints them), ``bioloco_gym.analysis`` holds the gait metrics and the claims' gait
+criteria, ``bioloco_gym.bench`` the rollouts and benchmarks, ``bioloco_gym.neural`` the pure neural models, and the
+``bioloco`` command the benchmark, training, evaluation, videos and env cards (``bioloco info <id>``).
 """
 
 import mujoco
