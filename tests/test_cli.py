@@ -41,7 +41,12 @@ def test_bench_gaits_quick_writes_report_and_separates_feedback(tmp_path):
     assert abs(float(row.split("|")[5].split()[0]) - 0.5) < 0.12, row
     # The summary counts each condition's gaits over the seeds, beside the paper's.
     summary = next(line for line in report if "all_elbow/feedback_on | trot" in line)
-    assert "trot 1/1 [trot]" in summary and summary.endswith("| 0/1 |"), summary
+    assert "trot 1/1 [trot] | trot 1/1 |" in summary and summary.endswith("| 0/1 |"), summary
+    # ... and the issue's criterion for the paper's gait, which the mean pattern can meet where the strides spread.
+    assert all(set(r["criteria"]) == {"trot", "pace", "pronk"} for r in results if r["env_id"] != "BioLoco/DACBOT-v0")
+    assert all(set(r["criteria"]) == {"alternating"} for r in results if r["env_id"] == "BioLoco/DACBOT-v0")
+    unfed = next(r for r in results if r["condition"] == "all_elbow/feedback_off")
+    assert not any(unfed["criteria"].values()), unfed  # legs that do not step meet no gait
     # ... and, where the controller defines a neural stance, the CPGs' own gait: suspended, the strong network paces.
     strong = next(r for r in results if r["condition"] == "strong_coupling/suspended_cpgs_perturbed")
     assert strong["label"] == "no_stepping" and strong["cpg_label"] == "pace", strong

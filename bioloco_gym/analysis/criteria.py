@@ -10,7 +10,7 @@ claim with one definition, and a script reports the same deviation a test compar
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from itertools import combinations
 
@@ -81,3 +81,13 @@ def is_pronk(report: GaitReport, tol: float = 0.1) -> bool:
 def alternates(report: GaitReport, tol: float = 0.1) -> bool:
     """Issue 5's alternating gait (seed 002): labelled so, and :data:`ALTERNATION` within ``tol`` cycles."""
     return report.label == "alternating" and ALTERNATION.holds(report, tol)
+
+
+#: Each issue's criterion by gait name, with the number of legs it is stated for (the benchmark checks the paper's
+#: gait of every condition with it).
+CRITERIA: dict[str, tuple[int, Callable[[GaitReport], bool]]] = {
+    "trot": (4, is_trot),
+    "pace": (4, is_pace),
+    "pronk": (4, is_pronk),
+    "alternating": (2, alternates),
+}

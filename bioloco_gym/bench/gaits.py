@@ -44,6 +44,7 @@ def run_task(task: Task) -> dict[str, Any]:
     import gymnasium as gym
 
     import bioloco_gym
+    from bioloco_gym.analysis.criteria import CRITERIA
     from bioloco_gym.analysis.energy import mean_speed, specific_resistance
     from bioloco_gym.analysis.gait import gait_report
     from bioloco_gym.bench.rollout import rollout
@@ -85,6 +86,9 @@ def run_task(task: Task) -> dict[str, Any]:
         "seconds": task.seconds,
         "window_s": run.gait_window_s,
         "label": report.label,
+        # The issues' pass/fail criteria (leg-pair phase relations of the mean pattern, analysis.criteria) for every
+        # gait stated for this many legs: a pattern can hold on average while its strides spread (label irregular).
+        "criteria": {gait: check(report) for gait, (n_legs, check) in CRITERIA.items() if n_legs == len(legs)},
         "period": clean(report.period),
         "duty_factor": [clean(x) for x in report.duty_factor],
         "relative_phase": [clean(round(x, 4)) if isinstance(x, float) else x for x in report.relative_phase],
@@ -234,12 +238,23 @@ def _same_run(runs: list[dict[str, Any]]) -> bool:
     return len(runs) > 1 and all(metrics(r) == metrics(runs[0]) for r in runs[1:])
 
 
+def _criterion_count(runs: list[dict[str, Any]]) -> str:
+    """``"pronk 3/3"``: how many runs meet the issue's criterion for the paper's gait.
+
+    "-" where the paper names no gait or no criterion is stated for it.
+    """
+    gait = runs[0]["paper"].get("label")
+    if gait not in runs[0].get("criteria", {}):
+        return "-"
+    return f"{gait} {sum(bool(r['criteria'][gait]) for r in runs)}/{len(runs)}"
+
+
 def _summary(results: list[dict[str, Any]]) -> list[str]:
     """One row per env and condition: how many seeds gave each gait, the median cycle and the falls."""
     lines = [
-        "| env | condition | gait in how many seeds [paper] | CPG gait [paper] | cycle (s), median over seeds [paper] "
-        "| falls |",
-        "|---|---|---|---|---|---|",
+        "| env | condition | gait in how many seeds [paper] | the issue's criterion for the paper's gait | CPG gait "
+        "[paper] | cycle (s), median over seeds [paper] | falls |",
+        "|---|---|---|---|---|---|---|",
     ]
     groups: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for r in sorted(results, key=_run_order):
@@ -256,8 +271,8 @@ def _summary(results: list[dict[str, Any]]) -> list[str]:
         paper_cycle = f" [{_fmt(paper['period'])}]" if "period" in paper else ""
         falls = sum(bool(r["fallen"]) for r in runs)
         lines.append(
-            f"| {env_id} | {condition} | {counts}{paper_label} | {cpg_counts}{paper_cpg} | {cycle}{paper_cycle} "
-            f"| {falls}/{len(runs)} |"
+            f"| {env_id} | {condition} | {counts}{paper_label} | {_criterion_count(runs)} | {cpg_counts}{paper_cpg} "
+            f"| {cycle}{paper_cycle} | {falls}/{len(runs)} |"
         )
     return lines
 
