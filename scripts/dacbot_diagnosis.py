@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import replace
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -35,7 +36,7 @@ BELTS = (0.21, 0.29, 0.37)
 SWITCH_KNEE_DEG = 170.0
 
 
-def reflex_run(seconds: float, belt: float, design: DacbotDesign | None = None, **kwargs: object) -> Rollout:
+def reflex_run(seconds: float, belt: float, design: DacbotDesign | None = None, **kwargs: Any) -> Rollout:
     record = ("foot_reach", "foot_slip", "foot_contact", "joint_angles_deg", "reflex_stance")
     return preset_run(
         "BioLoco/DACBOT-v0", seconds, record=record, controller="reflex", belt_speed=belt, design=design, **kwargs

@@ -10,11 +10,10 @@ import gymnasium as gym
 import bioloco_gym
 from bioloco_gym.bench.rollout import Rollout, rollout
 
-#: Parameter values that replace the preset's, as hashable (name, value) pairs.
+#: Parameter values that replace the preset's, as (name, value) pairs.
 Overrides = tuple[tuple[str, float], ...]
 
 
-@lru_cache(maxsize=128)
 def preset_run(
     env_id: str,
     seconds: float,
@@ -27,12 +26,30 @@ def preset_run(
 
     ``record`` names extra ``info`` series, ``kwargs`` go to ``gym.make``.
 
-    Cached (up to 128 runs): envs are deterministic given the seed, so a claim and its mechanism-off control, or a
-    test and the script that prints its number, share one simulation. The returned rollout is shared between callers:
-    read it, do not change it. ``preset_run.cache_clear()`` frees the cache.
+    Cached (up to 128 runs) where every argument is hashable (a schedule given as a list is run afresh each time):
+    envs are deterministic given the seed, so a claim and its mechanism-off control, or a test and the report that
+    prints its number, share one simulation. The returned rollout is shared between callers: read it, do not change
+    it. :func:`clear_cache` frees the cache.
     """
+    values, record = tuple(values), tuple(record)
+    try:
+        hash((env_id, seconds, seed, values, record, tuple(kwargs.items())))
+    except TypeError:
+        return _run(env_id, seconds, seed, values, record, **kwargs)
+    return _cached_run(env_id, seconds, seed, values, record, **kwargs)
+
+
+def clear_cache() -> None:
+    """Drop the cached runs of :func:`preset_run`."""
+    _cached_run.cache_clear()
+
+
+def _run(env_id: str, seconds: float, seed: int, values: Overrides, record: tuple[str, ...], **kwargs: Any) -> Rollout:
     env = gym.make(env_id, max_episode_steps=10**6, **kwargs)
     try:
         return rollout(env, bioloco_gym.hand_tuned(env, dict(values)), seconds, seed=seed, record=record)
     finally:
         env.close()
+
+
+_cached_run = lru_cache(maxsize=128)(_run)
