@@ -175,11 +175,8 @@ def test_cpg_frequency_is_read_only_within_the_run():
 
 def test_a_claims_run_takes_a_schedule_given_as_a_list():
     # A belt schedule as a list (as gym.make takes it) cannot be a cache key: the run is made afresh, not refused.
-    from bioloco_gym.claims.runs import clear_cache
-
     listed = dacbot_run(2.0, belt_speed=[(0.0, 0.21), (1.0, 0.3)])
     as_tuple = dacbot_run(2.0, belt_speed=((0.0, 0.21), (1.0, 0.3)))
     np.testing.assert_array_equal(listed.x_velocity, as_tuple.x_velocity)
     assert dacbot_run(2.0, belt_speed=((0.0, 0.21), (1.0, 0.3))) is as_tuple  # hashable arguments: cached
-    clear_cache()
-    assert dacbot_run(2.0, belt_speed=((0.0, 0.21), (1.0, 0.3))) is not as_tuple
+    assert dacbot_run(2.0, belt_speed=[(0.0, 0.21), (1.0, 0.3)]) is not listed
