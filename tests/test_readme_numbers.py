@@ -1,0 +1,66 @@
+"""The README's headline numbers are the simulation's: each is measured here and must appear in the README as written.
+
+A change that moves a claim's number (a model, a preset, a neural default) fails here until the README is updated
+from ``bioloco claims <robot>``. The runs are the claims tests' (``bioloco_gym.claims``), cached within a worker.
+"""
+
+from pathlib import Path
+
+import pytest
+
+from bioloco_gym.analysis.criteria import is_trot
+from bioloco_gym.claims import dacbot, lilibot, pneumatic
+from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
+
+README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+#: The README's order of the orientations: elbow / knee / outward / inward.
+ORIENTATIONS = ("all_elbow", "all_knee", "outward", "inward")
+
+
+def _in_readme(text: str) -> None:
+    assert text in README, f"the README should say {text!r} (measured now; see bioloco claims)"
+
+
+def test_lilibot_settling_times_and_specific_resistance():
+    assert set(ORIENTATIONS) == set(LEG_CONFIGS)
+    runs = [lilibot.lilibot_run(leg_config=cfg) for cfg in ORIENTATIONS]
+    _in_readme("phases settle at " + " / ".join(f"{g.converged_at:.1f}" for _, g in runs) + " s")
+    _in_readme("| " + " / ".join(f"{lilibot.specific_resistance_of(r):.1f}" for r, _ in runs) + " |")
+
+
+def test_lilibot_random_phase_count():
+    trotting = sum(
+        is_trot(g) and not r.fallen and r.distance > 0.3
+        for cfg in ORIENTATIONS
+        for r, g in (lilibot.lilibot_run(leg_config=cfg, cpg_init="random", seed=s) for s in range(6))
+    )
+    _in_readme(f"{trotting} of 24 runs trot")
+
+
+def test_lilibot_tilting_plane():
+    with_reflex, without = lilibot.tilt_run(True), lilibot.tilt_run(False)
+    _in_readme(f"body pitch {with_reflex[0]:.2f}°, roll {with_reflex[1]:.2f}° with the reflex")
+    _in_readme(f"{without[0]:.2f}°, {without[1]:.2f}° without")
+
+
+def test_dacbot_stepping_and_belt_change():
+    reflex = dacbot.dacbot_run(60.0, controller="reflex")
+    _in_readme(f"alternating 0.50 cycles at {dacbot.stepping_hz(reflex.gait_between(40.0, 60.0)):.3f} Hz")
+    belt = dacbot.dacbot_run(100.0, belt_speed=dacbot.BELT_CHANGE)
+    slow, fast = (dacbot.stepping_hz(belt.gait_between(t0, t0 + 20.0)) for t0 in (40.0, 80.0))
+    _in_readme(f"the reflex slows ({slow:.3f} → {fast:.3f} Hz)")
+
+
+@pytest.mark.parametrize(
+    "kwargs, text",
+    [
+        ({"feedback": False, "belt_speed": 1.0}, "footfall cycle {period:.3f} s (CPG {cpg:.3f} s)"),
+        ({"feedback": False, "belt_speed": 1.0}, "pronk: RF, LH, RH after LF {phases} "),
+        ({"feedback": True, "belt_speed": 0.75, "coupling": "strong"}, "paces steadily ({phases}; {period:.3f} s)"),
+        ({"seconds": 30.0, "feedback": True, "belt_speed": 0.75}, "(RF, LH, RH after LF {phases} in seed 0"),
+    ],
+)
+def test_pneumatic_cycles(kwargs, text):
+    run, report = pneumatic.pneumatic_run(**kwargs)
+    phases = ", ".join(f"{p:.2f}" for p in report.relative_phase[1:])
+    _in_readme(text.format(period=report.period, cpg=pneumatic.cpg_cycle_s(run), phases=phases))
