@@ -233,7 +233,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     claims = sub.add_parser(
         "claims",
-        help="measure every number of the README's claim sections (minutes per robot)",
+        help="measure every number of the README's claim sections (20 s to 2 minutes per robot)",
         formatter_class=_DefaultsHelp,
     )
     claims.add_argument(
