@@ -51,6 +51,14 @@ def test_dacbot_stepping_and_belt_change():
     _in_readme(f"the reflex slows ({slow:.3f} → {fast:.3f} Hz)")
 
 
+def test_dacbot_speed_slip_and_weighted_shank():
+    reflex = dacbot.dacbot_run(60.0, controller="reflex")
+    _in_readme(f"{float(reflex.x_velocity[-int(20.0 / reflex.step_dt) :].mean()):.3f} m/s — by construction")
+    _in_readme(f"The stance feet slip over the belt at {dacbot.stance_slip(reflex):.2f} m/s")
+    right = dacbot.dacbot_run(60.0, added_mass=(0.0, 0.197))
+    _in_readme("left / right {:.3f} / {:.3f} Hz (right shank)".format(*dacbot.leg_step_hz(right)))
+
+
 @pytest.mark.parametrize(
     "kwargs, text",
     [
@@ -64,3 +72,13 @@ def test_pneumatic_cycles(kwargs, text):
     run, report = pneumatic.pneumatic_run(**kwargs)
     phases = ", ".join(f"{p:.2f}" for p in report.relative_phase[1:])
     _in_readme(text.format(period=report.period, cpg=pneumatic.cpg_cycle_s(run), phases=phases))
+
+
+def test_pneumatic_pace_roll_and_load_estimate():
+    runs = [pneumatic.pneumatic_run(seconds=30.0, seed=s, feedback=True, belt_speed=0.75) for s in pneumatic.PACE_SEEDS]
+    rolls = {f"{pneumatic.roll_period_s(r):.3f}" for r, _ in runs}
+    cycles = sorted(g.period for _, g in runs)
+    assert len(rolls) == 1, rolls  # the README gives one roll period for the four seeds
+    _in_readme(f"roll peak {rolls.pop()} s against {cycles[0]:.3f}-{cycles[-1]:.3f} s footfall cycles")
+    load = pneumatic.leg_load_correlation()
+    _in_readme(f"correlation with the foot force −{-min(load):.2f} to −{-max(load):.2f} per leg")
