@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 
@@ -103,6 +104,7 @@ def _evaluate(args: argparse.Namespace) -> None:
             env = gym.make(args.env, max_episode_steps=10**7, **kwargs)
             run = rollout(env, policy, args.seconds, seed=args.seeds[0])
             name = spec.replace("/", "_").strip("_.") or "policy"
+            period = run.gait().period
             print(
                 gait_diagram(
                     run.contacts,
@@ -111,6 +113,7 @@ def _evaluate(args: argparse.Namespace) -> None:
                     f"{args.gait_diagram}/{name}.png",
                     title=f"{args.env} {spec}",
                     debounce_s=run.debounce,
+                    zoom_s=5.0 * period if math.isfinite(period) else None,  # the last five strides, where it steps
                 )
             )
     print(format_table(rows))

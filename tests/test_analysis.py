@@ -133,6 +133,18 @@ def test_plots_are_deterministic(tmp_path, suffix):
     assert a.read_bytes() == b.read_bytes() and a.stat().st_size > 1000
 
 
+def test_gait_diagram_zoom_adds_a_panel_of_the_last_strides(tmp_path):
+    from bioloco_gym.analysis.plots import gait_diagram
+
+    def png_height(path):
+        return int.from_bytes(path.read_bytes()[20:24], "big")  # the IHDR chunk's height field
+
+    c = synthetic(QUAD["pace"], duty=0.4, seconds=20.0)
+    whole = gait_diagram(c, DT, ("LF", "RF", "LH", "RH"), tmp_path / "whole.png")
+    zoomed = gait_diagram(c, DT, ("LF", "RF", "LH", "RH"), tmp_path / "zoomed.png", zoom_s=5.0 * PERIOD)
+    assert png_height(zoomed) > 1.8 * png_height(whole)
+
+
 def test_cycle_profiles_plot_one_panel_per_entry(tmp_path):
     from bioloco_gym.analysis.plots import cycle_profiles
 

@@ -47,23 +47,32 @@ def gait_diagram(
     title: str = "",
     t_range: tuple[float, float] | None = None,
     debounce_s: tuple[float, float] = (0.06, 0.04),
+    zoom_s: float | None = None,
 ) -> Path:
     """Stance phases as black bars per leg over time (the papers' Fig. 9 style).
 
-    ``debounce_s``: (longest swing gap filled, shortest stance kept), as in the gait analysis.
+    ``debounce_s``: (longest swing gap filled, shortest stance kept), as in the gait analysis. ``zoom_s``: add a
+    second panel with the last ``zoom_s`` seconds, where a few strides show the phase relations the way the papers'
+    diagrams do (over a whole run of short strides the bars merge).
     """
     c = debounce(contacts, dt, *debounce_s)
     t = np.arange(len(c)) * dt
-    fig, ax = plt.subplots(figsize=(8, 0.45 * len(leg_names) + 1.0))
-    for row, _name in enumerate(leg_names):
-        bars = [(t[s], (e - s) * dt) for s, e in true_runs(c[:, row], whole_only=False)]
-        ax.broken_barh(bars, (row - 0.4, 0.8), facecolors="black")
-    ax.set_yticks(range(len(leg_names)), list(leg_names))
-    ax.invert_yaxis()
-    ax.set_xlabel("time (s)")
+    panels = 2 if zoom_s else 1
+    fig, axes = plt.subplots(panels, 1, figsize=(8, panels * (0.45 * len(leg_names) + 1.0)), squeeze=False)
+    for ax in axes[:, 0]:
+        for row, _name in enumerate(leg_names):
+            bars = [(t[s], (e - s) * dt) for s, e in true_runs(c[:, row], whole_only=False)]
+            ax.broken_barh(bars, (row - 0.4, 0.8), facecolors="black")
+        ax.set_yticks(range(len(leg_names)), list(leg_names))
+        ax.invert_yaxis()
+        ax.set_xlabel("time (s)")
     if t_range:
-        ax.set_xlim(*t_range)
-    ax.set_title(title or "gait diagram (black: stance)")
+        axes[0, 0].set_xlim(*t_range)
+    axes[0, 0].set_title(title or "gait diagram (black: stance)")
+    if zoom_s:
+        end = len(c) * dt
+        axes[1, 0].set_xlim(max(0.0, end - zoom_s), end)
+        axes[1, 0].set_title(f"the last {zoom_s:.1f} s", fontsize=9)
     fig.tight_layout()
     return _save(fig, path)
 

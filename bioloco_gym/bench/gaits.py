@@ -68,7 +68,11 @@ def run_task(task: Task) -> dict[str, Any]:
 
         stem = Path(task.plot_dir) / figure_stem(task.env_id, task.condition)
         title = f"{task.env_id} {task.condition} (seed {task.seed})"
-        gait_diagram(run.contacts, run.sample_dt, legs, f"{stem}.png", title=title, debounce_s=run.debounce)
+        # Below the whole run, the last five strides (the run's analysed stride), as the papers draw their diagrams.
+        zoom = 5.0 * report.period if math.isfinite(report.period) else None
+        gait_diagram(
+            run.contacts, run.sample_dt, legs, f"{stem}.png", title=title, debounce_s=run.debounce, zoom_s=zoom
+        )
         times, phases = stride_phases(touchdowns(debounce(run.contacts, run.sample_dt, *run.debounce)), run.sample_dt)
         phase_convergence(times, phases, legs, f"{stem}_phases.png", title=title)
         if run.cpg.size:
