@@ -199,12 +199,13 @@ def _write_csv(path: Path, results: list[dict[str, Any]]) -> None:
         "phase_spread",
         "cpg_label",
         "cpg_relative_phase",
+        "criteria",
     ]
     with path.open("w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(columns)
         for r in results:
-            writer.writerow([json.dumps(r[c]) if isinstance(r[c], list) else r[c] for c in columns])
+            writer.writerow([json.dumps(r[c]) if isinstance(r[c], list | dict) else r[c] for c in columns])
 
 
 def _fmt(x: Any, digits: int = 2) -> str:
