@@ -90,6 +90,18 @@ def number_in(
     return number
 
 
+def positive_int(name: str, value: object) -> int:
+    """``value`` as an int, or a ``ValueError`` unless it is a whole number >= 1 (not a bool, not a float).
+
+    Args:
+        name: The argument's name, as the user typed it.
+        value: What the user passed.
+    """
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
+        raise ValueError(f"{name} must be a whole number >= 1, got {value!r}")
+    return int(value)
+
+
 def non_negative(name: str, value: object) -> float:
     """``value`` as a float, or a ``ValueError`` unless it is a finite number >= 0.
 

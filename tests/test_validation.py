@@ -104,3 +104,12 @@ def test_number_in_names_the_range_with_its_open_and_closed_ends():
         number_in("g", 0, 0.0, 1.0, low_open=True)
     with pytest.raises(ValueError, match="f must be a finite number > 0, got 'a'"):
         number_in("f", "a", 0.0, low_open=True)
+
+
+@pytest.mark.parametrize("bad", [0, -1, 1.5, 2.0, True, "2", None])
+def test_positive_int_takes_whole_numbers_from_one(bad):
+    from bioloco_gym.validation import positive_int
+
+    with pytest.raises(ValueError, match="timestep_divisor must be a whole number >= 1"):
+        positive_int("timestep_divisor", bad)
+    assert positive_int("timestep_divisor", 3) == 3 and positive_int("timestep_divisor", np.int64(2)) == 2

@@ -3,7 +3,8 @@
 A body env knows its robot only. Time is organised in three nested clocks, all fixed per env and stated on
 each env card:
 
-* physics substep: ``model.opt.timestep``;
+* physics substep: ``model.opt.timestep`` (divided by every body's ``timestep_divisor`` keyword, default 1, with
+  the substeps per sample multiplied by it, so that every other clock stays: a check of timestep convergence);
 * sensor sample: ``substeps_per_sample`` substeps; power and foot contact are sampled at this rate, as the
   real robots' sensor buses do (Lilibot: 180 Hz), and handed to analysis in ``info``. Where the model records
   them (:mod:`bioloco_gym.envs.sample_history`) and nothing in the scene moves between samples, MuJoCo takes the
@@ -19,7 +20,7 @@ from __future__ import annotations
 import inspect
 import math
 from abc import abstractmethod
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, ClassVar, TypeVar
 
 import gymnasium as gym
@@ -30,7 +31,7 @@ from gymnasium import spaces
 from bioloco_gym.assets import asset_path
 from bioloco_gym.envs.sample_history import PREFIX as HISTORY_PREFIX
 from bioloco_gym.envs.sample_history import HistoryRequest, SampleHistory, add_history_sensors
-from bioloco_gym.validation import finite_number, non_negative
+from bioloco_gym.validation import finite_number, non_negative, positive_int
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -58,6 +59,16 @@ class Clock:
                 raise ValueError(f"{name} must be a positive integer")
 
 
+def refined_clock(clock: Clock, timestep_divisor: int) -> Clock:
+    """The clock of a body whose physics timestep is divided by ``timestep_divisor``.
+
+    Its substeps per sample are multiplied by ``timestep_divisor``: every sample, tick and env step lasts as long.
+    """
+    return replace(
+        clock, substeps_per_sample=clock.substeps_per_sample * positive_int("timestep_divisor", timestep_divisor)
+    )
+
+
 class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     """Shared machinery of every body env; subclasses add the robot.
 
@@ -67,6 +78,10 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     ``reset_noise_scale`` (every body env's keyword, default 0): at each reset, every hinge angle moves by up to
     that many rad and every hinge and free-joint velocity by up to that many rad/s or m/s (uniform, drawn from the
     env's seeded generator, so ``reset(seed)`` repeats it). 0 keeps the exact standing start of the env card.
+
+    ``timestep_divisor`` (every body env's keyword, default 1): the physics timestep divided by it and each sensor
+    sample that many times more substeps, every other clock (samples, ticks, env steps) unchanged; to check that a
+    result is the robot's and not the integrator's (README, "Timestep convergence"). It multiplies the physics cost.
     """
 
     metadata: dict[str, Any] = {  # noqa: RUF012  (gymnasium declares it as an instance attribute)
@@ -112,8 +127,13 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         render_size: tuple[int, int] = (480, 640),
         robot_actuators: int | None = None,
         reset_noise_scale: float = 0.0,
+        timestep_divisor: int = 1,
     ) -> None:
         self.reset_noise_scale = non_negative("reset_noise_scale", reset_noise_scale)
+        self.timestep_divisor = positive_int("timestep_divisor", timestep_divisor)
+        if self.timestep_divisor > 1:
+            model.opt.timestep = float(model.opt.timestep) / self.timestep_divisor
+            clock = refined_clock(clock, self.timestep_divisor)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
         self.target_speed = None if target_speed is None else finite_number("target_speed (m/s, or None)", target_speed)

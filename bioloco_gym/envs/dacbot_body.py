@@ -86,6 +86,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         target_speed: float | None = None,
         render_mode: str | None = None,
         reset_noise_scale: float = 0.0,
+        timestep_divisor: int = 1,
     ) -> None:
         require_choice("terrain", terrain, TERRAINS)
         self.design = instance_or_default("design", design, DacbotDesign)
@@ -101,6 +102,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
             target_speed=target_speed,
             robot_actuators=4,
             reset_noise_scale=reset_noise_scale,
+            timestep_divisor=timestep_divisor,
         )
         self.treadmill = Treadmill(model, self.belt)
 

@@ -60,7 +60,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, roll_pitch
+from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, refined_clock, roll_pitch
 from bioloco_gym.envs.lilibot_model import LEG_NAMES, PAYLOAD_MAX_KG, LilibotDesign, knee_directions, robot_xml
 from bioloco_gym.envs.sample_history import HistoryRequest
 from bioloco_gym.validation import instance_or_default, keyframes, non_negative, number_in, require_choice
@@ -109,6 +109,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         target_speed: float | None = None,
         render_mode: str | None = None,
         reset_noise_scale: float = 0.0,
+        timestep_divisor: int = 1,
     ) -> None:
         self.design = instance_or_default("design", design, LilibotDesign)
         require_choice("terrain", terrain, TERRAINS)
@@ -131,7 +132,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
             else HistoryRequest(
                 sensors=tuple(f"{leg}_foot_force" for leg in LEG_NAMES),
                 actuators=3 * len(LEG_NAMES),
-                substeps_per_step=CLOCK.substeps_per_step,
+                substeps_per_step=refined_clock(CLOCK, timestep_divisor).substeps_per_step,
             )
         )
         xml = robot_xml(leg_config, payload_kg=self.payload_kg, design=self.design)
@@ -142,6 +143,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
             render_mode=render_mode,
             target_speed=target_speed,
             reset_noise_scale=reset_noise_scale,
+            timestep_divisor=timestep_divisor,
         )
 
         def ids(kind: mujoco.mjtObj, names: Sequence[str]) -> np.ndarray:

@@ -96,6 +96,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
         target_speed: float | None = None,
         render_mode: str | None = None,
         reset_noise_scale: float = 0.0,
+        timestep_divisor: int = 1,
     ) -> None:
         require_choice("terrain", terrain, TERRAINS)
         self.design = instance_or_default("design", design, PneumaticDesign)
@@ -115,6 +116,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
             target_speed=target_speed,
             reset_noise_scale=reset_noise_scale,
             robot_actuators=n_muscles,
+            timestep_divisor=timestep_divisor,
         )
         self.treadmill = Treadmill(model, self.belt)
         self.muscle = self.design.muscle
