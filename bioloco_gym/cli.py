@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import sys
 
@@ -97,25 +96,12 @@ def _evaluate(args: argparse.Namespace) -> None:
         metrics = evaluate_policy(args.env, policy, seeds=args.seeds, seconds=args.seconds, **kwargs)
         rows[spec] = summarise(metrics)
         if args.gait_diagram:
-            from bioloco_gym.analysis.plots import gait_diagram
             from bioloco_gym.bench.rollout import rollout
-            from bioloco_gym.envs.base import body_of
 
             env = gym.make(args.env, max_episode_steps=10**7, **kwargs)
             run = rollout(env, policy, args.seconds, seed=args.seeds[0])
             name = spec.replace("/", "_").strip("_.") or "policy"
-            period = run.gait().period
-            print(
-                gait_diagram(
-                    run.contacts,
-                    run.sample_dt,
-                    body_of(env).leg_names,
-                    f"{args.gait_diagram}/{name}.png",
-                    title=f"{args.env} {spec}",
-                    debounce_s=run.debounce,
-                    zoom_s=5.0 * period if math.isfinite(period) else None,  # the last five strides, where it steps
-                )
-            )
+            print(run.gait_diagram(f"{args.gait_diagram}/{name}.png", title=f"{args.env} {spec}"))
     print(format_table(rows))
     if args.json:
         with open(args.json, "w") as f:

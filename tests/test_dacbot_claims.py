@@ -19,6 +19,7 @@ from bioloco_gym.claims.dacbot import (
     cpg_hz,
     dacbot_run,
     leg_step_hz,
+    speed_over_belt,
     stance_slip,
     stepping_hz,
 )
@@ -33,7 +34,7 @@ def test_reflex_walks_alternating_on_the_belt_for_60_s():
     assert alternates(report), report
     # Speed over the belt (ground speed plus belt speed), as the issue asks; with the support frame holding
     # the hips over the belt this is the belt speed by construction (model card, choice 1).
-    assert abs(np.mean(run.x_velocity[-400:]) - BELT) <= 0.2 * BELT
+    assert abs(speed_over_belt(run) - BELT) <= 0.2 * BELT
 
 
 @pytest.mark.parametrize("controller", ["reflex", "adaptive"])

@@ -53,7 +53,7 @@ def test_dacbot_stepping_and_belt_change():
 
 def test_dacbot_speed_slip_and_weighted_shank():
     reflex = dacbot.dacbot_run(60.0, controller="reflex")
-    _in_readme(f"{float(reflex.x_velocity[-int(20.0 / reflex.step_dt) :].mean()):.3f} m/s — by construction")
+    _in_readme(f"{dacbot.speed_over_belt(reflex):.3f} m/s — by construction")
     _in_readme(f"The stance feet slip over the belt at {dacbot.stance_slip(reflex):.2f} m/s")
     right = dacbot.dacbot_run(60.0, added_mass=(0.0, 0.197))
     _in_readme("left / right {:.3f} / {:.3f} Hz (right shank)".format(*dacbot.leg_step_hz(right)))

@@ -48,31 +48,25 @@ def run_task(task: Task) -> dict[str, Any]:
     from bioloco_gym.analysis.energy import mean_speed, specific_resistance
     from bioloco_gym.analysis.gait import gait_report
     from bioloco_gym.bench.rollout import rollout
-    from bioloco_gym.envs.base import body_of
 
     env = gym.make(task.env_id, **task.kwargs)
     try:
         run = rollout(
             env, bioloco_gym.hand_tuned(env), task.seconds, seed=task.seed, record=("reward_forward_velocity",)
         )
-        legs = body_of(env).leg_names
         stance = env.get_wrapper_attr("neural_stance")(run.cpg) if run.cpg.size else None
     finally:
         env.close()
-    report = run.gait()
+    report, legs = run.gait(), run.leg_names
     # The CPGs' own gait, where the controller defines a neural stance (sampled at the env step).
     neural = None if stance is None else gait_report(stance, run.step_dt, window_s=run.gait_window_s)
     if task.plot_dir is not None:
         from bioloco_gym.analysis.gait import debounce, stride_phases, touchdowns
-        from bioloco_gym.analysis.plots import gait_diagram, oscillator_outputs, phase_convergence
+        from bioloco_gym.analysis.plots import oscillator_outputs, phase_convergence
 
         stem = Path(task.plot_dir) / figure_stem(task.env_id, task.condition)
         title = f"{task.env_id} {task.condition} (seed {task.seed})"
-        # Below the whole run, the last five strides (the run's analysed stride), as the papers draw their diagrams.
-        zoom = 5.0 * report.period if math.isfinite(report.period) else None
-        gait_diagram(
-            run.contacts, run.sample_dt, legs, f"{stem}.png", title=title, debounce_s=run.debounce, zoom_s=zoom
-        )
+        run.gait_diagram(f"{stem}.png", title=title)
         times, phases = stride_phases(touchdowns(debounce(run.contacts, run.sample_dt, *run.debounce)), run.sample_dt)
         phase_convergence(times, phases, legs, f"{stem}_phases.png", title=title)
         if run.cpg.size:

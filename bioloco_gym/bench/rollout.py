@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
-from typing import Any, Protocol
+from pathlib import Path
+from typing import Any, ClassVar, Protocol
 
 import gymnasium as gym
 import numpy as np
@@ -41,7 +43,11 @@ class Rollout:
         debounce: The body's contact debounce (fill gap, min stance), s, for :meth:`gait`.
         gait_window_s: The body's analysis window, s, the default of :meth:`gait`.
         infos: Extra per-step series requested by ``record``.
+        leg_names: The body's legs, in the order of the contact columns.
     """
+
+    #: Strides in the zoomed panel of :meth:`gait_diagram`: a few, as the papers draw their diagrams.
+    DIAGRAM_STRIDES: ClassVar[int] = 5
 
     contacts: np.ndarray
     sample_dt: float
@@ -55,6 +61,7 @@ class Rollout:
     debounce: tuple[float, float] = (0.06, 0.04)
     gait_window_s: float = 5.0
     infos: dict[str, np.ndarray] = field(default_factory=dict)
+    leg_names: tuple[str, ...] = ()
 
     @property
     def duration(self) -> float:
@@ -79,6 +86,19 @@ class Rollout:
         """Gait report of the contacts between ``t0`` and ``t1`` (s) only."""
         rows = slice(int(t0 / self.sample_dt), int(t1 / self.sample_dt))
         return self._report(self.contacts[rows], None)
+
+    def gait_diagram(self, path: str | Path, title: str = "") -> Path:
+        """The run's gait diagram with the robot's debounce, and below it its last :data:`DIAGRAM_STRIDES` strides.
+
+        The zoomed panel is drawn where the robot steps: over a whole run of short strides the bars merge.
+        """
+        from bioloco_gym.analysis.plots import gait_diagram  # matplotlib only where a figure is drawn
+
+        period = self.gait().period
+        zoom = self.DIAGRAM_STRIDES * period if math.isfinite(period) else None
+        return gait_diagram(
+            self.contacts, self.sample_dt, self.leg_names, path, title=title, debounce_s=self.debounce, zoom_s=zoom
+        )
 
     def _report(self, contacts: np.ndarray, window_s: float | None) -> GaitReport:
         fill_gap_s, min_stance_s = self.debounce
@@ -142,4 +162,5 @@ def rollout(
         debounce=body.contact_debounce,
         gait_window_s=body.gait_window_s,
         infos={k: np.asarray(v) for k, v in extra.items()},
+        leg_names=tuple(body.leg_names),
     )

@@ -61,6 +61,14 @@ def belt_change_response(run: Rollout) -> tuple[np.ndarray, np.ndarray, np.ndarr
     return slow, mean, np.ptp(settled, axis=0) / mean
 
 
+def speed_over_belt(run: Rollout, seconds: float = 20.0) -> float:
+    """Mean forward speed over the belt (m/s, ground speed plus belt speed) during the last ``seconds``.
+
+    The issue's treadmill-relative speed, which the support frame holds at the belt speed (model card, choice 1).
+    """
+    return float(np.mean(run.x_velocity[-int(seconds / run.step_dt) :]))
+
+
 def stance_slip(run: Rollout, seconds: float = 20.0) -> float:
     """Mean speed (m/s) of the feet in contact over the belt during the last ``seconds``.
 

@@ -106,7 +106,7 @@ def dacbot_report() -> Iterator[str]:
     """Seed 002's claims: the reflex alone, the adaptive CPGs, the sensor failure, the belt change, asymmetries."""
     reflex = dacbot.dacbot_run(60.0, controller="reflex")
     yield f"reflex, 40-60 s: {_dacbot_gait(reflex, 40, 60)}; fell {reflex.fallen}"
-    yield f"speed over the belt (last 20 s): {np.mean(reflex.x_velocity[-int(20.0 / reflex.step_dt) :]):.3f} m/s"
+    yield f"speed over the belt (last 20 s): {dacbot.speed_over_belt(reflex):.3f} m/s"
     yield f"stance foot slip over the belt: {dacbot.stance_slip(reflex):.3f} m/s"
     labels = [
         dacbot.dacbot_run(60.0, values=(("motor_gain", g), ("aea_threshold", a)), controller="reflex")
