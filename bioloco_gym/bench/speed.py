@@ -25,7 +25,8 @@ from bioloco_gym.envs.base import body_of
 from bioloco_gym.policies import default_policy
 
 
-def _median_rate(fn: Any, n: int, repeats: int) -> float:
+def median_rate(fn: Any, n: int, repeats: int) -> float:
+    """Median over ``repeats`` of ``n`` divided by the wall time of ``fn(n)`` (calls per second)."""
     rates = []
     for _ in range(repeats):
         start = time.perf_counter()
@@ -104,8 +105,8 @@ def env_speed(
     env_rates, raw_rates = [], []
     for _ in range(repeats):
         mujoco.mj_getState(model, data, start_state, spec)
-        env_rates.append(_median_rate(run_env, steps, 1))
-        raw_rates.append(_median_rate(run_raw, steps, 1))
+        env_rates.append(median_rate(run_env, steps, 1))
+        raw_rates.append(median_rate(run_raw, steps, 1))
     env_rate, raw_rate = statistics.median(env_rates), statistics.median(raw_rates)
     controller_us = _controller_cost_us(env, run_env, steps)
     # Where an env step's time goes: the physics (at the bare loop's rate), the neural controller's ticks, and the
@@ -135,7 +136,7 @@ def env_speed(
             for _ in range(n):
                 vec.step(batch)
 
-        result["vector"][str(n_envs)] = _median_rate(run_vec, vec_steps, repeats) * n_envs
+        result["vector"][str(n_envs)] = median_rate(run_vec, vec_steps, repeats) * n_envs
         vec.close()
     return result
 
