@@ -263,6 +263,36 @@ def test_reset_noise_scale_disturbs_the_start_by_the_seed_and_only_within_its_bo
 
 
 @pytest.mark.parametrize("env_id", ALL_IDS)
+def test_push_acts_on_the_trunk_inside_its_window_only(env_id):
+    # Every body's ``push`` keyword: a force on the trunk from start_s for duration_s, in whole control ticks. Before
+    # the window the run is the unpushed one bit for bit; inside it the force is on (and moves the robot); after it the
+    # force is off again.
+    plain = gym.make(env_id)
+    dt = body_of(plain).dt
+    start, duration, force = 2 * dt, 3 * dt, (0.0, 0.0, -30.0)
+    pushed = gym.make(env_id, push=(start, duration, force))
+    body = body_of(pushed)
+    action = np.zeros(plain.action_space.shape)
+    plain.reset(seed=0)
+    pushed.reset(seed=0)
+    applied = []
+    for _ in range(2):
+        plain.step(action)
+        pushed.step(action)
+    np.testing.assert_array_equal(body.data.qpos, body_of(plain).data.qpos)
+    for _ in range(5):
+        pushed.step(action)
+        plain.step(action)
+        applied.append(body.data.xfrc_applied[body._push_body, :3].copy())
+    np.testing.assert_array_equal(applied[:3], [force] * 3)
+    np.testing.assert_array_equal(applied[3:], np.zeros((2, 3)))
+    assert not np.array_equal(body.data.qpos, body_of(plain).data.qpos)
+    for bad in ((-1.0, 1.0, force), (1.0, 0.0, force), (1.0, 1.0, (0.0, 0.0))):
+        with pytest.raises(ValueError, match="push"):
+            gym.make(env_id, push=bad)
+
+
+@pytest.mark.parametrize("env_id", ALL_IDS)
 def test_unknown_keyword_is_a_value_error_listing_valid_ones(env_id):
     with pytest.raises(ValueError, match="render_mode"):
         gym.make(env_id, no_such_option=1)

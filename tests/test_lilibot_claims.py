@@ -7,7 +7,14 @@ import pytest
 import bioloco_gym
 from bioloco_gym.analysis.criteria import is_trot
 from bioloco_gym.bench.rollout import rollout
-from bioloco_gym.claims.lilibot import cpg_phase_drift, lilibot_run, specific_resistance_of, tilt_run
+from bioloco_gym.claims.lilibot import (
+    cpg_phase_drift,
+    lilibot_run,
+    push_deflection_deg,
+    push_run,
+    specific_resistance_of,
+    tilt_run,
+)
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
 ORIENTATIONS = sorted(LEG_CONFIGS)
@@ -88,6 +95,19 @@ def test_vestibular_reflex_levels_body_on_tilting_plane():
 def test_without_vestibular_reflex_body_follows_plane():
     pitch, roll, run = tilt_run(vestibular=False)
     assert abs(pitch - 10.0) < 1.5 and abs(roll - 10.0) < 1.5
+
+
+def test_compliant_legs_yield_to_a_hand_push_and_return():
+    # Section 3.2 (Fig. 10): the standing robot, CPG and reflex outputs zero, pushed from 3 s to 8.2 s (20 N down on
+    # the trunk, a fill-in): the compliant servos let the legs give (measured 2.1 deg at the most-loaded joint) and
+    # bring them back once the push ends (0.002 deg left after 3.8 s).
+    run = push_run(compliant=True)
+    assert not run.fallen
+    give, left = push_deflection_deg(run)
+    assert give > 1.0 and left < 0.05 * give, (give, left)
+    # Mechanism off: the "highly stiff position control" the paper compares it with hardly gives (0.12 deg).
+    stiff_give, _ = push_deflection_deg(push_run(compliant=False))
+    assert stiff_give < 0.2 * give, (stiff_give, give)
 
 
 def test_specific_resistance_is_finite_for_every_orientation():

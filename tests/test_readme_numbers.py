@@ -43,6 +43,13 @@ def test_lilibot_tilting_plane():
     _in_readme(f"{without[0]:.2f}°, {without[1]:.2f}° without")
 
 
+def test_lilibot_hand_push():
+    give, left = lilibot.push_deflection_deg(lilibot.push_run(compliant=True))
+    stiff, _ = lilibot.push_deflection_deg(lilibot.push_run(compliant=False))
+    _in_readme(f"the legs give {give:.2f}° at the most-loaded joint and return to within {left:.3f}°")
+    _in_readme(f"(`compliant=False`) they give {stiff:.2f}°")
+
+
 def test_dacbot_stepping_and_belt_change():
     reflex = dacbot.dacbot_run(60.0, controller="reflex")
     _in_readme(f"alternating 0.50 cycles at {dacbot.stepping_hz(reflex.gait_between(40.0, 60.0)):.3f} Hz")

@@ -1,4 +1,7 @@
-"""Lilibot's claims (seed 004): a trot emerges from decoupled CPGs through GRF feedback, in every leg orientation."""
+"""Lilibot's claims (seed 004): a trot emerges from decoupled CPGs through GRF feedback, in every leg orientation.
+
+Also the vestibular reflex on the tilting plane (section 3.3) and the compliant legs under a hand push (section 3.2).
+"""
 
 from __future__ import annotations
 
@@ -60,3 +63,41 @@ def tilt_run(vestibular: bool, seconds: float = 32.0) -> tuple[float, float, Rol
         env.close()
     pitch_at, roll_at = (int(t / run.step_dt) for t in TILT_READ_S)
     return float(np.rad2deg(run.infos["pitch"][pitch_at])), float(np.rad2deg(run.infos["roll"][roll_at])), run
+
+
+#: Section 3.2's hand push (Fig. 10): the standing robot, pushed from about 3 s to 8.2 s. The paper gives no force;
+#: 20 N down on the trunk's centre (a firm hand, 0.8 of the robot's weight) is a fill-in.
+PUSH = (3.0, 5.2, (0.0, 0.0, -20.0))
+#: The CPG and reflex outputs set to zero, as the paper does for the push: the servos hold the standing posture.
+OUTPUTS_OFF = (("hip_amplitude", 0.0), ("knee_amplitude", 0.0), ("vestibular_gain", 0.0))
+#: Length of a push run (s): the push, then as long again as the paper's recovery stage (iii) to read the posture.
+PUSH_RUN_S = 12.0
+
+
+def push_run(compliant: bool = True, **kwargs: Any) -> Rollout:
+    """Section 3.2's experiment: the standing robot under :data:`PUSH`, with compliant or stiff servos.
+
+    ``compliant=False`` is the paper's comparison, the "highly stiff position control" (the env's keyword);
+    ``kwargs`` go to ``gym.make``.
+    """
+    return preset_run(
+        ENV_ID, PUSH_RUN_S, values=OUTPUTS_OFF, record=("joint_positions",), push=PUSH, compliant=compliant, **kwargs
+    )
+
+
+def push_deflection_deg(run: Rollout) -> tuple[float, float]:
+    """The largest joint deflection (deg) at the end of the push and after it, from the posture before it.
+
+    Joint means over the push's last second and over the run's last second, each against the second before the
+    push starts; the largest over the twelve joints.
+    """
+    start, duration, _ = PUSH
+    angles = np.rad2deg(run.infos["joint_positions"])
+
+    def mean_over(t0: float, t1: float) -> np.ndarray:
+        return angles[int(round(t0 / run.step_dt)) : int(round(t1 / run.step_dt))].mean(axis=0)
+
+    before = mean_over(start - 1.0, start)
+    pushed = mean_over(start + duration - 1.0, start + duration)
+    after = mean_over(run.duration - 1.0, run.duration)
+    return float(np.abs(pushed - before).max()), float(np.abs(after - before).max())

@@ -73,6 +73,17 @@ def lilibot_report() -> Iterator[str]:
             f"body roll at {read_roll} s (plane 10 deg) {roll:.2f} deg"
         )
     yield ""
+    for compliant in (True, False):
+        push = lilibot.push_run(compliant)
+        give, left = lilibot.push_deflection_deg(push)
+        start, duration, force = lilibot.PUSH
+        yield (
+            f"hand push {abs(force[2]):.0f} N down on the trunk, {start:.1f}-{start + duration:.1f} s, "
+            f"compliant={compliant}: "
+            f"largest joint deflection at the end of the push {give:.2f} deg, {left:.3f} deg left at "
+            f"{push.duration:.0f} s; fell {push.fallen}"
+        )
+    yield ""
     yield from _payload_placements()
 
 

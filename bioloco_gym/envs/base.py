@@ -29,6 +29,7 @@ import numpy as np
 from gymnasium import spaces
 
 from bioloco_gym.assets import asset_path
+from bioloco_gym.envs.push import PushSpec, push_from_keyword
 from bioloco_gym.envs.sample_history import PREFIX as HISTORY_PREFIX
 from bioloco_gym.envs.sample_history import HistoryRequest, SampleHistory, add_history_sensors
 from bioloco_gym.validation import finite_number, non_negative, positive_int
@@ -82,6 +83,10 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     ``timestep_divisor`` (every body env's keyword, default 1): the physics timestep divided by it and each sensor
     sample that many times more substeps, every other clock (samples, ticks, env steps) unchanged; to check that a
     result is the robot's and not the integrator's (README, "Timestep convergence"). It multiplies the physics cost.
+
+    ``push`` (every body env's keyword, default None): ``(start_s, duration_s, (fx, fy, fz))``, a constant force in
+    newtons (world frame) on the trunk's centre of mass (the body named by :attr:`trunk_body`) over that window, in
+    whole control ticks (:mod:`bioloco_gym.envs.push`): a hand push, or a push-recovery test.
     """
 
     metadata: dict[str, Any] = {  # noqa: RUF012  (gymnasium declares it as an instance attribute)
@@ -101,6 +106,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     gait_window_s: ClassVar[float] = 5.0
     #: Whether :meth:`_before_substeps` moves something in the scene; when False the sample loop skips the call.
     drives_scene: bool = False
+    #: The body a ``push`` acts on (the robot's trunk or torso).
+    trunk_body: ClassVar[str] = "torso"
     _WARN_BADQACC = int(mujoco.mjtWarning.mjWARN_BADQACC)
     _WARN_BADQPOS = int(mujoco.mjtWarning.mjWARN_BADQPOS)
     _WARN_BADQVEL = int(mujoco.mjtWarning.mjWARN_BADQVEL)
@@ -128,8 +135,10 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         robot_actuators: int | None = None,
         reset_noise_scale: float = 0.0,
         timestep_divisor: int = 1,
+        push: PushSpec | None = None,
     ) -> None:
         self.reset_noise_scale = non_negative("reset_noise_scale", reset_noise_scale)
+        self.push = push_from_keyword(push)
         self.timestep_divisor = positive_int("timestep_divisor", timestep_divisor)
         if self.timestep_divisor > 1:
             model.opt.timestep = float(model.opt.timestep) / self.timestep_divisor
@@ -162,6 +171,7 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._init_qvel = self.data.qvel.copy()
         self._disturbed_qpos, self._disturbed_qvel = _hinge_and_free_coordinates(model)
         self._warning_counters = self._watch_warnings()
+        self._push_body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, self.trunk_body)
 
         n_samples = clock.samples_per_tick * clock.ticks_per_step
         self._sampled_adr = np.zeros(0, dtype=int)
@@ -270,6 +280,11 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._apply_command(ctrl)
         data = self.data
         tick_start = float(data.time)
+        if self.push is not None:
+            push = self.push
+            data.xfrc_applied[self._push_body, :3] = (
+                push.force_n if push.active(tick_start, self._time_tolerance) else (0.0, 0.0, 0.0)
+            )
         if self._history is not None:
             # MuJoCo records the samples (sample_history): the whole tick is one call, and the sampled sensors'
             # sensordata after it is the tick's last sample.

@@ -51,6 +51,7 @@ import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
 from bioloco_gym.envs.dacbot_model import LEG_NAMES, DacbotDesign, robot_xml
+from bioloco_gym.envs.push import PushSpec
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
 from bioloco_gym.validation import instance_or_default, non_negative_pair, number_in, require_choice
 
@@ -87,6 +88,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         render_mode: str | None = None,
         reset_noise_scale: float = 0.0,
         timestep_divisor: int = 1,
+        push: PushSpec | None = None,
     ) -> None:
         require_choice("terrain", terrain, TERRAINS)
         self.design = instance_or_default("design", design, DacbotDesign)
@@ -103,6 +105,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
             robot_actuators=4,
             reset_noise_scale=reset_noise_scale,
             timestep_divisor=timestep_divisor,
+            push=push,
         )
         self.treadmill = Treadmill(model, self.belt)
 

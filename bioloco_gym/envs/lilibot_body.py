@@ -47,7 +47,11 @@ Arguments: ``leg_config`` (``all_elbow``, ``all_knee``, ``outward``, ``inward``)
 ``grf_noise_n`` (N, standard deviation), ``design`` (a :class:`~bioloco_gym.envs.lilibot_model.LilibotDesign`:
 legs, trunk and servos for a study of the body; default the model card's), ``target_speed`` (m/s or None),
 ``render_mode``, ``reset_noise_scale`` (a seeded start disturbance,
-see :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start).
+see :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start), ``compliant`` (True: the
+paper's compliant control, section 2.3.3; False: the "highly stiff position control" the paper compares it with
+in sections 3.2 and 3.4, hip 2 and knee held as stiffly as hip 1, ``ServoModel.hip1_kp``; model card, choice 17),
+``push`` (a force on the trunk over a time window, every body's keyword: :mod:`bioloco_gym.envs.push`),
+``timestep_divisor`` (every body's).
 
 Version history: v0, first release.
 """
@@ -55,6 +59,7 @@ Version history: v0, first release.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 from typing import Any
 
 import mujoco
@@ -62,8 +67,9 @@ import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, refined_clock, roll_pitch
 from bioloco_gym.envs.lilibot_model import LEG_NAMES, PAYLOAD_MAX_KG, LilibotDesign, knee_directions, robot_xml
+from bioloco_gym.envs.push import PushSpec
 from bioloco_gym.envs.sample_history import HistoryRequest
-from bioloco_gym.validation import instance_or_default, keyframes, non_negative, number_in, require_choice
+from bioloco_gym.validation import flag, instance_or_default, keyframes, non_negative, number_in, require_choice
 
 #: Motor torque constant (N·m/A) and standby current (A) of an XM430-W350 (the supply voltage is the servo's).
 TORQUE_CONSTANT = 1.78
@@ -96,6 +102,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
 
     leg_names: tuple[str, ...] = LEG_NAMES
     terrains = TERRAINS
+    trunk_body = "trunk"
 
     def __init__(
         self,
@@ -110,8 +117,14 @@ class LilibotBodyEnv(MujocoBodyEnv):
         render_mode: str | None = None,
         reset_noise_scale: float = 0.0,
         timestep_divisor: int = 1,
+        push: PushSpec | None = None,
+        compliant: bool = True,
     ) -> None:
         self.design = instance_or_default("design", design, LilibotDesign)
+        self.compliant = flag("compliant", compliant)
+        if not self.compliant:
+            servo = self.design.servo
+            self.design = replace(self.design, servo=replace(servo, kp=servo.hip1_kp))
         require_choice("terrain", terrain, TERRAINS)
         self.leg_config = leg_config
         self.knee_direction = knee_directions(leg_config)
@@ -144,6 +157,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
             target_speed=target_speed,
             reset_noise_scale=reset_noise_scale,
             timestep_divisor=timestep_divisor,
+            push=push,
         )
 
         def ids(kind: mujoco.mjtObj, names: Sequence[str]) -> np.ndarray:
@@ -255,6 +269,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
     def _extra_info(self) -> dict[str, Any]:
         roll, pitch = self.inclination
         return {
+            "joint_positions": self.joint_positions,
             "foot_force": self.foot_force.copy(),
             "grf_knee_current": self.knee_current_grf(),
             "roll": roll,

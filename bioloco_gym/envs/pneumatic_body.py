@@ -65,6 +65,7 @@ from bioloco_gym.envs.pneumatic_model import (
     standing_lengths,
 )
 from bioloco_gym.envs.pneumatics import mckibben_force, pressure_step, valve_open
+from bioloco_gym.envs.push import PushSpec
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
 from bioloco_gym.validation import flag, instance_or_default, non_negative, require_choice
 
@@ -97,6 +98,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
         render_mode: str | None = None,
         reset_noise_scale: float = 0.0,
         timestep_divisor: int = 1,
+        push: PushSpec | None = None,
     ) -> None:
         require_choice("terrain", terrain, TERRAINS)
         self.design = instance_or_default("design", design, PneumaticDesign)
@@ -117,6 +119,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
             reset_noise_scale=reset_noise_scale,
             robot_actuators=n_muscles,
             timestep_divisor=timestep_divisor,
+            push=push,
         )
         self.treadmill = Treadmill(model, self.belt)
         self.muscle = self.design.muscle
