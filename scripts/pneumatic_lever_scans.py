@@ -1,6 +1,6 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
-fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet, gate_timing or
-loaded_stance.
+fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet, gate_timing,
+loaded_stance or lateral_push.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -59,6 +59,11 @@ at a time").
   sigmoid grades the load instead of switching (the preset's 0.05 saturates it: the load estimate is 121-338 N, the
   centre 5 N), with the seed's touch-down synergy (k_f 0.003-0.007, w 0.07-0.15) and the fill-in map (k_f
   0.002-0.01, w 0.03 and 0.1), on the shipped body: weak network over seeds 0-3, strong network in seed 0.
+- ``lateral_push`` (not in ``all``; eighteenth session, ~4 minutes): the seed's account of the pace is that the load
+  feedback holds the stance of the legs the body leans onto, "preventing the robot from falling toward the side".
+  The largest sideways push (N, for 0.1 s on the torso, the env's ``push`` keyword; found by bisection, survived = no
+  fall within 5 s) that the shipped body takes on the 0.75 m/s belt with the feedback on and off, pushed at eight
+  times spread over one CPG cycle after 15 s, seed 0.
 - ``feedback_gain`` (not in ``all``; ~8 minutes): the shipped body over the feedback gains :data:`GAINS`, with the
   strong network over seeds 0-3 as well. The preset's w was chosen on the first body; this is its sweep on the present
   one.
@@ -509,8 +514,45 @@ def loaded_stance_scan() -> None:
     print(f"loaded-stance body: load estimate against the foot force, per leg {np.round(correlation, 2)}")
 
 
+#: When the lateral pushes start (s): eight times over one 0.47 s CPG cycle, after the gait has settled.
+PUSH_TIMES = tuple(15.0 + 0.06 * k for k in range(8))
+
+
+def survives_push(feedback: bool, start: float, force: float) -> bool:
+    """Whether the shipped body stays up for 5 s after a sideways push of ``force`` N for 0.1 s at ``start``."""
+    run, _ = pneumatic_run(start + 5.0, feedback=feedback, belt_speed=0.75, push=(start, 0.1, (0.0, force, 0.0)))
+    return not run.fallen
+
+
+def critical_push(case: tuple[bool, float], low: float = 40.0, high: float = 160.0, halvings: int = 6) -> float:
+    """The largest push (N, to within (high - low) / 2**halvings) survived, for (feedback, start time)."""
+    feedback, start = case
+    if not survives_push(feedback, start, low):
+        return low
+    for _ in range(halvings):
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if survives_push(feedback, start, middle) else (low, middle)
+    return low
+
+
+def lateral_push_scan() -> None:
+    cases = [(feedback, t) for feedback in (True, False) for t in PUSH_TIMES]
+    with ProcessPoolExecutor(2) as pool:
+        critical = dict(zip(cases, pool.map(critical_push, cases), strict=True))
+    for feedback in (True, False):
+        forces = [critical[(feedback, t)] for t in PUSH_TIMES]
+        print(
+            f"feedback {'on ' if feedback else 'off'}: largest sideways push survived (N for 0.1 s) at "
+            f"{', '.join(f'{t:.2f}' for t in PUSH_TIMES)} s: {', '.join(f'{f:.0f}' for f in forces)}; "
+            f"median {np.median(forces):.0f} N"
+        )
+
+
 def main() -> None:
     scan = sys.argv[1] if len(sys.argv) > 1 else "all"
+    if scan == "lateral_push":
+        lateral_push_scan()
+        return
     if scan == "lean":
         lean_scan()
         return
