@@ -32,7 +32,8 @@ keyframes), ``added_mass`` ((left, right) kg on
 the lower legs), ``elastic_band`` ((left, right) N/m on the upper legs), ``contact_threshold_n`` (foot switch),
 ``design`` (a :class:`~bioloco_gym.envs.dacbot_model.DacbotDesign`: legs, frame and motors for a study of the body;
 default the model card's), ``target_speed``, ``render_mode``, ``reset_noise_scale`` (a seeded start
-disturbance, see :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start).
+disturbance, see :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start), ``push`` (a force
+on the torso over a time window: :mod:`bioloco_gym.envs.push`), ``timestep_divisor`` (every body's).
 
 Analysis entries of ``info`` (ground truth, not sensors): ``foot_slip`` (each foot's speed over the belt, m/s) and
 ``foot_reach`` (each foot's fore-aft position relative to its hip, m).

@@ -41,7 +41,8 @@ Arguments: ``terrain`` (``"treadmill"``, the only scene), ``belt_speed`` (m/s or
 pronk), ``suspended`` (strings shortened by 15 cm so the feet cannot touch), ``grf_noise_n``, ``design`` (a
 :class:`~bioloco_gym.envs.pneumatic_model.PneumaticDesign`: legs, joint stops, torso, strings and muscles for a study of
 the body; default the model card's), ``target_speed``, ``render_mode``, ``reset_noise_scale`` (a seeded start
-disturbance, see :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start).
+disturbance, see :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start), ``push`` (a force
+on the torso over a time window: :mod:`bioloco_gym.envs.push`), ``timestep_divisor`` (every body's).
 
 Version history: v0, first release; before the first tagged release its default body changed once (sixth
 session: the body search of the model card; the earlier body is ``pneumatic_model.FIRST_BODY_DESIGN``).
