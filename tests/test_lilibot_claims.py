@@ -110,6 +110,14 @@ def test_compliant_legs_yield_to_a_hand_push_and_return():
     assert stiff_give < 0.2 * give, (stiff_give, give)
 
 
+def test_the_trot_needs_the_compliant_servos():
+    # A property of this model the README states (the paper: leg compliance is part of what makes its locomotion
+    # adaptive): with the stiff position control no orientation trots (measured 0.17-0.25 cycles off the trot).
+    for leg_config in ORIENTATIONS:
+        run, report = lilibot_run(leg_config=leg_config, compliant=False)
+        assert all(report.stepping) and not is_trot(report), (leg_config, report)
+
+
 def test_specific_resistance_is_finite_for_every_orientation():
     for leg_config in ORIENTATIONS:
         run, _ = lilibot_run(leg_config=leg_config)
