@@ -172,6 +172,10 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
         self._disturbed_qpos, self._disturbed_qvel = _hinge_and_free_coordinates(model)
         self._warning_counters = self._watch_warnings()
         self._push_body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, self.trunk_body)
+        if self.push is not None and self._push_body < 0:
+            raise ValueError(
+                f"push needs a body named {self.trunk_body!r} (the class's trunk_body); the model lacks it"
+            )
 
         n_samples = clock.samples_per_tick * clock.ticks_per_step
         self._sampled_adr = np.zeros(0, dtype=int)
