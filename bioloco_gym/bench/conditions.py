@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from bioloco_gym.claims.dacbot import BELT_CHANGE
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
 
@@ -76,6 +77,16 @@ CONDITIONS: dict[str, list[Condition]] = {
             min_seconds=60.0,
         )
         for controller in ("reflex", "adaptive")
+    ]
+    # The paper's belt change (section 3.1.2, Fig. 9): 0.21 m/s, then 0.37 m/s from 62 s; the CPGs went from 0.45 to
+    # 0.53 Hz within ~6 s. The analysis window (the last 20 s) lies on the faster belt.
+    + [
+        Condition(
+            name="adaptive/belt_change",
+            kwargs={"controller": "adaptive", "belt_speed": BELT_CHANGE},
+            paper={"label": "alternating", "period": round(1 / 0.53, 2), "source": "seed 002 section 3.1.2, Fig. 9"},
+            min_seconds=100.0,
+        )
     ],
     # Pneumatic quadruped (seed 000, section 3): without leg-load feedback a pronk at 1.0 m/s with the CPG's own
     # 0.47 s cycle; with it a pace at 0.75 m/s, cycle 0.58 s; suspended, the legs stay in phase; the strong
