@@ -49,6 +49,16 @@ CONDITIONS: dict[str, list[Condition]] = {
         )
         for config in LEG_CONFIGS
         for fb in (True, False)
+    ]
+    # With the paper's payload (section 2.2.1: "with a payload of approximately 1.25 kg, Lilibot can walk"; no gait
+    # named): the issue asks for the trot in the default orientation.
+    + [
+        Condition(
+            name=f"{config}/payload_1.25kg",
+            kwargs={"leg_config": config, "payload_kg": 1.25},
+            paper={"source": "seed 004 section 2.2.1 (walks with ~1.25 kg)"},
+        )
+        for config in LEG_CONFIGS
     ],
     # DACBOT (seed 002): 0.45 Hz stepping on the 0.21 m/s belt (section 3.1); after a sensor failure the reflex
     # alone is paralysed, the adaptive controller walks on with its CPGs (sections 3.1-3.2). Runs of 60 s with a
