@@ -33,8 +33,11 @@ def test_bench_gaits_quick_writes_report_and_separates_feedback(tmp_path):
     assert (tmp_path / "results.csv").read_text().count("\n") == len(results) + 1
     assert {r["env_id"] for r in results} == set(bioloco_gym.CONTROLLER_ENVS)
     for r in (r for r in results if r["env_id"] == "BioLoco/Lilibot-v0"):
-        assert (r["label"] == "trot") == r["condition"].endswith("feedback_on"), r
         assert len(r["phase_spread"]) == len(r["relative_phase"]) == 4
+        if r["condition"].endswith("payload_1.25kg"):  # walks under the load, trotting or not (README, Lilibot)
+            assert r["label"] in ("trot", "walk") and not r["fallen"], r
+        else:
+            assert (r["label"] == "trot") == r["condition"].endswith("feedback_on"), r
     # The report shows each condition's phase pattern: a Lilibot trot reads about 0.5 for the first diagonal leg.
     report = (tmp_path / "report.md").read_text().splitlines()
     row = next(line for line in report if "all_elbow/feedback_on | 0 |" in line)
@@ -159,6 +162,7 @@ def test_list_prints_registered_ids():
 
 def test_ray_backend_gives_the_same_results_as_the_process_pool(tmp_path):
     pytest.importorskip("ray")
+    from bioloco_gym.bench.conditions import conditions_for
     from bioloco_gym.bench.gaits import bench_gaits
 
     kwargs = dict(env_ids=["BioLoco/Lilibot-v0"], seeds=[0], seconds=3.0, workers=2, progress=False)
@@ -166,7 +170,7 @@ def test_ray_backend_gives_the_same_results_as_the_process_pool(tmp_path):
     bench_gaits(tmp_path / "ray", backend="ray", **kwargs)
     pool = json.loads((tmp_path / "pool" / "results.json").read_text())
     ray_results = json.loads((tmp_path / "ray" / "results.json").read_text())
-    assert pool == ray_results and len(pool) == 8
+    assert pool == ray_results and len(pool) == len(conditions_for("BioLoco/Lilibot-v0"))
 
 
 def test_render_a_shipped_agent(tmp_path):

@@ -32,7 +32,11 @@ def _fmt(values: Any, digits: int = 2, sep: str = ", ") -> str:
 # --------------------------------------------------------------------------------------------------- Lilibot
 def lilibot_report() -> Iterator[str]:
     """Seed 004's claims per leg orientation (markdown tables), the tilting plane, and the payload's placement."""
-    paper_eps = {c.kwargs["leg_config"]: c.paper["specific_resistance"] for c in CONDITIONS[lilibot.ENV_ID] if c.paper}
+    paper_eps = {
+        c.kwargs["leg_config"]: c.paper["specific_resistance"]
+        for c in CONDITIONS[lilibot.ENV_ID]
+        if "specific_resistance" in c.paper
+    }
     yield (
         "| orientation | gait | phases RF, LH, RH (cycles after LF) | max deviation from trot | settled at (s) "
         "| stride (s) | duty factors | speed (m/s) | specific resistance [paper] |"
