@@ -6,7 +6,8 @@ ratio for *any* env written in Python on this model and clock, by timing a floor
 asks and nothing that is not needed:
 
 * per control tick (2 per env step, as Lilibot-v0's): one SO(2) update of the four CPGs with the GRF term on the
-  current foot sensors (the paper's eq.; no low-pass, no vestibular reflex), two slices of the held command, and one
+  current foot sensors (:func:`bioloco_gym.neural.so2.so2_step` at the preset's MI and gamma; no low-pass, no
+  vestibular reflex), two slices of the held command, and one
   ``mj_step(nstep=10)`` (no 200 Hz sensor samples);
 * per env step: the observation as one concatenation and an ``info`` dict with the contract's five keys (no power
   model, reward terms, fall or instability checks, no action mapping or NaN check), behind the ``OrderEnforcing``
@@ -29,6 +30,8 @@ import numpy as np
 import bioloco_gym
 from bioloco_gym.bench.speed import median_rate
 from bioloco_gym.envs.base import body_of
+from bioloco_gym.neural.so2 import SO2Params, so2_initial_outputs, so2_step
+from bioloco_gym.presets.lilibot import LILIBOT_SUN_2020
 
 STEPS = 200
 LEGS = ("LF", "RF", "LH", "RH")
@@ -44,9 +47,10 @@ class FloorEnv(gym.Env[np.ndarray, np.ndarray]):
         self.ticks, self.substeps_per_tick = ticks, substeps_per_tick
         feet = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, f"{leg}_foot_force") for leg in LEGS]
         self.foot_adr = model.sensor_adr[feet]
-        c = 0.18 + 0.065  # the preset's MI
-        self.weights = np.array([[1.4, -c], [c, 1.4]])
-        self.outputs = np.full((4, 2), 0.2)
+        values = LILIBOT_SUN_2020.values
+        self.so2, self.mi, self.gamma = SO2Params(), values["mi"], values["feedback_gain"]
+        self.hip_amplitude, self.knee_amplitude = values["hip_amplitude"], values["knee_amplitude"]
+        self.outputs = so2_initial_outputs(len(LEGS))
         self.ctrl = np.zeros(model.nu)
         self.controls = np.zeros((STEPS * ticks, model.nu))  # what the bare loop replays
         self.k = 0
@@ -56,7 +60,7 @@ class FloorEnv(gym.Env[np.ndarray, np.ndarray]):
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict]:
         mujoco.mj_copyData(self.data, self.model, self.start)
-        self.outputs[:] = 0.2
+        self.outputs = so2_initial_outputs(len(LEGS))
         self.k = 0
         return np.zeros(self.n_obs), {}
 
@@ -64,10 +68,10 @@ class FloorEnv(gym.Env[np.ndarray, np.ndarray]):
         d = self.data
         for _ in range(self.ticks):
             force = d.sensordata.take(self.foot_adr)
-            grf = force / 25.0
-            self.outputs = np.tanh(self.outputs @ self.weights + 0.01 - (0.25 * grf)[:, None] * np.cos(self.outputs))
-            self.ctrl[1::3] = 0.15 * self.outputs[:, 0]
-            self.ctrl[2::3] = 0.15 * self.outputs[:, 1]
+            grf = force / 25.0  # F / (m g) as the lab's code writes it
+            self.outputs = so2_step(self.outputs, self.so2, grf, mi=self.mi, feedback_gain=self.gamma)
+            self.ctrl[1::3] = self.hip_amplitude * self.outputs[:, 0]
+            self.ctrl[2::3] = self.knee_amplitude * self.outputs[:, 1]
             d.ctrl[:] = self.ctrl
             self.controls[self.k % len(self.controls)] = self.ctrl
             self.k += 1

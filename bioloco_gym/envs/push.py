@@ -11,10 +11,11 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any, TypeGuard
 
 import numpy as np
 
-from bioloco_gym.validation import finite_number
+from bioloco_gym.validation import finite_number, non_negative, number_in
 
 #: The ``push`` keyword's form: (start_s, duration_s, (fx, fy, fz)).
 PushSpec = tuple[float, float, Sequence[float]]
@@ -43,14 +44,19 @@ def push_from_keyword(value: object) -> Push | None:
     """
     if value is None:
         return None
-    if isinstance(value, str | bytes | dict) or not isinstance(value, Sequence | np.ndarray) or len(value) != 3:
+    if not _three_items(value):
         raise ValueError(f"push must be {PUSH_FORM}, got {value!r}")
     start, duration, force = value
-    start_s = finite_number("push start_s", start, ">= 0")
-    duration_s = finite_number("push duration_s", duration, "> 0")
-    if start_s < 0 or duration_s <= 0:
-        raise ValueError(f"push must have start_s >= 0 and duration_s > 0, got {value!r}")
-    if isinstance(force, str | bytes | dict) or not isinstance(force, Sequence | np.ndarray) or len(force) != 3:
+    if not _three_items(force):
         raise ValueError(f"push must be {PUSH_FORM}; its force is not three numbers: {force!r}")
     fx, fy, fz = (finite_number("push force component (N)", f) for f in force)
-    return Push(start_s=start_s, duration_s=duration_s, force_n=(fx, fy, fz))
+    return Push(
+        start_s=non_negative("push start_s", start),
+        duration_s=number_in("push duration_s", duration, 0.0, low_open=True),
+        force_n=(fx, fy, fz),
+    )
+
+
+def _three_items(value: object) -> TypeGuard[Sequence[Any]]:
+    """Whether ``value`` is a sequence (not a string or mapping) of three items."""
+    return isinstance(value, Sequence | np.ndarray) and not isinstance(value, str | bytes) and len(value) == 3
