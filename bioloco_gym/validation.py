@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from typing import TypeVar
 
 import numpy as np
@@ -146,16 +146,27 @@ def keyframes(name: str, value: object, columns: Sequence[str], *, strictly_risi
     return table
 
 
-def instance_or_default(name: str, value: object, cls: type[T]) -> T:
-    """``value`` if it is a ``cls``, a default ``cls()`` for None; otherwise a ``ValueError`` naming the class.
+def instance_or_default(name: str, value: object, cls: type[T], named: Mapping[str, T] | None = None) -> T:
+    """``value`` if it is a ``cls``, the one of that name in ``named`` for a string, a default ``cls()`` for None.
+
+    Names let a value that is a dataclass (a robot design) be chosen from a config file, a command line's JSON or
+    a benchmark condition, which can hold strings but not Python objects.
 
     Args:
         name: The argument's name, as the user typed it.
         value: What the user passed.
         cls: The expected class (a frozen dataclass whose defaults are the model card's, e.g. a robot design).
+        named: Instances by name (e.g. ``{"default": ..., "belt_adaptive": ...}``).
+
+    Raises:
+        ValueError: for anything else, or an unknown name, naming the class and the valid names.
     """
+    named = named or {}
     if value is None:
         return cls()
+    if isinstance(value, str) and value in named:
+        return named[value]
     if not isinstance(value, cls):
-        raise ValueError(f"{name} must be a {cls.__module__}.{cls.__qualname__} or None, got {value!r}")
+        names = f", one of {list(named)}" if named else ""
+        raise ValueError(f"{name} must be a {cls.__module__}.{cls.__qualname__}{names} or None, got {value!r}")
     return value

@@ -1,6 +1,7 @@
 """ARCHITECTURE.md section 3, over every registered id."""
 
 import pickle
+import sys
 import warnings
 
 import gymnasium as gym
@@ -235,6 +236,14 @@ def test_every_env_takes_a_design_value_of_its_own_robot(env_id):
     assert same.model.nbody == body.model.nbody and np.array_equal(same.model.body_mass, body.model.body_mass)
     with pytest.raises(ValueError, match=design.__name__):
         gym.make(env_id, design={"mass": 1.0})
+    # By name too (a config file or a command line's JSON holds strings, not dataclasses): "default" is the shipped
+    # model, every other name its module's design of that name, and an unknown name is refused with the valid ones.
+    named = sys.modules[design.__module__].DESIGNS
+    assert named["default"] == design() and body_of(gym.make(env_id, design="default")).design == design()
+    for name, value in named.items():
+        assert body_of(gym.make(env_id, design=name)).design is value
+    with pytest.raises(ValueError, match=r"one of \['default'"):
+        gym.make(env_id, design="stiffer")
 
 
 @pytest.mark.parametrize("env_id", ALL_IDS)

@@ -33,6 +33,13 @@ def test_instance_or_default_returns_the_value_a_default_or_raises():
     assert instance_or_default("design", None, _Design) == _Design()
     with pytest.raises(ValueError, match="_Design or None"):
         instance_or_default("design", {"mass": 2.0}, _Design)
+    # By name, from the mapping given; an unknown name (or any name where none are given) lists the valid ones.
+    heavy = _Design(mass=5.0)
+    assert instance_or_default("design", "heavy", _Design, {"heavy": heavy}) is heavy
+    with pytest.raises(ValueError, match=r"_Design, one of \['heavy'\] or None, got 'light'"):
+        instance_or_default("design", "light", _Design, {"heavy": heavy})
+    with pytest.raises(ValueError, match="_Design or None, got 'heavy'"):
+        instance_or_default("design", "heavy", _Design)
 
 
 def test_non_negative_takes_finite_numbers_from_zero_up_and_names_the_argument():

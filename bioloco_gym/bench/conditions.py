@@ -31,6 +31,11 @@ class Condition:
 #: Lilibot (seed 004): specific resistance over 1 m per orientation (section 3.1), trot within 8 s (Fig. 9).
 _LILIBOT_EPSILON = {"all_elbow": 3.57, "all_knee": 3.32, "outward": 5.16, "inward": 3.82}
 
+#: The pneumatic quadruped (seed 000): without feedback a pronk with the CPG's own 0.47 s cycle (section 3.1); with it a
+#: pace with a 0.58 s cycle (section 3.2).
+_PNEUMATIC_PRONK = {"label": "pronk", "cpg_label": "pronk", "period": 0.47, "source": "seed 000 section 3.1, Fig. 8"}
+_PNEUMATIC_PACE = {"label": "pace", "cpg_label": "pace", "period": 0.58, "source": "seed 000 section 3.2, Fig. 10"}
+
 CONDITIONS: dict[str, list[Condition]] = {
     "BioLoco/Lilibot-v0": [
         Condition(
@@ -92,11 +97,14 @@ CONDITIONS: dict[str, list[Condition]] = {
     # 0.53 Hz within ~6 s. The analysis window (the last 20 s) lies on the faster belt.
     + [
         Condition(
-            name="adaptive/belt_change",
-            kwargs={"controller": "adaptive", "belt_speed": BELT_CHANGE},
+            name=f"{prefix}adaptive/belt_change",
+            kwargs={"controller": "adaptive", "belt_speed": BELT_CHANGE, **design},
             paper={"label": "alternating", "period": round(1 / 0.53, 2), "source": "seed 002 section 3.1.2, Fig. 9"},
             min_seconds=100.0,
         )
+        # ... and in the searched body whose reflex cadence follows the belt (model card choice 8): the default body's
+        # gap and the option's rise side by side in one report.
+        for prefix, design in (("", {}), ("belt_adaptive/", {"design": "belt_adaptive"}))
     ],
     # Pneumatic quadruped (seed 000, section 3): without leg-load feedback a pronk at 1.0 m/s with the CPG's own
     # 0.47 s cycle; with it a pace at 0.75 m/s, cycle 0.58 s; suspended, the legs stay in phase; the strong
@@ -105,13 +113,13 @@ CONDITIONS: dict[str, list[Condition]] = {
         Condition(
             name="feedback_off",
             kwargs={"feedback": False, "belt_speed": 1.0},
-            paper={"label": "pronk", "cpg_label": "pronk", "period": 0.47, "source": "seed 000 section 3.1, Fig. 8"},
+            paper=_PNEUMATIC_PRONK,
             min_seconds=20.0,
         ),
         Condition(
             name="feedback_on",
             kwargs={"feedback": True, "belt_speed": 0.75},
-            paper={"label": "pace", "cpg_label": "pace", "period": 0.58, "source": "seed 000 section 3.2, Fig. 10"},
+            paper=_PNEUMATIC_PACE,
             min_seconds=20.0,
         ),
         # The same two from a slightly disturbed start (``reset_noise_scale``): the model is left-right symmetric
@@ -119,13 +127,13 @@ CONDITIONS: dict[str, list[Condition]] = {
         Condition(
             name="feedback_off/disturbed_start",
             kwargs={"feedback": False, "belt_speed": 1.0, "reset_noise_scale": 0.01},
-            paper={"label": "pronk", "cpg_label": "pronk", "period": 0.47, "source": "seed 000 section 3.1, Fig. 8"},
+            paper=_PNEUMATIC_PRONK,
             min_seconds=20.0,
         ),
         Condition(
             name="feedback_on/disturbed_start",
             kwargs={"feedback": True, "belt_speed": 0.75, "reset_noise_scale": 0.01},
-            paper={"label": "pace", "cpg_label": "pace", "period": 0.58, "source": "seed 000 section 3.2, Fig. 10"},
+            paper=_PNEUMATIC_PACE,
             min_seconds=20.0,
         ),
         Condition(name="suspended", kwargs={"feedback": True, "suspended": True}, min_seconds=20.0),
@@ -148,6 +156,25 @@ CONDITIONS: dict[str, list[Condition]] = {
             kwargs={"feedback": True, "belt_speed": 0.75, "coupling": "strong"},
             min_seconds=20.0,
         ),
+    ]
+    # The option body whose feet stay loaded into the end of their extensor phase, with the seed's touch-down synergy
+    # (model card, "Where the load falls in the extensor phase"): there the load feedback lengthens the cycle.
+    + [
+        Condition(
+            name=f"loaded_stance/feedback_{'on' if feedback else 'off'}",
+            kwargs={
+                "feedback": feedback,
+                "belt_speed": 0.75 if feedback else 1.0,
+                "design": "loaded_stance",
+                "motor_map": "paper_touchdown",
+            },
+            paper=paper,
+            min_seconds=20.0,
+        )
+        for feedback, paper in (
+            (False, _PNEUMATIC_PRONK),
+            (True, _PNEUMATIC_PACE),
+        )
     ],
 }
 

@@ -30,8 +30,9 @@ Power (``info["power"]``): electrical power of the four DC motors, sum of max(0,
 Arguments: ``terrain`` (``"treadmill"``, the only scene), ``belt_speed`` (m/s, or a list of (time_s, speed)
 keyframes), ``added_mass`` ((left, right) kg on
 the lower legs), ``elastic_band`` ((left, right) N/m on the upper legs), ``contact_threshold_n`` (foot switch),
-``design`` (a :class:`~bioloco_gym.envs.dacbot_model.DacbotDesign`: legs, frame and motors for a study of the body;
-default the model card's), ``target_speed``, ``render_mode``, ``reset_noise_scale`` (a seeded start
+``design`` (a :class:`~bioloco_gym.envs.dacbot_model.DacbotDesign`: legs, frame and motors for a study of the body,
+or the name of one in ``dacbot_model.DESIGNS``: ``"default"``, the model card's, or ``"belt_adaptive"``, the
+searched body whose cadence follows the belt), ``target_speed``, ``render_mode``, ``reset_noise_scale`` (a seeded start
 disturbance, see :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start), ``push`` (a force
 on the torso over a time window: :mod:`bioloco_gym.envs.push`), ``timestep_divisor`` (every body's).
 
@@ -51,7 +52,7 @@ import mujoco
 import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
-from bioloco_gym.envs.dacbot_model import LEG_NAMES, DacbotDesign, robot_xml
+from bioloco_gym.envs.dacbot_model import DESIGNS, LEG_NAMES, DacbotDesign, robot_xml
 from bioloco_gym.envs.push import PushSpec
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
 from bioloco_gym.validation import instance_or_default, non_negative_pair, number_in, require_choice
@@ -84,7 +85,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         added_mass: Sequence[float] = (0.0, 0.0),
         elastic_band: Sequence[float] = (0.0, 0.0),
         contact_threshold_n: float = 1.0,
-        design: DacbotDesign | None = None,
+        design: DacbotDesign | str | None = None,
         target_speed: float | None = None,
         render_mode: str | None = None,
         reset_noise_scale: float = 0.0,
@@ -92,7 +93,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         push: PushSpec | None = None,
     ) -> None:
         require_choice("terrain", terrain, TERRAINS)
-        self.design = instance_or_default("design", design, DacbotDesign)
+        self.design = instance_or_default("design", design, DacbotDesign, DESIGNS)
         self.belt = BeltSchedule(belt_speed)
         self.added_mass = non_negative_pair("added_mass (kg)", added_mass)
         self.elastic_band = non_negative_pair("elastic_band (N/m)", elastic_band)

@@ -147,6 +147,9 @@ BELT_ADAPTIVE_DESIGN = DacbotDesign(
     knee_motor=VoltageMotor(no_load_speed=11.0, stall_torque=1.0),
 )
 
+#: The designs the ``design`` keyword takes by name (from a config file, a command line or a benchmark condition).
+DESIGNS: dict[str, DacbotDesign] = {"default": DacbotDesign(), "belt_adaptive": BELT_ADAPTIVE_DESIGN}
+
 
 def robot_xml(
     *,

@@ -45,8 +45,8 @@ the paper's E = I V t (eq. 5) with V = 12 V, K_t = 1.78 N·m/A, I_0 = 0.04 A (XM
 Arguments: ``leg_config`` (``all_elbow``, ``all_knee``, ``outward``, ``inward``), ``terrain`` (``flat``,
 ``tilt_plane``), ``tilt_schedule`` (keyframes ``(t, pitch_deg, roll_deg)``), ``payload_kg`` (0-1.25),
 ``grf_noise_n`` (N, standard deviation), ``design`` (a :class:`~bioloco_gym.envs.lilibot_model.LilibotDesign`:
-legs, trunk and servos for a study of the body; default the model card's), ``target_speed`` (m/s or None),
-``render_mode``, ``reset_noise_scale`` (a seeded start disturbance,
+legs, trunk and servos for a study of the body; default, or ``"default"``, the model card's), ``target_speed``
+(m/s or None), ``render_mode``, ``reset_noise_scale`` (a seeded start disturbance,
 see :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start), ``compliant`` (True: the
 paper's compliant control, section 2.3.3; False: the "highly stiff position control" the paper compares it with
 in sections 3.2 and 3.4, hip 2 and knee held as stiffly as hip 1, ``ServoModel.hip1_kp``; model card, choice 17),
@@ -66,7 +66,14 @@ import mujoco
 import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, refined_clock, roll_pitch
-from bioloco_gym.envs.lilibot_model import LEG_NAMES, PAYLOAD_MAX_KG, LilibotDesign, knee_directions, robot_xml
+from bioloco_gym.envs.lilibot_model import (
+    DESIGNS,
+    LEG_NAMES,
+    PAYLOAD_MAX_KG,
+    LilibotDesign,
+    knee_directions,
+    robot_xml,
+)
 from bioloco_gym.envs.push import PushSpec
 from bioloco_gym.envs.sample_history import HistoryRequest
 from bioloco_gym.validation import flag, instance_or_default, keyframes, non_negative, number_in, require_choice
@@ -112,7 +119,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         tilt_schedule: Sequence[Sequence[float]] | None = None,
         payload_kg: float = 0.0,
         grf_noise_n: float = 0.3,
-        design: LilibotDesign | None = None,
+        design: LilibotDesign | str | None = None,
         target_speed: float | None = None,
         render_mode: str | None = None,
         reset_noise_scale: float = 0.0,
@@ -120,7 +127,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         push: PushSpec | None = None,
         compliant: bool = True,
     ) -> None:
-        self.design = instance_or_default("design", design, LilibotDesign)
+        self.design = instance_or_default("design", design, LilibotDesign, DESIGNS)
         self.compliant = flag("compliant", compliant)
         if not self.compliant:
             servo = self.design.servo

@@ -173,6 +173,9 @@ class LilibotDesign:
     servo: ServoModel = ServoModel()
 
 
+#: The designs the ``design`` keyword takes by name (one for Lilibot: its model card's).
+DESIGNS: dict[str, LilibotDesign] = {"default": LilibotDesign()}
+
 #: Joint ranges (rad, relative to standing) for hip 1, hip 2 and knee.
 JOINT_RANGES: dict[str, tuple[float, float]] = {
     "hip1": (-0.6, 0.6),

@@ -40,9 +40,11 @@ window).
 Arguments: ``terrain`` (``"treadmill"``, the only scene), ``belt_speed`` (m/s or keyframes; 1.0 = the paper's
 pronk), ``suspended`` (strings shortened by 15 cm so the feet cannot touch), ``grf_noise_n``, ``design`` (a
 :class:`~bioloco_gym.envs.pneumatic_model.PneumaticDesign`: legs, joint stops, torso, strings and muscles for a study of
-the body; default the model card's), ``target_speed``, ``render_mode``, ``reset_noise_scale`` (a seeded start
-disturbance, see :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start), ``push`` (a force
-on the torso over a time window: :mod:`bioloco_gym.envs.push`), ``timestep_divisor`` (every body's).
+the body, or the name of one in ``pneumatic_model.DESIGNS``: ``"default"``, the model card's, ``"loaded_stance"``
+(the option body whose feet stay loaded into the end of their extensor phase) or ``"first_body"``),
+``target_speed``, ``render_mode``, ``reset_noise_scale`` (a seeded start disturbance, see
+:class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start), ``push`` (a force on the torso over a
+time window: :mod:`bioloco_gym.envs.push`), ``timestep_divisor`` (every body's).
 
 Version history: v0, first release; before the first tagged release its default body changed once (sixth
 session: the body search of the model card; the earlier body is ``pneumatic_model.FIRST_BODY_DESIGN``).
@@ -58,6 +60,7 @@ import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, roll_pitch
 from bioloco_gym.envs.pneumatic_model import (
+    DESIGNS,
     LEG_NAMES,
     MUSCLE_NAMES,
     PneumaticDesign,
@@ -94,7 +97,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
         belt_speed: BeltSpeed = 1.0,
         suspended: bool = False,
         grf_noise_n: float = 1.0,
-        design: PneumaticDesign | None = None,
+        design: PneumaticDesign | str | None = None,
         target_speed: float | None = None,
         render_mode: str | None = None,
         reset_noise_scale: float = 0.0,
@@ -102,7 +105,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
         push: PushSpec | None = None,
     ) -> None:
         require_choice("terrain", terrain, TERRAINS)
-        self.design = instance_or_default("design", design, PneumaticDesign)
+        self.design = instance_or_default("design", design, PneumaticDesign, DESIGNS)
         self.belt = BeltSchedule(belt_speed)
         self.suspended = flag("suspended", suspended)
         self.grf_noise_n = non_negative("grf_noise_n", grf_noise_n)

@@ -263,6 +263,13 @@ LOADED_STANCE_DESIGN = PneumaticDesign(
     foot_contact=(0.02, 1.5),
 )
 
+#: The designs the ``design`` keyword takes by name (from a config file, a command line or a benchmark condition).
+DESIGNS: dict[str, PneumaticDesign] = {
+    "default": PneumaticDesign(),
+    "first_body": FIRST_BODY_DESIGN,
+    "loaded_stance": LOADED_STANCE_DESIGN,
+}
+
 
 def muscle_table(leg: PneumaticLeg) -> list[tuple[str, dict[int, float]]]:
     """(muscle name, {joint index: tendon coefficient}) in Mn order; +r lengthens with extension (a flexor).
