@@ -14,6 +14,8 @@ from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.claims.dacbot import (
     BELT,
     BELT_CHANGE,
+    DISTURBANCE,
+    DISTURBED_SEEDS,
     NEIGHBOURHOOD,
     belt_change_response,
     cpg_hz,
@@ -41,7 +43,7 @@ def test_reflex_walks_alternating_on_the_belt_for_60_s():
 def test_the_gait_holds_from_a_disturbed_start(controller):
     # The body started a little off (``reset_noise_scale``: joints and velocities by up to 0.01 rad, rad/s): the same
     # alternating gait at the same 2.3 s stride (seeds 0-1; the adaptive CPGs learn 0.438-0.439 Hz).
-    run = dacbot_run(60.0, controller=controller, reset_noise_scale=0.01)
+    run = dacbot_run(60.0, controller=controller, reset_noise_scale=DISTURBANCE)
     assert not run.fallen and alternates(run.gait_between(40.0, 60.0))
 
 
@@ -113,12 +115,20 @@ def test_faster_belt_raises_the_cpg_frequency_within_10_s():
     assert np.all(spread < 0.02)
 
 
-def test_in_the_belt_adaptive_body_the_cpgs_speed_up_with_the_belt():
+@pytest.mark.parametrize("seed", (None, *DISTURBED_SEEDS))
+def test_in_the_belt_adaptive_body_the_cpgs_speed_up_with_the_belt(seed):
     # The same network and preset in the searched body of the model card (weak, slow hips; a frame that carries part
-    # of the weight): there the reflex cadence follows the belt and the CPGs learn it (measured x1.15, spread 1.9 %,
-    # which sits at the 2 % bound above, so only the rise is asserted; model card, "Belt speed and the body").
-    slow, settled, _ = belt_change_response(dacbot_run(100.0, belt_speed=BELT_CHANGE, design=BELT_ADAPTIVE_DESIGN))
-    assert np.all(settled > 1.1 * slow)
+    # of the weight): there the reflex cadence follows the belt and the CPGs learn it, from the exact start (measured
+    # x1.15, 0.486 -> 0.557 Hz) and from disturbed ones (seeds 0-3: x1.11-1.15, settled at 0.557-0.559 Hz, the
+    # stepping on the faster belt 0.555 Hz). Their peak-to-peak spread after 72 s, 1.1-3.3 %, straddles the 2 % bound
+    # above (the per-step frequency ripples +-1-2 % within a stride), so the rise and the rhythm it settles on are
+    # asserted here, not the spread.
+    start = {} if seed is None else {"seed": seed, "reset_noise_scale": DISTURBANCE}
+    run = dacbot_run(100.0, belt_speed=BELT_CHANGE, design=BELT_ADAPTIVE_DESIGN, **start)
+    slow, settled, _ = belt_change_response(run)
+    assert np.all(settled > 1.1 * slow), (slow, settled)
+    fast_stepping = stepping_hz(run.gait_between(80.0, 100.0))
+    assert np.all(np.abs(settled - fast_stepping) < 0.02 * fast_stepping), (settled, fast_stepping)
 
 
 # ------------------------------------------------------------------------------------------- asymmetries

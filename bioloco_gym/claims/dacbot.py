@@ -23,6 +23,10 @@ BELT_CHANGE = ((0.0, 0.21), (60.0, 0.21), (62.0, 0.37))
 #: A neighbourhood of reflex parameters (motor gain G, AEA threshold Theta_A in deg) around the preset (2.2, 95):
 #: the reflex claims must hold across it, not at one tuned point.
 NEIGHBOURHOOD = tuple((g, a) for g in (2.1, 2.2, 2.3) for a in (90.0, 95.0, 100.0))
+#: Disturbed starts (``reset_noise_scale``, rad and rad/s) and their seeds: DACBOT draws nothing from its seed
+#: otherwise, so a claim that must not hang on the exact start is run from these too.
+DISTURBANCE = 0.01
+DISTURBED_SEEDS = (0, 1, 2, 3)
 #: What every DACBOT claim run records beside the default series.
 RECORD = ("driving", "foot_slip", "foot_contact", "joint_angles_deg")
 

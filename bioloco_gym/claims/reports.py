@@ -145,6 +145,15 @@ def dacbot_report() -> Iterator[str]:
     belt = dacbot.dacbot_run(100.0, belt_speed=dacbot.BELT_CHANGE)
     yield f"belt 0.21 -> 0.37: stepping {_dacbot_gait(belt, 40, 60)} -> {_dacbot_gait(belt, 80, 100)}"
     yield f"belt 0.21 -> 0.37: CPG Hz at 60 / 72 / 100 s {_hz(belt, (60, 72, 100))}"
+    # The searched body of the model card (choice 8), from the exact start and from disturbed ones.
+    for seed in (None, *dacbot.DISTURBED_SEEDS):
+        start = {} if seed is None else {"seed": seed, "reset_noise_scale": dacbot.DISTURBANCE}
+        run = dacbot.dacbot_run(100.0, belt_speed=dacbot.BELT_CHANGE, design="belt_adaptive", **start)
+        slow, settled, spread = dacbot.belt_change_response(run)
+        yield (
+            f"belt_adaptive body, {'exact start' if seed is None else f'disturbed start, seed {seed}'}: CPG Hz "
+            f"{_fmt(slow, 3)} -> {_fmt(settled, 3)} (x{_fmt(settled / slow, 3)}), spread after 72 s {_fmt(spread, 3)}"
+        )
     asymmetries: tuple[tuple[str, dict[str, Any]], ...] = (
         ("197 g left shank", {"added_mass": (0.197, 0.0)}),
         ("197 g right shank", {"added_mass": (0.0, 0.197)}),
