@@ -1,4 +1,4 @@
-"""Which DACBOT bodies let the reflex cadence follow the belt: python scripts/dacbot_body_search.py (~6 minutes).
+"""Which DACBOT bodies let the reflex cadence follow the belt: python scripts/dacbot_body_search.py (~4 minutes).
 
 The paper gives DACBOT's size and mass but not its motors or how much of its weight the support frame carries, and
 with the model card's body the cadence does not rise with the belt (``scripts/dacbot_diagnosis.py``). This script
@@ -8,7 +8,8 @@ asks how common a rising cadence is among plausible bodies, with the network and
    hip and knee motors (free speed, stall torque, each pair drawn on its own), the frame's fore-aft, up-down and
    pitch springs and how far above the standing height its up-down spring is relaxed (how much weight it carries);
    for each body the reflex's stride frequency on the 0.21 and the 0.37 m/s belt (50 s runs, gait over 30-50 s),
-   and the share of the bodies that walk alternating on both belts whose cadence rises by more than 5 %, by frame lift;
+   and the share of the bodies that walk alternating on both belts whose cadence rises by more than 5 %, by frame lift
+   and by how much of the time both feet are off the slower belt (the paper's robot walks with its feet on it);
 2. the searched body :data:`~bioloco_gym.envs.dacbot_model.BELT_ADAPTIVE_DESIGN` under the adaptive controller on
    the paper's belt change (the run of ``test_faster_belt_raises_the_cpg_frequency_within_10_s``), and the same for
    bodies within +-10 % of it in every parameter: how often the CPG frequency rises by 5 % and settles within 2 %.
@@ -25,7 +26,7 @@ import numpy as np
 from body_search import Ranges, random_bodies
 from dacbot_diagnosis import reflex_run
 
-from bioloco_gym.claims.dacbot import BELT_CHANGE, belt_change_response, dacbot_run
+from bioloco_gym.claims.dacbot import BELT_CHANGE, belt_change_response, dacbot_run, flight_share
 from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN, DacbotDesign
 
 #: Search ranges: (low, high, log-uniform) per parameter.
@@ -40,6 +41,7 @@ RANGES: Ranges = {
     "frame_pitch": (1.0, 30.0, True),
 }
 LIFT_BANDS = ((0.0, 0.005), (0.005, 0.01), (0.01, 0.02), (0.02, 0.03))
+FLIGHT_BANDS = ((0.0, 0.2), (0.2, 0.4), (0.4, 1.0))
 
 
 def design_from(p: dict[str, float]) -> DacbotDesign:
@@ -72,15 +74,17 @@ def parameters_of(design: DacbotDesign) -> dict[str, float]:
     }
 
 
-def reflex_cadence(p: dict[str, float]) -> tuple[float, float]:
-    """Stride frequency (Hz) of the reflex on the 0.21 and 0.37 m/s belts; NaN where it falls or does not alternate."""
-    hz = []
+def reflex_cadence(p: dict[str, float]) -> tuple[float, float, float]:
+    """Stride frequency (Hz) of the reflex on the 0.21 and 0.37 m/s belts (NaN where it falls or does not
+    alternate), and the share of the time both feet are off the slower belt (30-50 s)."""
+    hz, flight = [], 0.0
     for belt in (0.21, 0.37):
         run = reflex_run(50.0, belt, design_from(p))
         report = run.gait_between(30.0, 50.0)
         walks = all(report.stepping) and not run.fallen and report.label == "alternating"
         hz.append(1.0 / report.period if walks else float("nan"))
-    return hz[0], hz[1]
+        flight = flight_share(run) if belt == 0.21 else flight
+    return hz[0], hz[1], flight
 
 
 def belt_change(p: dict[str, float]) -> tuple[float, float, float]:
@@ -102,6 +106,12 @@ def main(samples: int = 200) -> None:
             band = [c for b, c in walking if lo <= b["frame_lift"] < hi]
             up = sum(c[1] > 1.05 * c[0] for c in band)
             print(f"  frame lift {100 * lo:.1f}-{100 * hi:.1f} cm: {up} of {len(band)} rise")
+        # The paper's robot walks with its feet on the belt (flight only "small periods" on the faster belt): how
+        # many of the bodies that do so let the cadence rise?
+        for lo, hi in FLIGHT_BANDS:
+            band = [c for b, c in walking if lo <= c[2] < hi]
+            up = sum(c[1] > 1.05 * c[0] for c in band)
+            print(f"  both feet off the 0.21 m/s belt {lo:.0%}-{hi:.0%} of the time: {up} of {len(band)} rise")
 
         searched = parameters_of(BELT_ADAPTIVE_DESIGN)
         near = [{k: v * float(rng.uniform(0.9, 1.1)) for k, v in searched.items()} for _ in range(20)]

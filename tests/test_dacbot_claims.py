@@ -20,6 +20,7 @@ from bioloco_gym.claims.dacbot import (
     belt_change_response,
     cpg_hz,
     dacbot_run,
+    flight_share,
     leg_step_hz,
     speed_over_belt,
     stance_slip,
@@ -58,6 +59,17 @@ def test_reflex_is_paralysed_after_sensor_failure():
     run = dacbot_run(60.0, controller="reflex", sensor_failure_time=30.0)
     assert all(run.gait_between(10.0, 30.0).stepping)
     assert not any(run.gait_between(40.0, 60.0).stepping)
+
+
+def test_the_feet_stay_on_the_belt_with_brief_flights_that_grow_on_the_faster_belt():
+    # Section 3.1.2: at 0.37 m/s "there were small periods during which the two feet did not touch the ground", so on
+    # the slower belt the robot walks with a foot on the belt nearly all the time. Measured: both feet off 3.8 % of the
+    # time at 0.21 m/s, 8.6 % at 0.37 m/s. The searched body of the belt test below hangs in its frame with both feet
+    # off half the time on either belt (model card, "Belt speed and the body").
+    slow, fast = (flight_share(dacbot_run(60.0, controller="reflex", belt_speed=belt)) for belt in (BELT, 0.37))
+    assert slow < 0.1 and fast > slow, (slow, fast)
+    searched = flight_share(dacbot_run(60.0, controller="reflex", design=BELT_ADAPTIVE_DESIGN))
+    assert searched > 0.4, searched
 
 
 def test_walking_legs_carry_the_body_over_the_belt_where_paralysed_ones_are_dragged():
@@ -107,7 +119,9 @@ def test_after_sensor_failure_the_cpgs_keep_it_walking_for_30_s():
     reason="known gap (README, DACBOT): on the 0.37 m/s belt the reflex steps more slowly (0.435 -> 0.417 Hz) "
     "and the CPGs follow it down (0.44 -> 0.42 Hz, settled within 10 s); in the paper the cadence rises, 0.45 -> "
     "0.53 Hz. Here the stance hip is swept by its motor to the rear stop, not carried by the belt; only a minority "
-    "of bodies (26 of 200 in scripts/dacbot_body_search.py) let the cadence rise, e.g. BELT_ADAPTIVE_DESIGN (below)",
+    "of bodies (27 of 200 in scripts/dacbot_body_search.py) let the cadence rise, e.g. BELT_ADAPTIVE_DESIGN (below), "
+    "and nearly all of them hang in the frame with both feet off the belt much of the time (1 of 35 that fly under "
+    "20 % of the time rise; the paper's robot walks with its feet on the belt)",
 )
 def test_faster_belt_raises_the_cpg_frequency_within_10_s():
     slow, settled, spread = belt_change_response(dacbot_run(100.0, belt_speed=BELT_CHANGE))

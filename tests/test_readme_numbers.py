@@ -56,6 +56,9 @@ def test_dacbot_stepping_and_belt_change():
     belt = dacbot.dacbot_run(100.0, belt_speed=dacbot.BELT_CHANGE)
     slow, fast = (dacbot.stepping_hz(belt.gait_between(t0, t0 + 20.0)) for t0 in (40.0, 80.0))
     _in_readme(f"the reflex slows ({slow:.3f} → {fast:.3f} Hz)")
+    fast_belt = dacbot.dacbot_run(60.0, controller="reflex", belt_speed=0.37)
+    shares = (100 * dacbot.flight_share(run) for run in (reflex, fast_belt))
+    _in_readme("(both feet off {:.1f} % of the time at 0.21 m/s,\n{:.1f} % at 0.37 m/s; a test)".format(*shares))
 
 
 def test_dacbot_speed_slip_and_weighted_shank():

@@ -83,6 +83,15 @@ def stance_slip(run: Rollout, seconds: float = 20.0) -> float:
     return float(np.abs(run.infos["foot_slip"][-n:][run.infos["foot_contact"][-n:]]).mean())
 
 
+def flight_share(run: Rollout, t0: float = 30.0) -> float:
+    """Share of the foot-switch samples after ``t0`` (s) in which neither foot touches the belt.
+
+    The paper: on the 0.37 m/s belt "there were small periods during which the two feet did not touch the ground"
+    (section 3.1.2), so its robot walks with its feet on the belt nearly all the time on the slower belt.
+    """
+    return float((~run.contacts[int(t0 / run.sample_dt) :].any(axis=1)).mean())
+
+
 def leg_step_hz(run: Rollout, t0: float = 30.0) -> list[float]:
     """Each leg's stride frequency (Hz) after ``t0`` from its own steps.
 

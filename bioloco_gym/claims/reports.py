@@ -123,6 +123,12 @@ def dacbot_report() -> Iterator[str]:
     yield f"reflex, 40-60 s: {_dacbot_gait(reflex, 40, 60)}; fell {reflex.fallen}"
     yield f"speed over the belt (last 20 s): {dacbot.speed_over_belt(reflex):.3f} m/s"
     yield f"stance foot slip over the belt: {dacbot.stance_slip(reflex):.3f} m/s"
+    for design in ("default", "belt_adaptive"):
+        shares = [
+            100 * dacbot.flight_share(dacbot.dacbot_run(60.0, controller="reflex", belt_speed=belt, design=design))
+            for belt in (dacbot.BELT, 0.37)
+        ]
+        yield f"{design} body, reflex: both feet off the belt {_fmt(shares, 1, ' / ')} % of the time at 0.21 / 0.37 m/s"
     labels = [
         dacbot.dacbot_run(60.0, values=(("motor_gain", g), ("aea_threshold", a)), controller="reflex")
         .gait_between(40, 60)
@@ -147,7 +153,7 @@ def dacbot_report() -> Iterator[str]:
     yield f"belt 0.21 -> 0.37: CPG Hz at 60 / 72 / 100 s {_hz(belt, (60, 72, 100))}"
     # The searched body of the model card (choice 8), from the exact start and from disturbed ones.
     for seed in (None, *dacbot.DISTURBED_SEEDS):
-        start = {} if seed is None else {"seed": seed, "reset_noise_scale": dacbot.DISTURBANCE}
+        start: dict[str, Any] = {} if seed is None else {"seed": seed, "reset_noise_scale": dacbot.DISTURBANCE}
         run = dacbot.dacbot_run(100.0, belt_speed=dacbot.BELT_CHANGE, design="belt_adaptive", **start)
         slow, settled, spread = dacbot.belt_change_response(run)
         yield (
