@@ -24,6 +24,7 @@ from bioloco_gym.claims.dacbot import (
     leg_step_hz,
     speed_over_belt,
     stance_slip,
+    start_kwargs,
     stepping_hz,
 )
 from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN
@@ -137,8 +138,7 @@ def test_in_the_belt_adaptive_body_the_cpgs_speed_up_with_the_belt(seed):
     # stepping on the faster belt 0.555 Hz). Their peak-to-peak spread after 72 s, 1.1-3.3 %, straddles the 2 % bound
     # above (the per-step frequency ripples +-1-2 % within a stride), so the rise and the rhythm it settles on are
     # asserted here, not the spread.
-    start = {} if seed is None else {"seed": seed, "reset_noise_scale": DISTURBANCE}
-    run = dacbot_run(100.0, belt_speed=BELT_CHANGE, design=BELT_ADAPTIVE_DESIGN, **start)
+    run = dacbot_run(100.0, belt_speed=BELT_CHANGE, design=BELT_ADAPTIVE_DESIGN, **start_kwargs(seed))
     slow, settled, _ = belt_change_response(run)
     assert np.all(settled > 1.1 * slow), (slow, settled)
     fast_stepping = stepping_hz(run.gait_between(80.0, 100.0))

@@ -36,6 +36,11 @@ def dacbot_run(seconds: float = 60.0, values: Overrides = (), **kwargs: Any) -> 
     return preset_run(ENV_ID, seconds, values=values, record=RECORD, **kwargs)
 
 
+def start_kwargs(seed: int | None) -> dict[str, Any]:
+    """Run keywords of a start: the exact one for None, else :data:`DISTURBANCE` drawn with ``seed``."""
+    return {} if seed is None else {"seed": seed, "reset_noise_scale": DISTURBANCE}
+
+
 def cpg_hz(run: Rollout, t: float) -> np.ndarray:
     """(2,) The CPG frequencies (Hz) after the env step that ends at time ``t`` (s), ``info["cpg"]``'s third column.
 

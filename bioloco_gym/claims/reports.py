@@ -153,7 +153,7 @@ def dacbot_report() -> Iterator[str]:
     yield f"belt 0.21 -> 0.37: CPG Hz at 60 / 72 / 100 s {_hz(belt, (60, 72, 100))}"
     # The searched body of the model card (choice 8), from the exact start and from disturbed ones.
     for seed in (None, *dacbot.DISTURBED_SEEDS):
-        start: dict[str, Any] = {} if seed is None else {"seed": seed, "reset_noise_scale": dacbot.DISTURBANCE}
+        start = dacbot.start_kwargs(seed)
         run = dacbot.dacbot_run(100.0, belt_speed=dacbot.BELT_CHANGE, design="belt_adaptive", **start)
         slow, settled, spread = dacbot.belt_change_response(run)
         yield (
