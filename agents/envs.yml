@@ -30,3 +30,13 @@ BioLoco/PneumaticQuadrupedBody-v0:
   max_episode_steps: 400        # 20 s of 50 ms valve windows
   env_kwargs:
     belt_speed: 0.75
+
+BioLoco/MLCPGQuadruped-v0:
+  max_episode_steps: 400        # 20 s of 50 ms steps on flat ground (~50 strides)
+  env_kwargs:
+    terrain: flat
+
+BioLoco/MLCPGQuadrupedBody-v0:
+  max_episode_steps: 400
+  env_kwargs:
+    terrain: flat

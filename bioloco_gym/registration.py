@@ -9,12 +9,14 @@ CONTROLLER_ENVS: dict[str, str] = {
     "BioLoco/Lilibot-v0": "bioloco_gym.controllers.lilibot:make_lilibot",
     "BioLoco/DACBOT-v0": "bioloco_gym.controllers.dacbot:make_dacbot",
     "BioLoco/PneumaticQuadruped-v0": "bioloco_gym.controllers.pneumatic:make_pneumatic",
+    "BioLoco/MLCPGQuadruped-v0": "bioloco_gym.controllers.mlcpg:make_mlcpg",
 }
 #: Body envs (action = normalised actuator commands), by id.
 BODY_ENVS: dict[str, str] = {
     "BioLoco/LilibotBody-v0": "bioloco_gym.envs.lilibot_body:make_lilibot_body",
     "BioLoco/DACBOTBody-v0": "bioloco_gym.envs.dacbot_body:make_dacbot_body",
     "BioLoco/PneumaticQuadrupedBody-v0": "bioloco_gym.envs.pneumatic_body:make_pneumatic_body",
+    "BioLoco/MLCPGQuadrupedBody-v0": "bioloco_gym.envs.mlcpg_body:make_mlcpg_body",
 }
 #: Steps per episode of each id (Lilibot: 1000 x 50 ms = 50 s).
 MAX_EPISODE_STEPS: dict[str, int] = {
@@ -23,6 +25,8 @@ MAX_EPISODE_STEPS: dict[str, int] = {
     "BioLoco/DACBOTBody-v0": 1200,  # 60 s at 20 Hz
     "BioLoco/PneumaticQuadruped-v0": 600,  # 30 s of 50 ms valve windows
     "BioLoco/PneumaticQuadrupedBody-v0": 600,
+    "BioLoco/MLCPGQuadruped-v0": 1200,  # 60 s of 50 ms steps (the slope course takes ~35 s at 0.15 m/s)
+    "BioLoco/MLCPGQuadrupedBody-v0": 1200,
     "BioLoco/DACBOT-v0": 3000,  # 150 s: the paper's runs learn for ~40 s and fail the sensors at ~110 s
 }
 

@@ -257,7 +257,7 @@ def test_claims_cli_offers_every_report_and_refuses_an_unknown_one():
         text=True,
         env=ENV,
     )
-    assert proc.returncode == 2 and "['lilibot', 'dacbot', 'pneumatic']" in proc.stderr and not proc.stdout
+    assert proc.returncode == 2 and "['lilibot', 'dacbot', 'pneumatic', 'mlcpg']" in proc.stderr and not proc.stdout
 
 
 @pytest.mark.parametrize(
@@ -266,10 +266,12 @@ def test_claims_cli_offers_every_report_and_refuses_an_unknown_one():
         ("lilibot", 3, "| all_elbow | trot |"),
         ("dacbot", 1, "reflex, 40-60 s: alternating"),
         ("pneumatic", 1, ": pronk;"),
+        ("mlcpg", 1, "flat, seed 0: trot;"),
     ],
 )
 def test_each_claims_report_starts_with_the_papers_first_claim(robot, lines, expected):
-    # The first measured line of each report: Lilibot's trot (all-elbow), DACBOT's reflex walk, the pneumatic pronk.
+    # The first measured line of each report: Lilibot's trot (all-elbow), DACBOT's reflex walk, the pneumatic pronk,
+    # the ML-CPG quadruped's trot.
     from itertools import islice
 
     from bioloco_gym.claims.reports import REPORTS

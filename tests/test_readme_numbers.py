@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from bioloco_gym.analysis.criteria import is_trot
-from bioloco_gym.claims import dacbot, lilibot, pneumatic
+from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
 README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
@@ -92,3 +92,8 @@ def test_pneumatic_pace_roll_and_load_estimate():
     _in_readme(f"roll peak {rolls.pop()} s against {cycles[0]:.3f}-{cycles[-1]:.3f} s footfall cycles")
     load = pneumatic.leg_load_correlation()
     _in_readme(f"correlation with the foot force −{-min(load):.2f} to −{-max(load):.2f} per leg")
+
+
+def test_mlcpg_flat_speed_range():
+    speeds = [mlcpg.speed(mlcpg.mlcpg_run(seed)[0]) for seed in range(4)]
+    _in_readme(f"**{min(speeds):.3f}-{max(speeds):.3f} m/s**, 60 s, seeds 0-3")

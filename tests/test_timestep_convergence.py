@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from bioloco_gym.analysis.criteria import TROT, alternates, is_pace, is_pronk, is_trot
-from bioloco_gym.claims import dacbot, lilibot, pneumatic
+from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
 HALF = {"timestep_divisor": 2}
@@ -43,3 +43,12 @@ def test_pneumatic_pronk_and_pace_hold_at_half_the_timestep():
     run, pace = pneumatic.pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75, **HALF)
     assert not run.fallen and is_pace(pace), pace
     assert pneumatic.roll_period_s(run) == pytest.approx(pace.period, rel=0.1)
+
+
+def test_mlcpg_trot_holds_at_half_the_timestep():
+    shipped, report = mlcpg.mlcpg_run(0)
+    run, half = mlcpg.mlcpg_run(0, **HALF)
+    assert not run.fallen and is_trot(half), half
+    # Measured: 0.157 against 0.152 m/s (seed 0), strides 0.39 s at both steps.
+    assert mlcpg.speed(run) == pytest.approx(mlcpg.speed(shipped), rel=0.1)
+    assert half.period == pytest.approx(report.period, rel=0.05)

@@ -176,6 +176,29 @@ CONDITIONS: dict[str, list[Condition]] = {
             (True, _PNEUMATIC_PACE),
         )
     ],
+    # The ML-CPG quadruped (seed 001): a trot at 0.15 m/s on flat ground (section 4.1; 600 steps in 240 s), none without
+    # the sensory inputs (the Hopfield layers have no rhythm of their own), and the 12 degree hill with and without
+    # the postural reflex (section 4.2: without it the robot slips uphill; with it it walks over; the model card's gap).
+    "BioLoco/MLCPGQuadruped-v0": [
+        Condition(
+            name="flat",
+            kwargs={},
+            paper={"label": "trot", "source": "seed 001 section 4.1 (0.15 m/s; legs A with C: diagonals, model card)"},
+        ),
+        Condition(name="feedback_off", kwargs={"feedback": False}),
+        Condition(
+            name="slope/reflex",
+            kwargs={"terrain": "slope"},
+            paper={"source": "seed 001 section 4.2: walks up, down and across the transitions"},
+            min_seconds=40.0,
+        ),
+        Condition(
+            name="slope/no_reflex",
+            kwargs={"terrain": "slope", "postural_reflex": False},
+            paper={"source": "seed 001 section 4.2, experiment 1: slips uphill, capsizes downhill"},
+            min_seconds=40.0,
+        ),
+    ],
 }
 
 

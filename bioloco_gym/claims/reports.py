@@ -2,7 +2,8 @@
 
 Each report runs the claims' runs (:mod:`bioloco_gym.claims.runs`, shared with the tests through its cache when
 called in one process) and yields its lines as they are measured, so a long report shows progress. The README's
-tables are pasted from these lines. Times on one core: Lilibot ~20 s, DACBOT ~1 minute, pneumatic ~1.5 minutes.
+tables are pasted from these lines. Times on one core: Lilibot ~20 s, DACBOT ~1 minute, pneumatic ~1.5 minutes, ML-CPG
+~30 s.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from bioloco_gym.analysis.criteria import TROT, is_pace
 from bioloco_gym.analysis.oscillators import oscillator_phases
 from bioloco_gym.bench.conditions import CONDITIONS
 from bioloco_gym.bench.rollout import Rollout
-from bioloco_gym.claims import dacbot, lilibot, pneumatic
+from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, LilibotDesign
 
 #: Payload centres along Lilibot's trunk (m; 0 the trunk's middle, the default; -0.022 over the trunk's centre of
@@ -234,9 +235,33 @@ def pneumatic_report() -> Iterator[str]:
         )
 
 
+# ----------------------------------------------------------------------------------------------------- ML-CPG
+def mlcpg_report() -> Iterator[str]:
+    """Seed 001's claims: the flat-ground trot per seed (with the limit cycle), without feedback, and the hill."""
+    for seed in (0, 1, 2, 3):
+        run, g = mlcpg.mlcpg_run(seed)
+        spread = mlcpg.limit_cycle_spread(run)
+        yield (
+            f"flat, seed {seed}: {g.label}; RF, LH, RH after LF {_fmt(g.relative_phase[1:])}; stride {g.period:.2f} s; "
+            f"duty {_fmt(g.duty_factor, sep=' ')}; speed {mlcpg.speed(run):.3f} m/s [paper {mlcpg.PAPER_SPEED}]; "
+            f"limit-cycle spread roll {spread['roll']:.2f}, pitch {spread['pitch']:.2f}; fell {run.fallen}"
+        )
+    run, g = mlcpg.mlcpg_run(0, seconds=10.0, feedback=False)
+    yield f"feedback off, seed 0: {g.label}; distance {run.distance:.3f} m"
+    for reflex in (True, False):
+        for seed in (0, 1, 2, 3):
+            run, _ = mlcpg.mlcpg_run(seed, terrain="slope", postural_reflex=reflex)
+            yield (
+                f"hill, postural reflex {'on' if reflex else 'off'}, seed {seed}: furthest x "
+                f"{mlcpg.furthest_x(run):.2f} m (the hill ends at 4.93 m); crossed {mlcpg.crossed_the_hill(run)}; "
+                f"fell {run.fallen} after {run.duration:.1f} s"
+            )
+
+
 #: ``bioloco claims <name>``: the report of each system.
 REPORTS: dict[str, Callable[[], Iterator[str]]] = {
     "lilibot": lilibot_report,
     "dacbot": dacbot_report,
     "pneumatic": pneumatic_report,
+    "mlcpg": mlcpg_report,
 }

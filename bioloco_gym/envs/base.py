@@ -20,6 +20,7 @@ from __future__ import annotations
 import inspect
 import math
 from abc import abstractmethod
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import Any, ClassVar, TypeVar
 
@@ -538,6 +539,11 @@ def _hinge_and_free_coordinates(model: mujoco.MjModel) -> tuple[np.ndarray, np.n
     qpos = model.jnt_qposadr[hinge]
     qvel = np.concatenate([model.jnt_dofadr[hinge], *(model.jnt_dofadr[j] + np.arange(6) for j in free)])
     return qpos.astype(int), np.sort(qvel).astype(int)
+
+
+def object_ids(model: mujoco.MjModel, kind: mujoco.mjtObj, names: Sequence[str]) -> np.ndarray:
+    """MuJoCo ids of the named objects of one kind (joints, sensors, geoms, ...), in the order of ``names``."""
+    return np.array([mujoco.mj_name2id(model, kind, n) for n in names])
 
 
 BodyT = TypeVar("BodyT", bound=MujocoBodyEnv)

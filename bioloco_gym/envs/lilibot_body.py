@@ -65,7 +65,15 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, refined_clock, roll_pitch
+from bioloco_gym.envs.base import (
+    Clock,
+    MujocoBodyEnv,
+    load_scene,
+    make_body,
+    object_ids,
+    refined_clock,
+    roll_pitch,
+)
 from bioloco_gym.envs.lilibot_model import (
     DESIGNS,
     LEG_NAMES,
@@ -168,7 +176,7 @@ class LilibotBodyEnv(MujocoBodyEnv):
         )
 
         def ids(kind: mujoco.mjtObj, names: Sequence[str]) -> np.ndarray:
-            return np.array([mujoco.mj_name2id(model, kind, n) for n in names])
+            return object_ids(model, kind, names)
 
         joints = [f"{leg}_{j}" for leg in LEG_NAMES for j in ("hip1", "hip2", "knee")]
         joint_ids = ids(mujoco.mjtObj.mjOBJ_JOINT, joints)

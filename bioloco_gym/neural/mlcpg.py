@@ -1,0 +1,174 @@
+"""Liu et al.'s multi-layered CPG for a quadruped: rhythm generation, pattern formation and motoneurons per leg.
+
+Seed 001 (Liu, Xia, Zhang, Chen, J. Bionic Eng. 2018), sections 3.2-3.3 and 4.2, built from the Hopfield neurons of
+:mod:`bioloco_gym.neural.hopfield`. Per leg (batch axis: legs ``LF, RF, LH, RH``; the paper's A, B fore, C, D hind):
+
+* **RG** (eqs. 11, 13): an extensor E and a flexor F neuron, mutually inhibiting (weight -1). The foot's contact force
+  x_c drives E when it exceeds Theta_c and F when it falls below (I_E = (1 + e^{k(Theta_c - x_c)})^-1, I_F the
+  mirror), with weight ``contact_gain``. Between legs: E is excited by the E of the leg in its group (A with C, B with
+  D: here the diagonal partners, ``partner_weight``) and E and F are inhibited by the same neurons of the other leg of
+  the girdle (``neighbour_weight``).
+* **PF** (eqs. 12, 14): four neurons, hip extensor, hip flexor, knee extensor, knee flexor. Each is excited by one RG
+  neuron and inhibited by the other (the knee flexor is excited by both: it lifts a stance leg and keeps a swing
+  leg lifted) and gated by its sensory condition (a soft AND, eq. 2): hip extensor, own and partner foot loaded
+  (x_cA x_cC of eq. 14); hip flexor, the other group's feet loaded (x_cB x_cD); knee flexor, the other group loaded
+  and the group's hips not yet forward of Theta_h; knee extensor, the group's hips forward of Theta_h. A PF neuron is
+  active when u > 1 (eq. 15), i.e. when its RG phase and its sensory condition hold together.
+* **MN** (eqs. 15-16): each active PF neuron moves its joint's position target by its Delta s (inactive: s_0 = 0,
+  the standing posture), plus the postural reflex Delta theta = k_p phi_pitch on the fore hips and knees and minus
+  that on the hind ones.
+
+The network has no rhythm of its own: without sensory input it comes to rest from any start (with the steep
+sigma = 80 of the paper's Figs. 3-4 the uniqueness condition of eq. 6 does not hold, so it may rest in one of several
+states, but it never oscillates), and the stepping sequence exists only through the body (touchdowns, loading, joint
+angles). Which legs share a group is the paper's wiring (Fig. 9: A with C); the trot comes from that, the timing of
+every step from the sensors.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from bioloco_gym.neural.hopfield import activation, euler_step, feedback_input
+
+#: The diagonal partner of each leg (LF-RH, RF-LH) and the other leg of its girdle, in the order LF, RF, LH, RH.
+PARTNER = np.array([3, 2, 1, 0])
+NEIGHBOUR = np.array([1, 0, 3, 2])
+#: State columns: RG extensor, RG flexor, then the PF hip extensor, hip flexor, knee extensor, knee flexor.
+RG_E, RG_F, HIP_EXTENSOR, HIP_FLEXOR, KNEE_EXTENSOR, KNEE_FLEXOR = range(6)
+#: PF weights from (g(E), g(F)), rows in the PF order above.
+_PF_FROM_RG = np.array([[1.0, -1.0], [-1.0, 1.0], [-1.0, 1.0], [1.0, 1.0]])
+#: +1 for the fore legs, -1 for the hind ones (eq. 16: the hind legs take the opposite postural offset).
+POSTURAL_SIDE = np.array([1.0, 1.0, -1.0, -1.0])
+
+
+@dataclass(frozen=True, kw_only=True)
+class MLCPGParams:
+    """Fixed parameters of the network (the controller's action sets the rest; every value a fill-in, model card).
+
+    The paper's Table 1 is not public; its Figs. 3-4 use tau = 0.1 s, R = 1, sigma = 80 for a demonstration with a
+    2 pi s period. A robot's step needs faster neurons: tau = 10 ms (choice of the ML-CPG section of the model card).
+
+    Attributes:
+        tau: Time constant of every neuron, s.
+        rg_damping: R of the RG neurons.
+        pf_damping: R of the PF neurons (< 1, so that the RG drive alone, 1, leaves u below the active level 1).
+        sigma: Gain of g.
+        contact_gain: Weight of the contact inputs I_E, I_F on the RG neurons.
+        contact_slope: k of the contact inputs, per N.
+        hip_slope: k of the hip-angle inputs, per rad.
+        dt: Integration step, s (explicit Euler).
+    """
+
+    tau: float = 0.01
+    rg_damping: float = 1.0
+    pf_damping: float = 0.8
+    sigma: float = 80.0
+    contact_gain: float = 2.0
+    contact_slope: float = 1.0
+    hip_slope: float = 40.0
+    dt: float = 0.001
+
+    def __post_init__(self) -> None:
+        if min(self.tau, self.rg_damping, self.pf_damping, self.sigma, self.contact_slope, self.hip_slope) <= 0:
+            raise ValueError("tau, dampings, sigma and slopes must be positive")
+        if not 0 < self.dt < self.tau:
+            raise ValueError(f"dt must lie in (0, tau = {self.tau}), got {self.dt}")
+
+
+def initial_state(n_legs: int = 4) -> np.ndarray:
+    """(legs, 6) membrane potentials at rest (y(t0) = 0)."""
+    return np.zeros((n_legs, 6))
+
+
+def sensory_inputs(
+    contact: np.ndarray,
+    hip: np.ndarray,
+    *,
+    params: MLCPGParams,
+    contact_threshold: float,
+    hip_threshold: float,
+) -> np.ndarray:
+    """(legs, 6) feedback inputs I of eqs. 13-14 from the foot forces (N) and hip angles (rad, + forward)."""
+    k_c, k_h = params.contact_slope, params.hip_slope
+    loaded = contact - contact_threshold
+    group_hips = 0.5 * (hip + hip[PARTNER])  # a group lands together: its knees follow its mean hip angle
+    own_group = np.stack([loaded, loaded[PARTNER]], axis=-1)
+    other_group = np.stack([loaded[NEIGHBOUR], loaded[PARTNER[NEIGHBOUR]]], axis=-1)
+    behind = (hip_threshold - group_hips)[:, None]
+    return np.stack(
+        [
+            feedback_input(loaded[:, None], k_c),
+            feedback_input(-loaded[:, None], k_c),
+            feedback_input(own_group, k_c),
+            feedback_input(other_group, k_c),
+            feedback_input(-behind, k_h),
+            feedback_input(np.concatenate([k_c * other_group, k_h * behind], axis=-1), 1.0),
+        ],
+        axis=-1,
+    )
+
+
+def mlcpg_step(
+    state: np.ndarray,
+    params: MLCPGParams,
+    inputs: np.ndarray,
+    *,
+    partner_weight: float,
+    neighbour_weight: float,
+    duration: float,
+) -> np.ndarray:
+    """Integrate the RG and PF layers for ``duration`` seconds with the inputs held; returns the new state.
+
+    Args:
+        state: (legs, 6) potentials (columns :data:`RG_E` ... :data:`KNEE_FLEXOR`); not modified.
+        params: Fixed parameters.
+        inputs: (legs, 6) feedback inputs (:func:`sensory_inputs`; zeros for a network without feedback).
+        partner_weight: Excitation of E by the group partner's E.
+        neighbour_weight: Inhibition of E and F by the girdle neighbour's E and F.
+        duration: Seconds to integrate (a whole number of ``params.dt``).
+    """
+    y = state.copy()
+    rg, pf = y[:, :2], y[:, 2:]
+    rg_input = params.contact_gain * inputs[:, :2]
+    pf_input = inputs[:, 2:]
+    tau, dt, sigma = params.tau, params.dt, params.sigma
+    for _ in range(max(1, round(duration / dt))):
+        g = activation(rg, sigma)
+        drive = rg_input - g[:, ::-1] - neighbour_weight * g[NEIGHBOUR]
+        drive[:, 0] += partner_weight * g[PARTNER, 0]
+        rg[:] = euler_step(rg, drive, tau, params.rg_damping, dt)
+        pf[:] = euler_step(pf, activation(rg, sigma) @ _PF_FROM_RG.T + pf_input, tau, params.pf_damping, dt)
+    return y
+
+
+def active_pattern(state: np.ndarray) -> np.ndarray:
+    """(legs, 4) which PF neurons are active, u = max(y, 0) > 1 (eq. 15)."""
+    return state[:, 2:] > 1.0
+
+
+def motor_targets(
+    state: np.ndarray,
+    *,
+    hip_extensor: float,
+    hip_flexor: float,
+    knee_extensor: float,
+    knee_flexor: float,
+    postural_offset: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Hip and knee position targets (rad, 0 = standing) of eqs. 15-16, each (legs,).
+
+    Args:
+        state: (legs, 6) potentials.
+        hip_extensor: Delta s of the hip extensor motoneuron (rad, + forward), applied while its PF neuron is active.
+        hip_flexor: Delta s of the hip flexor motoneuron (rad).
+        knee_extensor: Delta s of the knee extensor motoneuron (rad, + flexion).
+        knee_flexor: Delta s of the knee flexor motoneuron (rad).
+        postural_offset: (legs,) Delta theta of eq. 16 added to hip and knee (zeros without the reflex).
+    """
+    active = active_pattern(state)
+    hip = hip_extensor * active[:, 0] + hip_flexor * active[:, 1] + postural_offset
+    knee = knee_extensor * active[:, 2] + knee_flexor * active[:, 3] + postural_offset
+    return hip, knee

@@ -1,0 +1,94 @@
+"""The ML-CPG quadruped's network (seed 001): the Hopfield neuron of eqs. 2 and 4-6 and the layers of eqs. 11-16."""
+
+import numpy as np
+import pytest
+
+from bioloco_gym.neural.hopfield import (
+    ONE_JOINT_WEIGHTS,
+    feedback_input,
+    has_unique_equilibrium,
+    largest_symmetric_eigenvalue,
+)
+from bioloco_gym.neural.mlcpg import (
+    HIP_EXTENSOR,
+    HIP_FLEXOR,
+    KNEE_FLEXOR,
+    RG_E,
+    RG_F,
+    MLCPGParams,
+    active_pattern,
+    mlcpg_step,
+    sensory_inputs,
+)
+
+PARAMS = MLCPGParams()
+WEIGHTS = {"partner_weight": 0.617, "neighbour_weight": 0.955}
+
+
+def test_the_papers_one_joint_network_has_mu_max_two_and_one_equilibrium_below_its_bound():
+    # Eqs. 4-6: "Obtain mu_max = 2 ...; with R sigma < 0.5 the neural network has one and only one equilibrium point."
+    assert largest_symmetric_eigenvalue(ONE_JOINT_WEIGHTS) == pytest.approx(2.0)
+    assert has_unique_equilibrium(ONE_JOINT_WEIGHTS, damping=1.0, sigma=0.45)
+    assert not has_unique_equilibrium(ONE_JOINT_WEIGHTS, damping=1.0, sigma=0.55)
+
+
+def test_the_feedback_input_is_near_one_only_when_every_signal_is_above_its_threshold():
+    both = feedback_input(np.array([5.0, 5.0]), 1.0)
+    one_short = feedback_input(np.array([5.0, -5.0]), 1.0)
+    assert both > 0.98 and one_short < 0.01
+    # Steeper slopes sharpen the gate; a margin of zero is the half-way point for a single signal.
+    assert feedback_input(np.array([0.0]), 1.0) == pytest.approx(0.5)
+    assert feedback_input(np.array([0.2]), 40.0) > feedback_input(np.array([0.2]), 1.0)
+
+
+def test_without_sensory_input_the_network_comes_to_rest_from_any_start():
+    # No rhythm of its own: every step of the robot must come from its sensors.
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        state = mlcpg_step(rng.uniform(-2, 2, (4, 6)), PARAMS, np.zeros((4, 6)), duration=2.0, **WEIGHTS)
+        later = mlcpg_step(state, PARAMS, np.zeros((4, 6)), duration=1.0, **WEIGHTS)
+        assert np.abs(later - state).max() < 1e-9
+        assert not active_pattern(later).any()
+
+
+def test_a_loaded_foot_drives_its_extensor_and_a_lifted_one_its_flexor():
+    # Eq. 13: contact above Theta_c excites RG-E, below it RG-F. LF and RH stand (40 N), RF and LH are lifted.
+    force = np.array([40.0, 0.0, 0.0, 40.0])
+    hips = np.array([0.0, 0.3, 0.3, 0.0])
+    inputs = sensory_inputs(force, hips, params=PARAMS, contact_threshold=3.84, hip_threshold=0.1)
+    state = mlcpg_step(np.zeros((4, 6)), PARAMS, inputs, duration=0.2, **WEIGHTS)
+    stance = state[:, RG_E] > state[:, RG_F]
+    np.testing.assert_array_equal(stance, [True, False, False, True])
+    active = active_pattern(state)
+    # Stance legs kick back (both group feet loaded); swing legs swing forward (the other group loaded). The swing
+    # group's hips are forward of Theta_h, so its knees no longer flex: it reaches for the ground.
+    np.testing.assert_array_equal(active[:, HIP_EXTENSOR - 2], stance)
+    np.testing.assert_array_equal(active[:, HIP_FLEXOR - 2], ~stance)
+    assert not active[:, KNEE_FLEXOR - 2].any()
+
+
+def test_the_stance_group_lifts_off_once_the_other_group_has_landed_behind_it():
+    # Double support after a touchdown: RF and LH landed with their hips forward, LF and RH stand with theirs back.
+    force = np.full(4, 20.0)
+    hips = np.array([-0.1, 0.2, 0.2, -0.1])
+    inputs = sensory_inputs(force, hips, params=PARAMS, contact_threshold=3.84, hip_threshold=0.1)
+    state = np.zeros((4, 6))
+    state[:, RG_E] = 2.0
+    state = mlcpg_step(state, PARAMS, inputs, duration=0.1, **WEIGHTS)
+    np.testing.assert_array_equal(active_pattern(state)[:, KNEE_FLEXOR - 2], [True, False, False, True])
+
+
+def test_the_network_step_is_pure_and_batches_over_legs():
+    state = np.random.default_rng(1).uniform(-1, 1, (4, 6))
+    inputs = np.full((4, 6), 0.5)
+    before = state.copy()
+    out = mlcpg_step(state, PARAMS, inputs, duration=0.01, **WEIGHTS)
+    np.testing.assert_array_equal(state, before)
+    assert out.shape == (4, 6) and not np.array_equal(out, state)
+
+
+def test_network_parameters_refuse_unphysical_values():
+    with pytest.raises(ValueError, match="dt"):
+        MLCPGParams(dt=0.02)
+    with pytest.raises(ValueError, match="positive"):
+        MLCPGParams(sigma=0.0)
