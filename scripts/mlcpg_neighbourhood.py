@@ -15,7 +15,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
-from bioloco_gym.claims.mlcpg import furthest_x, mlcpg_run, speed
+from bioloco_gym.claims.mlcpg import furthest_x, hill_run, mlcpg_run, speed
 from bioloco_gym.presets.mlcpg import MLCPG_LIU_2018
 
 #: Preset values the neighbourhood moves (the postural gain is the paper's own).
@@ -36,7 +36,7 @@ def flat_gait(index: int) -> tuple[int, str, float]:
 
 def hill(args: tuple[int, bool]) -> tuple[int, bool, float, float]:
     seed, reflex = args
-    run, _ = mlcpg_run(seed, terrain="slope", postural_reflex=reflex)
+    run = hill_run(seed, postural_reflex=reflex)
     return seed, reflex, furthest_x(run), run.duration
 
 

@@ -8,6 +8,7 @@ from bioloco_gym.claims.mlcpg import (
     PAPER_SPEED,
     crossed_the_hill,
     furthest_x,
+    hill_run,
     limit_cycle_spread,
     mlcpg_run,
     speed,
@@ -43,11 +44,11 @@ def test_without_sensory_feedback_the_robot_does_not_step():
     strict=True,
     reason="known gap (model card, 'Gap, the slope'): with the postural reflex (k_p 0.4) the robot falls sideways at "
     "the foot of the 12 degree ramp in 4 of 4 seeds (furthest x 1.23-1.34 m; also k_p 0.2 and 0.6), and without it "
-    "one seed of four crosses the hill; the paper: without the reflex it slips uphill, with it it walks over",
+    "it crosses the hill in 4 of 4 (90 s), slowly uphill; the paper: without the reflex it slips, with it it walks",
 )
 def test_the_postural_reflex_carries_the_robot_over_the_hill():
-    with_reflex = [mlcpg_run(s, terrain="slope")[0] for s in (0, 1)]
-    without = [mlcpg_run(s, terrain="slope", postural_reflex=False)[0] for s in (0, 1)]
+    with_reflex = [hill_run(s) for s in (0, 1)]
+    without = [hill_run(s, postural_reflex=False) for s in (0, 1)]
     assert all(crossed_the_hill(r) for r in with_reflex), [furthest_x(r) for r in with_reflex]
     assert not any(crossed_the_hill(r) for r in without), [furthest_x(r) for r in without]
 

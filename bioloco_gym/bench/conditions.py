@@ -190,13 +190,13 @@ CONDITIONS: dict[str, list[Condition]] = {
             name="slope/reflex",
             kwargs={"terrain": "slope"},
             paper={"source": "seed 001 section 4.2: walks up, down and across the transitions"},
-            min_seconds=40.0,
+            min_seconds=90.0,
         ),
         Condition(
             name="slope/no_reflex",
             kwargs={"terrain": "slope", "postural_reflex": False},
             paper={"source": "seed 001 section 4.2, experiment 1: slips uphill, capsizes downhill"},
-            min_seconds=40.0,
+            min_seconds=90.0,
         ),
     ],
 }

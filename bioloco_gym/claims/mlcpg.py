@@ -22,6 +22,8 @@ RUN_S = 60.0
 WINDOW_S = 20.0
 #: The paper's flat-ground speed (section 4.1), m/s.
 PAPER_SPEED = 0.15
+#: A run on the hill: long enough to cross it at a third of the flat-ground speed (~5 m of course).
+HILL_S = 90.0
 
 
 def mlcpg_run(seed: int = 0, seconds: float = RUN_S, **kwargs: Any) -> tuple[Rollout, GaitReport]:
@@ -57,9 +59,20 @@ def limit_cycle_spread(run: Rollout, window_s: float = WINDOW_S) -> dict[str, fl
     return out
 
 
+def hill_run(seed: int = 0, postural_reflex: bool = True, **kwargs: Any) -> Rollout:
+    """A :data:`HILL_S` run over the ``slope`` scene's hill, with or without the postural reflex."""
+    return mlcpg_run(seed, seconds=HILL_S, terrain="slope", postural_reflex=postural_reflex, **kwargs)[0]
+
+
 def furthest_x(run: Rollout) -> float:
     """The torso's furthest position along the course, m."""
     return float(np.max(run.infos["torso_x"]))
+
+
+def time_at_x(run: Rollout, x: float) -> float:
+    """When the torso first got past ``x`` (s; NaN if it never did)."""
+    past = np.flatnonzero(run.infos["torso_x"] > x)
+    return float((past[0] + 1) * run.step_dt) if len(past) else float("nan")
 
 
 def crossed_the_hill(run: Rollout) -> bool:

@@ -20,6 +20,7 @@ from bioloco_gym.bench.conditions import CONDITIONS
 from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, LilibotDesign
+from bioloco_gym.envs.mlcpg_body import SLOPE_COURSE
 
 #: Payload centres along Lilibot's trunk (m; 0 the trunk's middle, the default; -0.022 over the trunk's centre of
 #: mass): the paper does not say where its 1.25 kg sat.
@@ -250,11 +251,13 @@ def mlcpg_report() -> Iterator[str]:
     yield f"feedback off, seed 0: {g.label}; distance {run.distance:.3f} m"
     for reflex in (True, False):
         for seed in (0, 1, 2, 3):
-            run, _ = mlcpg.mlcpg_run(seed, terrain="slope", postural_reflex=reflex)
+            run = mlcpg.hill_run(seed, postural_reflex=reflex)
+            at = [mlcpg.time_at_x(run, SLOPE_COURSE[mark]) for mark in ("ramp_up", "plateau", "flat")]
             yield (
                 f"hill, postural reflex {'on' if reflex else 'off'}, seed {seed}: furthest x "
                 f"{mlcpg.furthest_x(run):.2f} m (the hill ends at 4.93 m); crossed {mlcpg.crossed_the_hill(run)}; "
-                f"fell {run.fallen} after {run.duration:.1f} s"
+                f"fell {run.fallen} after {run.duration:.1f} s; torso past the ramp's foot, the plateau, the foot "
+                f"of the ramp down at {_fmt(at, 1)} s"
             )
 
 
