@@ -5,6 +5,8 @@ import pytest
 
 from bioloco_gym.neural.hopfield import (
     ONE_JOINT_WEIGHTS,
+    activation,
+    euler_step,
     feedback_input,
     has_unique_equilibrium,
     largest_symmetric_eigenvalue,
@@ -92,3 +94,15 @@ def test_network_parameters_refuse_unphysical_values():
         MLCPGParams(dt=0.02)
     with pytest.raises(ValueError, match="positive"):
         MLCPGParams(sigma=0.0)
+
+
+def test_the_in_place_neuron_updates_give_the_allocating_ones_bit_for_bit():
+    # The controller's tick loop writes into buffers; it must compute exactly eq. 2 as the plain functions do.
+    rng = np.random.default_rng(2)
+    y, drive = rng.uniform(-1, 1, (4, 2)), rng.uniform(-1, 1, (4, 2))
+    expected = euler_step(y, drive, 0.01, 0.8, 0.001)
+    in_place = y.copy()
+    euler_step(in_place, drive, 0.01, 0.8, 0.001, scratch=np.empty_like(y))
+    np.testing.assert_array_equal(in_place, expected)
+    out = np.empty_like(y)
+    np.testing.assert_array_equal(activation(y, 80.0, out=out), 0.5 * (1.0 + np.tanh(160.0 * y)))

@@ -135,12 +135,24 @@ def mlcpg_step(
     rg_input = params.contact_gain * inputs[:, :2]
     pf_input = inputs[:, 2:]
     tau, dt, sigma = params.tau, params.dt, params.sigma
+    # Scratch buffers made once per call, so that the substeps (eq. 2's Euler steps) allocate nothing.
+    g, drive, other = np.empty_like(rg), np.empty_like(rg), np.empty_like(rg)
+    partner, pf_drive, pf_leak = np.empty(len(y)), np.empty_like(pf), np.empty_like(pf)
+    weights = _PF_FROM_RG.T
     for _ in range(max(1, round(duration / dt))):
-        g = activation(rg, sigma)
-        drive = rg_input - g[:, ::-1] - neighbour_weight * g[NEIGHBOUR]
-        drive[:, 0] += partner_weight * g[PARTNER, 0]
-        rg[:] = euler_step(rg, drive, tau, params.rg_damping, dt)
-        pf[:] = euler_step(pf, activation(rg, sigma) @ _PF_FROM_RG.T + pf_input, tau, params.pf_damping, dt)
+        activation(rg, sigma, out=g)
+        np.subtract(rg_input, g[:, ::-1], out=drive)
+        np.take(g, NEIGHBOUR, axis=0, out=other)
+        other *= neighbour_weight
+        drive -= other
+        np.take(g[:, 0], PARTNER, out=partner)
+        partner *= partner_weight
+        drive[:, 0] += partner
+        euler_step(rg, drive, tau, params.rg_damping, dt, scratch=other)
+        activation(rg, sigma, out=g)
+        np.matmul(g, weights, out=pf_drive)
+        pf_drive += pf_input
+        euler_step(pf, pf_drive, tau, params.pf_damping, dt, scratch=pf_leak)
     return y
 
 
