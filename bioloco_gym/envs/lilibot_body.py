@@ -175,15 +175,12 @@ class LilibotBodyEnv(MujocoBodyEnv):
             push=push,
         )
 
-        def ids(kind: mujoco.mjtObj, names: Sequence[str]) -> np.ndarray:
-            return object_ids(model, kind, names)
-
         joints = [f"{leg}_{j}" for leg in LEG_NAMES for j in ("hip1", "hip2", "knee")]
-        joint_ids = ids(mujoco.mjtObj.mjOBJ_JOINT, joints)
+        joint_ids = object_ids(model, mujoco.mjtObj.mjOBJ_JOINT, joints)
         self._qpos_idx = model.jnt_qposadr[joint_ids]
         self._qvel_idx = model.jnt_dofadr[joint_ids]
         self._knee_qvel_idx = self._qvel_idx[2::3]
-        touch = ids(mujoco.mjtObj.mjOBJ_SENSOR, [f"{leg}_foot_force" for leg in LEG_NAMES])
+        touch = object_ids(model, mujoco.mjtObj.mjOBJ_SENSOR, [f"{leg}_foot_force" for leg in LEG_NAMES])
         self._touch_adr = model.sensor_adr[touch]
         imu_quat = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, "imu_quat")
         gyro = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, "imu_gyro")

@@ -50,7 +50,6 @@ Version history: v0, first release.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from typing import Any
 
 import mujoco
@@ -106,20 +105,17 @@ class MLCPGQuadrupedBodyEnv(MujocoBodyEnv):
             push=push,
         )
 
-        def ids(kind: mujoco.mjtObj, names: Sequence[str]) -> np.ndarray:
-            return object_ids(model, kind, names)
-
-        joints = ids(mujoco.mjtObj.mjOBJ_JOINT, [f"{leg}_{j}" for leg in LEG_NAMES for j in JOINTS])
+        joints = object_ids(model, mujoco.mjtObj.mjOBJ_JOINT, [f"{leg}_{j}" for leg in LEG_NAMES for j in JOINTS])
         self._qpos_idx = model.jnt_qposadr[joints]
         self._qvel_idx = model.jnt_dofadr[joints]
         self._hip_qpos = self._qpos_idx[0::2]
         self._init_qpos[self._hip_qpos] = START_HIPS
-        touch = ids(mujoco.mjtObj.mjOBJ_SENSOR, [f"{leg}_foot_force" for leg in LEG_NAMES])
+        touch = object_ids(model, mujoco.mjtObj.mjOBJ_SENSOR, [f"{leg}_foot_force" for leg in LEG_NAMES])
         quat = model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, "imu_quat")]
         gyro = model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, "imu_gyro")]
         self._quat_adr, self._gyro_adr = slice(quat, quat + 4), slice(gyro, gyro + 3)
         self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
-        self._feet = ids(mujoco.mjtObj.mjOBJ_GEOM, [f"{leg}_foot" for leg in LEG_NAMES])
+        self._feet = object_ids(model, mujoco.mjtObj.mjOBJ_GEOM, [f"{leg}_foot" for leg in LEG_NAMES])
         self.weight = float(model.body_subtreemass[self._torso]) * 9.81
         self.foot_force = np.zeros(len(LEG_NAMES))
         self.configure_sampling(model.sensor_adr[touch], self.grf_noise_n)
