@@ -339,3 +339,50 @@ def test_shorter_pneumatic_muscles_contract_more_per_radian_and_hold_the_robot_u
     assert feet_share(shipped) < 0.75 < 0.95 < feet_share(short)
     with pytest.raises(ValueError, match="muscle lengths"):
         replace(HIND_LEG, muscle_lengths=(0.0, 0.3))
+
+
+@pytest.mark.parametrize("scene", ["flat", "slope"])
+def test_mlcpg_quadruped_matches_the_paper_and_stands_without_warnings(scene):
+    # Seed 001 section 3.1: 560 x 200 x 300 mm, 7.2 kg, two active joints a leg, femur and tibia 140 mm each.
+    from bioloco_gym.envs.mlcpg_model import MLCPGLeg, robot_xml
+
+    model = load_scene("mlcpg_quadruped", scene, robot_xml())
+    torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+    assert model.body_subtreemass[torso] == pytest.approx(7.2)
+    size = model.geom_size[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "torso")]
+    assert 2 * size[0] == pytest.approx(0.56) and 2 * size[1] == pytest.approx(0.20)
+    assert model.nu == 8 and model.njnt == 1 + 8
+    leg = MLCPGLeg()
+    assert (leg.femur, leg.tibia) == (0.14, 0.14)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    assert data.geom_xpos[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "LF_foot"), 2] == pytest.approx(
+        leg.foot_radius + 0.005, abs=1e-4
+    )  # the foot straight under the hip, 5 mm above the ground
+    top = data.xpos[torso, 2] + size[2]
+    assert top == pytest.approx(0.30, abs=0.015)  # standing 300 mm tall
+    mujoco.mj_step(model, data, nstep=1000)  # held at the standing targets, it stands
+    assert data.xpos[torso, 2] > 0.2 and sum(data.warning[w].number for w in range(len(data.warning))) == 0
+
+
+def test_the_mlcpg_slope_scene_is_the_course_the_body_env_names():
+    # scene_slope.xml's boxes and mlcpg_body.SLOPE_COURSE describe one hill: ramp faces at 12 degrees meeting the
+    # ground and the plateau at the named x and height.
+    from bioloco_gym.envs.mlcpg_body import SLOPE_COURSE
+    from bioloco_gym.envs.mlcpg_model import robot_xml
+
+    model = load_scene("mlcpg_quadruped", "slope", robot_xml())
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+
+    def top_at(x: float) -> float:
+        # Height of the course's top surface at x, by a ray cast straight down.
+        geomid = np.zeros(1, dtype=np.int32)
+        distance = mujoco.mj_ray(model, data, np.array([x, 0.0, 2.0]), np.array([0.0, 0.0, -1.0]), None, 1, -1, geomid)
+        return 2.0 - distance
+
+    height = SLOPE_COURSE["height"]
+    assert top_at(SLOPE_COURSE["ramp_up"] - 0.05) == pytest.approx(0.0, abs=1e-3)
+    assert top_at(SLOPE_COURSE["ramp_up"] + 0.5) == pytest.approx(0.5 * np.tan(np.radians(12)), abs=2e-3)
+    assert top_at(0.5 * (SLOPE_COURSE["plateau"] + SLOPE_COURSE["ramp_down"])) == pytest.approx(height, abs=2e-3)
+    assert top_at(SLOPE_COURSE["flat"] + 0.05) == pytest.approx(0.0, abs=1e-3)
