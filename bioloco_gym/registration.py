@@ -25,8 +25,8 @@ MAX_EPISODE_STEPS: dict[str, int] = {
     "BioLoco/DACBOTBody-v0": 1200,  # 60 s at 20 Hz
     "BioLoco/PneumaticQuadruped-v0": 600,  # 30 s of 50 ms valve windows
     "BioLoco/PneumaticQuadrupedBody-v0": 600,
-    "BioLoco/MLCPGQuadruped-v0": 1200,  # 60 s of 50 ms steps (the slope course takes ~35 s at 0.15 m/s)
-    "BioLoco/MLCPGQuadrupedBody-v0": 1200,
+    "BioLoco/MLCPGQuadruped-v0": 1800,  # 90 s of 50 ms steps: over the hill takes 65-80 s (model card)
+    "BioLoco/MLCPGQuadrupedBody-v0": 1800,
     "BioLoco/DACBOT-v0": 3000,  # 150 s: the paper's runs learn for ~40 s and fail the sensors at ~110 s
 }
 

@@ -43,7 +43,7 @@ def test_without_sensory_feedback_the_robot_does_not_step():
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (model card, 'Gap, the slope'): with the postural reflex (k_p 0.4) the robot falls sideways at "
-    "the foot of the 12 degree ramp in 4 of 4 seeds (furthest x 1.23-1.34 m; also k_p 0.2 and 0.6), and without it "
+    "the foot of the 12 degree ramp in 4 of 4 seeds (furthest x 1.24-1.27 m; also k_p 0.2 and 0.6), and without it "
     "it crosses the hill in 4 of 4 (90 s), slowly uphill; the paper: without the reflex it slips, with it it walks",
 )
 def test_the_postural_reflex_carries_the_robot_over_the_hill():

@@ -20,6 +20,7 @@ from bioloco_gym.neural.mlcpg import (
     MLCPGParams,
     active_pattern,
     mlcpg_step,
+    network_weights,
     sensory_inputs,
 )
 
@@ -96,13 +97,29 @@ def test_network_parameters_refuse_unphysical_values():
         MLCPGParams(sigma=0.0)
 
 
-def test_the_in_place_neuron_updates_give_the_allocating_ones_bit_for_bit():
-    # The controller's tick loop writes into buffers; it must compute exactly eq. 2 as the plain functions do.
+def test_the_fused_network_step_is_eq_2_by_euler():
+    # mlcpg_step writes eq. 2's Euler step for all 24 neurons as y (1 - dt / (tau R)) + A tanh(2 sigma y) + b; it must
+    # be the plain step, T g(y) + I with the network's weights, to rounding.
     rng = np.random.default_rng(2)
-    y, drive = rng.uniform(-1, 1, (4, 2)), rng.uniform(-1, 1, (4, 2))
-    expected = euler_step(y, drive, 0.01, 0.8, 0.001)
-    in_place = y.copy()
-    euler_step(in_place, drive, 0.01, 0.8, 0.001, scratch=np.empty_like(y))
-    np.testing.assert_array_equal(in_place, expected)
-    out = np.empty_like(y)
-    np.testing.assert_array_equal(activation(y, 80.0, out=out), 0.5 * (1.0 + np.tanh(160.0 * y)))
+    weights = network_weights(4, **WEIGHTS)
+    damping = np.tile([PARAMS.rg_damping] * 2 + [PARAMS.pf_damping] * 4, 4)
+    for _ in range(3):
+        state, inputs = rng.uniform(-2, 2, (4, 6)), rng.uniform(0, 1, (4, 6))
+        fused = mlcpg_step(state, PARAMS, inputs, duration=0.01, **WEIGHTS)
+        drive = inputs.copy()
+        drive[:, :2] *= PARAMS.contact_gain
+        y = state.ravel()
+        for _ in range(10):
+            y = euler_step(y, weights @ activation(y, PARAMS.sigma) + drive.ravel(), PARAMS.tau, damping, PARAMS.dt)
+        np.testing.assert_allclose(fused, y.reshape(4, 6), rtol=0, atol=1e-12)
+
+
+def test_the_network_weights_are_the_papers_connections():
+    # Eq. 3-4 within a leg (RG mutual inhibition, PF from RG) and eq. 11 between legs, leg-major (6 neurons a leg).
+    w = network_weights(4, partner_weight=0.6, neighbour_weight=0.9).reshape(4, 6, 4, 6)
+    assert w[0, RG_E, 0, RG_F] == w[0, RG_F, 0, RG_E] == -1.0
+    assert w[0, RG_E, 3, RG_E] == 0.6  # LF's extensor from its diagonal partner RH's
+    assert w[0, RG_E, 1, RG_E] == w[0, RG_F, 1, RG_F] == -0.9  # from RF, the other fore leg
+    assert w[0, HIP_EXTENSOR, 0, RG_E] == 1.0 and w[0, HIP_EXTENSOR, 0, RG_F] == -1.0
+    assert w[0, KNEE_FLEXOR, 0, RG_E] == w[0, KNEE_FLEXOR, 0, RG_F] == 1.0
+    assert not w[0, 2:, 1:].any()  # no PF neuron listens to another leg

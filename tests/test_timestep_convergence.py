@@ -49,6 +49,6 @@ def test_mlcpg_trot_holds_at_half_the_timestep():
     shipped, report = mlcpg.mlcpg_run(0)
     run, half = mlcpg.mlcpg_run(0, **HALF)
     assert not run.fallen and is_trot(half), half
-    # Measured: 0.157 against 0.152 m/s (seed 0), strides 0.39 s at both steps.
+    # Measured: 0.159 against 0.146 m/s (seed 0; seeds 0-3 +4-9 %), strides 0.39 and 0.40 s.
     assert mlcpg.speed(run) == pytest.approx(mlcpg.speed(shipped), rel=0.1)
     assert half.period == pytest.approx(report.period, rel=0.05)

@@ -31,16 +31,9 @@ ONE_JOINT_WEIGHTS = np.array(
 )
 
 
-def activation(y: np.ndarray, sigma: float, out: np.ndarray | None = None) -> np.ndarray:
-    """g(y) = (1 + tanh(2 sigma y)) / 2 of eq. 2; its largest slope is sigma, at y = 0.
-
-    ``out``: an array to write g into (a tick loop's buffer, so that the substeps allocate nothing).
-    """
-    out = np.multiply(y, 2.0 * sigma, out=out)
-    np.tanh(out, out=out)
-    out += 1.0
-    out *= 0.5
-    return out
+def activation(y: np.ndarray, sigma: float) -> np.ndarray:
+    """g(y) = (1 + tanh(2 sigma y)) / 2 of eq. 2; its largest slope is sigma, at y = 0."""
+    return 0.5 * (1.0 + np.tanh((2.0 * sigma) * y))
 
 
 def feedback_input(margins: np.ndarray, slopes: np.ndarray | float) -> np.ndarray:
@@ -70,22 +63,14 @@ def has_unique_equilibrium(weights: np.ndarray, damping: float, sigma: float) ->
     return largest_symmetric_eigenvalue(weights) < 1.0 / (damping * sigma)
 
 
-def euler_step(
-    y: np.ndarray, drive: np.ndarray, tau: float, damping: float, dt: float, scratch: np.ndarray | None = None
-) -> np.ndarray:
+def euler_step(y: np.ndarray, drive: np.ndarray, tau: float, damping: float | np.ndarray, dt: float) -> np.ndarray:
     """One explicit Euler step of eq. 2: y + dt / tau (-y / R + drive), with ``drive`` = sum T g(y) + I.
 
-    Returns a new array; with ``scratch`` (an array shaped like ``y``) it updates ``y`` in place and returns it, with
-    the same arithmetic in the same order (the same result bit for bit).
+    The reference form; :func:`bioloco_gym.neural.mlcpg.mlcpg_step` computes the same step for a whole network in
+    fewer array operations (a test holds the two equal).
 
     The leak alone needs dt < 2 tau R. The steep g (slope up to sigma) couples neurons strongly only while a state
     crosses y = 0, which the sensory inputs drive it through quickly; a caller keeps dt small against tau (the ML-CPG
     controller: 1 ms against 10 ms).
     """
-    if scratch is None:
-        return y + (dt / tau) * (drive - y / damping)
-    np.divide(y, damping, out=scratch)
-    np.subtract(drive, scratch, out=scratch)
-    scratch *= dt / tau
-    y += scratch
-    return y
+    return y + (dt / tau) * (drive - y / damping)

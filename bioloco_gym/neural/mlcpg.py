@@ -28,10 +28,11 @@ every step from the sensors.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
-from bioloco_gym.neural.hopfield import activation, euler_step, feedback_input
+from bioloco_gym.neural.hopfield import feedback_input
 
 #: The diagonal partner of each leg (LF-RH, RF-LH) and the other leg of its girdle, in the order LF, RF, LH, RH.
 PARTNER = np.array([3, 2, 1, 0])
@@ -92,23 +93,41 @@ def sensory_inputs(
     hip_threshold: float,
 ) -> np.ndarray:
     """(legs, 6) feedback inputs I of eqs. 13-14 from the foot forces (N) and hip angles (rad, + forward)."""
-    k_c, k_h = params.contact_slope, params.hip_slope
-    loaded = contact - contact_threshold
+    # One soft AND per neuron over up to three signals, each margin already times its slope; an unused slot holds
+    # +inf, whose term exp(-inf) = 0 drops out of the gate's sum.
+    loaded = params.contact_slope * (contact - contact_threshold)
     group_hips = 0.5 * (hip + hip[PARTNER])  # a group lands together: its knees follow its mean hip angle
-    own_group = np.stack([loaded, loaded[PARTNER]], axis=-1)
-    other_group = np.stack([loaded[NEIGHBOUR], loaded[PARTNER[NEIGHBOUR]]], axis=-1)
-    behind = (hip_threshold - group_hips)[:, None]
-    return np.stack(
-        [
-            feedback_input(loaded[:, None], k_c),
-            feedback_input(-loaded[:, None], k_c),
-            feedback_input(own_group, k_c),
-            feedback_input(other_group, k_c),
-            feedback_input(-behind, k_h),
-            feedback_input(np.concatenate([k_c * other_group, k_h * behind], axis=-1), 1.0),
-        ],
-        axis=-1,
-    )
+    forward = params.hip_slope * (group_hips - hip_threshold)
+    margins = np.full((len(contact), 6, 3), np.inf)
+    margins[:, RG_E, 0] = loaded
+    margins[:, RG_F, 0] = -loaded
+    margins[:, HIP_EXTENSOR, 0] = loaded
+    margins[:, HIP_EXTENSOR, 1] = loaded[PARTNER]
+    other_group = margins[:, HIP_FLEXOR, :2]
+    other_group[:, 0] = loaded[NEIGHBOUR]
+    other_group[:, 1] = loaded[PARTNER[NEIGHBOUR]]
+    margins[:, KNEE_EXTENSOR, 0] = forward
+    margins[:, KNEE_FLEXOR, :2] = other_group
+    margins[:, KNEE_FLEXOR, 2] = -forward
+    return feedback_input(margins, 1.0)
+
+
+def network_weights(n_legs: int, partner_weight: float, neighbour_weight: float) -> np.ndarray:
+    """T of eq. 2 for the whole network: (6 n, 6 n) from neuron j (column) to neuron i (row), state flattened leg-major.
+
+    Within a leg: RG extensor and flexor inhibit each other (-1, eq. 3's T_12 = T_21); each PF neuron takes
+    :data:`_PF_FROM_RG` from its leg's RG. Between legs (eq. 11): E takes +``partner_weight`` from its group partner's
+    E, and E and F take -``neighbour_weight`` from the same neuron of the other leg of the girdle.
+    """
+    weights = np.zeros((n_legs, 6, n_legs, 6))
+    legs = np.arange(n_legs)
+    weights[legs, RG_E, legs, RG_F] = -1.0
+    weights[legs, RG_F, legs, RG_E] = -1.0
+    weights[legs, 2:, legs, :2] = _PF_FROM_RG
+    for rg in (RG_E, RG_F):
+        weights[legs, rg, NEIGHBOUR[:n_legs], rg] = -neighbour_weight
+    weights[legs, RG_E, PARTNER[:n_legs], RG_E] += partner_weight
+    return weights.reshape(6 * n_legs, 6 * n_legs)
 
 
 def mlcpg_step(
@@ -122,6 +141,11 @@ def mlcpg_step(
 ) -> np.ndarray:
     """Integrate the RG and PF layers for ``duration`` seconds with the inputs held; returns the new state.
 
+    Eq. 2 for every neuron at once, explicit Euler at ``params.dt``. With g(y) = (1 + tanh(2 sigma y)) / 2, one step
+    y + (dt / tau) (-y / R + T g(y) + I) is y (1 - dt / (tau R)) + A tanh(2 sigma y) + b with A = dt T / (2 tau) and
+    b = dt (T 1 / 2 + I) / tau, which the loop computes in six array operations (the per-call cost of numpy, not
+    arithmetic, is what a step of 24 neurons costs).
+
     Args:
         state: (legs, 6) potentials (columns :data:`RG_E` ... :data:`KNEE_FLEXOR`); not modified.
         params: Fixed parameters.
@@ -130,30 +154,37 @@ def mlcpg_step(
         neighbour_weight: Inhibition of E and F by the girdle neighbour's E and F.
         duration: Seconds to integrate (a whole number of ``params.dt``).
     """
-    y = state.copy()
-    rg, pf = y[:, :2], y[:, 2:]
-    rg_input = params.contact_gain * inputs[:, :2]
-    pf_input = inputs[:, 2:]
-    tau, dt, sigma = params.tau, params.dt, params.sigma
-    # Scratch buffers made once per call, so that the substeps (eq. 2's Euler steps) allocate nothing.
-    g, drive, other = np.empty_like(rg), np.empty_like(rg), np.empty_like(rg)
-    partner, pf_drive, pf_leak = np.empty(len(y)), np.empty_like(pf), np.empty_like(pf)
-    weights = _PF_FROM_RG.T
-    for _ in range(max(1, round(duration / dt))):
-        activation(rg, sigma, out=g)
-        np.subtract(rg_input, g[:, ::-1], out=drive)
-        np.take(g, NEIGHBOUR, axis=0, out=other)
-        other *= neighbour_weight
-        drive -= other
-        np.take(g[:, 0], PARTNER, out=partner)
-        partner *= partner_weight
-        drive[:, 0] += partner
-        euler_step(rg, drive, tau, params.rg_damping, dt, scratch=other)
-        activation(rg, sigma, out=g)
-        np.matmul(g, weights, out=pf_drive)
-        pf_drive += pf_input
-        euler_step(pf, pf_drive, tau, params.pf_damping, dt, scratch=pf_leak)
-    return y
+    gain, decay, half_sums, input_scale = _step_constants(len(state), partner_weight, neighbour_weight, params)
+    offset = half_sums + input_scale * inputs.ravel()
+    slope = 2.0 * params.sigma
+    y = state.ravel().copy()
+    squashed, coupled = np.empty_like(y), np.empty_like(y)
+    for _ in range(max(1, round(duration / params.dt))):
+        np.multiply(y, slope, out=squashed)
+        np.tanh(squashed, out=squashed)
+        np.matmul(gain, squashed, out=coupled)
+        y *= decay
+        y += coupled
+        y += offset
+    return y.reshape(state.shape)
+
+
+@lru_cache(maxsize=64)
+def _step_constants(
+    n_legs: int, partner_weight: float, neighbour_weight: float, params: MLCPGParams
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """A, 1 - dt / (tau R), dt T 1 / (2 tau) and the inputs' scale dt w / tau of :func:`mlcpg_step` (read-only).
+
+    Cached: a controller keeps its weights for many ticks (the preset for a whole run).
+    """
+    weights = network_weights(n_legs, partner_weight, neighbour_weight)
+    rate = params.dt / params.tau
+    damping = np.tile(np.r_[np.full(2, params.rg_damping), np.full(4, params.pf_damping)], n_legs)
+    input_weight = np.tile(np.r_[np.full(2, params.contact_gain), np.ones(4)], n_legs)
+    constants = ((0.5 * rate) * weights, 1.0 - rate / damping, rate * 0.5 * weights.sum(axis=1), rate * input_weight)
+    for array in constants:
+        array.setflags(write=False)
+    return constants
 
 
 def active_pattern(state: np.ndarray) -> np.ndarray:

@@ -2,7 +2,7 @@
 
 The paper's Table 1 is not public, so every value but k_p is a fill-in. They were chosen together with the body's
 servo gains and hip height by a random search of 400 controllers and bodies (flat ground, 30 s, foot sensor noise
-1 N, two seeds; the score: a trot by the gait classifier in both); of 40 neighbours within +-20 % in every value, 22
+1 N, two seeds; the score: a trot by the gait classifier in both); of 40 neighbours within +-20 % in every value, 24
 trot and none falls (``python scripts/mlcpg_neighbourhood.py``; model card, "How the fill-ins were chosen").
 """
 
