@@ -43,3 +43,13 @@ def test_pneumatic_reference_run_keeps_the_speed_on_less_air():
     assert learned["fall_rate"] == 0.0
     assert learned["speed"] >= 0.95 * hand["speed"]
     assert learned["cost_of_transport"] <= 0.85 * hand["cost_of_transport"]
+
+
+def test_mlcpg_reference_run_trots_faster_than_hand_tuned_without_falls():
+    # agents/ppo_mlcpg (60 k steps): 0.591 against 0.147 m/s over 4 seeds (card); the gait stays the network's trot.
+    env = gym.make("BioLoco/MLCPGQuadruped-v0")
+    seeds = (0,)
+    hand = summarise(evaluate_policy("BioLoco/MLCPGQuadruped-v0", policy_for(env, "hand-tuned"), seeds=seeds))
+    learned = summarise(evaluate_policy("BioLoco/MLCPGQuadruped-v0", policy_for(env, "ppo_mlcpg"), seeds=seeds))
+    assert learned["fall_rate"] == 0.0 and learned["label"] == "trot"
+    assert learned["speed"] >= 2.0 * hand["speed"]
