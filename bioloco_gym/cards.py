@@ -52,6 +52,7 @@ def _card_lines(env_id: str, env: gym.Env[Any, Any]) -> list[str]:
     lines += _action_lines(env, body, controller)
     lines += ["", "## Keywords (gym.make)", ""]
     lines += [f"- `{name}` = {default!r}" for name, default in _keywords(type(body), controller).items()]
+    lines += ["", f"`design` by name (None: the model card's body): {', '.join(repr(n) for n in _design_names(body))}"]
     lines += ["", "## Reward weights", ""]
     lines += [f"- `{term}` x {weight:g}" for term, weight in body.reward_weights.items()]
     env.reset(seed=0)
@@ -85,6 +86,11 @@ def _action_lines(env: gym.Env[Any, Any], body: Any, controller: ControllerWrapp
     lines += ["", "Preset sources:", ""]
     lines += [f"- `{name}`: {source}" for name, source in preset.sources.items()]
     return lines
+
+
+def _design_names(body: Any) -> list[str]:
+    """The names the body's ``design`` keyword takes: its model module's ``DESIGNS``."""
+    return list(getattr(sys.modules[type(body.design).__module__], "DESIGNS", {}))
 
 
 def _keywords(body_cls: type, controller: ControllerWrapper | None) -> dict[str, Any]:

@@ -231,6 +231,8 @@ def test_env_card_lists_every_action_component_and_keyword(env_id):
         assert all(f"`{body.model.actuator(i).name}`" in card for i in range(body.nu))
     for keyword in keywords_of(env_id):  # the keywords gym.make takes, each on the card
         assert f"- `{keyword}` = " in card, keyword
+    # A design is a dataclass, so its default shows as None; the card names the designs a config file can choose.
+    assert "`design` by name (None: the model card's body): 'default'" in card
     env.close()
 
 
