@@ -81,13 +81,15 @@ def test_the_stance_group_lifts_off_once_the_other_group_has_landed_behind_it():
     np.testing.assert_array_equal(active_pattern(state)[:, KNEE_FLEXOR - 2], [True, False, False, True])
 
 
-def test_the_network_step_is_pure_and_batches_over_legs():
+def test_the_network_step_is_pure_and_takes_one_robots_four_legs():
     state = np.random.default_rng(1).uniform(-1, 1, (4, 6))
     inputs = np.full((4, 6), 0.5)
     before = state.copy()
     out = mlcpg_step(state, PARAMS, inputs, duration=0.01, **WEIGHTS)
     np.testing.assert_array_equal(state, before)
     assert out.shape == (4, 6) and not np.array_equal(out, state)
+    with pytest.raises(ValueError, match="4 legs"):
+        mlcpg_step(np.zeros((2, 6)), PARAMS, np.zeros((2, 6)), duration=0.01, **WEIGHTS)
 
 
 def test_network_parameters_refuse_unphysical_values():

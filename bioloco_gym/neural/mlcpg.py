@@ -1,7 +1,8 @@
 """Liu et al.'s multi-layered CPG for a quadruped: rhythm generation, pattern formation and motoneurons per leg.
 
 Seed 001 (Liu, Xia, Zhang, Chen, J. Bionic Eng. 2018), sections 3.2-3.3 and 4.2, built from the Hopfield neurons of
-:mod:`bioloco_gym.neural.hopfield`. Per leg (batch axis: legs ``LF, RF, LH, RH``; the paper's A, B fore, C, D hind):
+:mod:`bioloco_gym.neural.hopfield`. Rows: the four legs ``LF, RF, LH, RH`` of one robot (the paper's A, B fore, C, D
+hind; the legs are coupled, so a state is one robot's network, vectorised over its 24 neurons). Per leg:
 
 * **RG** (eqs. 11, 13): an extensor E and a flexor F neuron, mutually inhibiting (weight -1). The foot's contact force
   x_c drives E when it exceeds Theta_c and F when it falls below (I_E = (1 + e^{k(Theta_c - x_c)})^-1, I_F the
@@ -154,6 +155,8 @@ def mlcpg_step(
         neighbour_weight: Inhibition of E and F by the girdle neighbour's E and F.
         duration: Seconds to integrate (a whole number of ``params.dt``).
     """
+    if state.shape != (len(PARTNER), 6) or inputs.shape != state.shape:
+        raise ValueError(f"state and inputs must be (4 legs, 6 neurons), got {state.shape} and {inputs.shape}")
     gain, decay, half_sums, input_scale = _step_constants(len(state), partner_weight, neighbour_weight, params)
     offset = half_sums + input_scale * inputs.ravel()
     slope = 2.0 * params.sigma
