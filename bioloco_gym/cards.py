@@ -90,7 +90,7 @@ def _action_lines(env: gym.Env[Any, Any], body: Any, controller: ControllerWrapp
 
 def _design_names(body: Any) -> list[str]:
     """The names the body's ``design`` keyword takes: its model module's ``DESIGNS``."""
-    return list(getattr(sys.modules[type(body.design).__module__], "DESIGNS", {}))
+    return list(sys.modules[type(body.design).__module__].DESIGNS)
 
 
 def _keywords(body_cls: type, controller: ControllerWrapper | None) -> dict[str, Any]:

@@ -31,7 +31,7 @@ flexor); ``info["pf_active"]``: (4, 4) which PF neurons are active (u > 1).
 
 Clocks: the network is integrated at 1 ms (explicit Euler) within each 10 ms control tick, on the sensor values of
 the tick's start; the foot forces pass a first-order filter (``contact_filter``, the share of the previous value kept
-each tick); one env step is 5 ticks (50 ms).
+each tick; :class:`~bioloco_gym.controllers.sensors.LowPass`); one env step is 5 ticks (50 ms).
 
 Arguments (besides the body's): ``feedback`` (False: the sensory inputs of the RG and PF layers are zero; the
 postural reflex is a separate switch), ``postural_reflex`` (False: k_p acts as 0, the paper's Experiment 1),
@@ -48,6 +48,7 @@ import gymnasium as gym
 import numpy as np
 
 from bioloco_gym.controllers.base import ControllerWrapper, ParamSpec, make_stack
+from bioloco_gym.controllers.sensors import LowPass
 from bioloco_gym.envs.mlcpg_body import MLCPGQuadrupedBodyEnv
 from bioloco_gym.neural.mlcpg import (
     POSTURAL_SIDE,
@@ -92,22 +93,22 @@ class MLCPGController(ControllerWrapper):
         self.contact_filter = number_in("contact_filter", contact_filter, 0.0, 1.0, high_open=True)
         self.network = MLCPGParams()
         self._state = initial_state(len(self.robot.leg_names))
-        self._contact = np.zeros(len(self.robot.leg_names))
+        self._contact = LowPass(self.contact_filter, 1.0 - self.contact_filter)
         self._no_input = np.zeros_like(self._state)
         self._ctrl = np.zeros(self.robot.nu)
         super().__init__(env, feedback=feedback, postural_reflex=postural_reflex, contact_filter=contact_filter)
 
     def reset_controller(self, rng: np.random.Generator) -> None:
         self._state = initial_state(len(self.robot.leg_names))
-        self._contact = self.robot.foot_force.copy()
+        self._contact.reset()
+        self._contact(self.robot.foot_force)  # the filter starts at the standing reading
 
     def control_tick(self, values: np.ndarray) -> np.ndarray:
         hip_e, hip_f, knee_e, knee_f, contact_threshold, hip_threshold, w_partner, w_neighbour, k_p = values.tolist()
-        a = self.contact_filter
-        self._contact = a * self._contact + (1.0 - a) * self.robot.foot_force
+        contact = self._contact(self.robot.foot_force)
         inputs = (
             sensory_inputs(
-                self._contact,
+                contact,
                 self.robot.hip_angles,
                 params=self.network,
                 contact_threshold=contact_threshold,
