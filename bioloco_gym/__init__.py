@@ -17,6 +17,7 @@ from bioloco_gym.presets import dacbot as _dacbot_presets  # noqa: F401
 from bioloco_gym.presets import lilibot as _lilibot_presets  # noqa: F401
 from bioloco_gym.presets import mlcpg as _mlcpg_presets  # noqa: F401
 from bioloco_gym.presets import pneumatic as _pneumatic_presets  # noqa: F401
+from bioloco_gym.presets import ubot as _ubot_presets  # noqa: F401
 from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS, register_all
 
 __version__ = "0.1.0"

@@ -10,6 +10,7 @@ CONTROLLER_ENVS: dict[str, str] = {
     "BioLoco/DACBOT-v0": "bioloco_gym.controllers.dacbot:make_dacbot",
     "BioLoco/PneumaticQuadruped-v0": "bioloco_gym.controllers.pneumatic:make_pneumatic",
     "BioLoco/MLCPGQuadruped-v0": "bioloco_gym.controllers.mlcpg:make_mlcpg",
+    "BioLoco/UBot-v0": "bioloco_gym.controllers.ubot:make_ubot",
 }
 #: Body envs (action = normalised actuator commands), by id.
 BODY_ENVS: dict[str, str] = {
@@ -17,6 +18,7 @@ BODY_ENVS: dict[str, str] = {
     "BioLoco/DACBOTBody-v0": "bioloco_gym.envs.dacbot_body:make_dacbot_body",
     "BioLoco/PneumaticQuadrupedBody-v0": "bioloco_gym.envs.pneumatic_body:make_pneumatic_body",
     "BioLoco/MLCPGQuadrupedBody-v0": "bioloco_gym.envs.mlcpg_body:make_mlcpg_body",
+    "BioLoco/UBotBody-v0": "bioloco_gym.envs.ubot_body:make_ubot_body",
 }
 #: Steps per episode of each id (Lilibot: 1000 x 50 ms = 50 s).
 MAX_EPISODE_STEPS: dict[str, int] = {
@@ -27,6 +29,8 @@ MAX_EPISODE_STEPS: dict[str, int] = {
     "BioLoco/PneumaticQuadrupedBody-v0": 600,
     "BioLoco/MLCPGQuadruped-v0": 1800,  # 90 s of 50 ms steps: over the hill takes 65-80 s (model card)
     "BioLoco/MLCPGQuadrupedBody-v0": 1800,
+    "BioLoco/UBot-v0": 1200,  # 60 s of 50 ms steps: the step, hill and wall scenes take 15-40 s (model card)
+    "BioLoco/UBotBody-v0": 1200,
     "BioLoco/DACBOT-v0": 3000,  # 150 s: the paper's runs learn for ~40 s and fail the sensors at ~110 s
 }
 

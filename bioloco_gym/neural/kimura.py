@@ -1,0 +1,153 @@
+"""The two-output Kimura (Matsuoka) oscillator of the UBot modules and its coupled networks.
+
+"Bio-inspired Locomotion Control for UBot Self-reconfigurable Modular Robot" (seed 003), section III.A, eq. 2, after
+Kimura's CPG model (the seed's ref. 29; Matsuoka 1985). Per oscillator i an extensor e and a flexor f neuron:
+
+    T_r du_{e,i}/dt = -u_{e,i} - w_0 y_{f,i} - beta v_{e,i} + u_e + feed_{e,i} + a sum_j W_ij u_{e,j} + drive_i
+    T_a dv_{e,i}/dt = -v_{e,i} + y_{e,i},      y_{e,i} = max(0, u_{e,i})       (and the same with e <-> f)
+    output_i  = -m_1  y_{e,i} + m_2  y_{f,i}      (joint J00 of the module)
+    output'_i = -m'_1 y_{e,i} + m'_2 y_{f,i}      (joint J10)
+
+``drive_i`` is the turning term of section IV.C, +lambda S_turn for the left legs' oscillators and -lambda S_turn
+for the right ones (:func:`turn_drive`); it raises one side's amplitude and lowers the other's. The network W couples
+the inner states u (not the outputs y), as eq. 2 writes it. Mutual inhibition (w_0 > 0) with self-adaptation
+(beta, T_a) makes each oscillator a half-centre with a limit cycle when 1 + T_r / T_a < w_0 < 1 + beta (Matsuoka's
+condition); no oscillator needs a sensory input to oscillate.
+
+The UBot module's two joints may not turn to opposite sides of zero at once (eq. 1, alpha_J10 alpha_J00 >= 0), so
+the J10 output must either stay at zero (m'_1 = m'_2 = 0) or move with J00 (m_1 / m_2 = m'_1 / m'_2);
+:meth:`KimuraParams.__post_init__` holds the output weights to one of the two.
+
+State: (..., N, 2) arrays u and v, columns (extensor, flexor), any leading batch axes (envs), N oscillators. The
+step is pure and integrates by explicit Euler at ``dt`` (T_r = 40 ms here against a 1 ms step: the Matsuoka
+oscillator is not stiff; ../shared/reference/controllers.md section 6).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: Legs of the quadruped configuration, the order of every network's rows.
+LEGS: tuple[str, ...] = ("LF", "RF", "LH", "RH")
+#: +1 for the left legs' oscillators, -1 for the right ones: the sign of the turning input (section IV.C).
+TURN_SIDE = np.array([1.0, -1.0, 1.0, -1.0])
+#: The trot network of the seed's Fig. 8, four oscillators connected "in a fully symmetrical manner": every leg
+#: inhibits the leg beside it and the leg behind or in front of it, and excites its diagonal partner (the strengths,
+#: -1 and +1, are scaled by the coupling coefficient a; rows receive, legs LF, RF, LH, RH).
+TROT_WEIGHTS = np.array(
+    [
+        [0.0, -1.0, -1.0, 1.0],
+        [-1.0, 0.0, 1.0, -1.0],
+        [-1.0, 1.0, 0.0, -1.0],
+        [1.0, -1.0, -1.0, 0.0],
+    ]
+)
+
+
+@dataclass(frozen=True, kw_only=True)
+class KimuraParams:
+    """Fixed oscillator parameters (the seed gives none: each a fill-in, model card's controller section).
+
+    Attributes:
+        rise_time: T_r, s.
+        adaptation_time: T_a, s.
+        mutual_inhibition: w_0 (> 0: the flexor's output inhibits the extensor and back).
+        adaptation_gain: beta.
+        m1: Extensor weight of the J00 output.
+        m2: Flexor weight of the J00 output.
+        m1_j10: Extensor weight of the J10 output.
+        m2_j10: Flexor weight of the J10 output.
+        dt: Euler step, s.
+    """
+
+    rise_time: float = 0.04
+    adaptation_time: float = 0.3
+    mutual_inhibition: float = 2.0
+    adaptation_gain: float = 3.0
+    m1: float = 1.0
+    m2: float = 1.0
+    m1_j10: float = 0.0
+    m2_j10: float = 0.0
+    dt: float = 0.001
+
+    def __post_init__(self) -> None:
+        if min(self.rise_time, self.adaptation_time, self.dt) <= 0:
+            raise ValueError("time constants and dt must be positive")
+        if self.dt > 0.25 * self.rise_time:
+            raise ValueError("dt must be at most a quarter of rise_time for the Euler step")
+        if not 1.0 + self.rise_time / self.adaptation_time < self.mutual_inhibition < 1.0 + self.adaptation_gain:
+            raise ValueError("Matsuoka's condition 1 + T_r/T_a < w_0 < 1 + beta must hold for an oscillation")
+        j10_still = self.m1_j10 == 0.0 and self.m2_j10 == 0.0
+        same_ratio = self.m1 * self.m2_j10 == self.m2 * self.m1_j10
+        if not (j10_still or (self.m1_j10 * self.m2_j10 != 0.0 and same_ratio)):
+            raise ValueError(
+                "eq. 1 of the module: the J10 output must be still (m1_j10 = m2_j10 = 0) or move with J00 "
+                "(m1 / m2 = m1_j10 / m2_j10)"
+            )
+
+
+def initial_state(n: int, rng: np.random.Generator | None = None, spread: float = 0.5) -> tuple[np.ndarray, ...]:
+    """(u, v) of ``n`` oscillators: all at rest with the extensor ahead, or uniform in [0, spread) with ``rng``."""
+    if rng is None:
+        u = np.zeros((n, 2))
+        u[:, 0] = 0.1
+        return u, np.zeros((n, 2))
+    return rng.uniform(0.0, spread, (n, 2)), rng.uniform(0.0, spread, (n, 2))
+
+
+def turn_drive(turn_signal: float, gain: float) -> np.ndarray:
+    """The drive of each leg's oscillator for a turn signal S_turn (+1 right, -1 left) with gain lambda (sec. IV.C)."""
+    return (gain * turn_signal) * TURN_SIDE
+
+
+def kimura_step(
+    u: np.ndarray,
+    v: np.ndarray,
+    params: KimuraParams,
+    *,
+    tonic: float,
+    coupling: float,
+    weights: np.ndarray,
+    feed: np.ndarray | float = 0.0,
+    drive: np.ndarray | float = 0.0,
+    duration: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Integrate eq. 2 for ``duration`` seconds; returns the new (u, v) (inputs are not modified).
+
+    Args:
+        u: (..., N, 2) inner states (extensor, flexor).
+        v: (..., N, 2) self-inhibition states.
+        params: Oscillator parameters.
+        tonic: u_e, the external tonic input.
+        coupling: a, the influence coefficient of the other oscillators.
+        weights: (N, N) W, rows receiving.
+        feed: feed_{e,f,i}, broadcast to (..., N, 2) (sensory feedback; 0 in the paper's walking network).
+        drive: a per-oscillator input to both neurons, broadcast to (..., N) (the turning term).
+        duration: Seconds to integrate (a whole number of ``params.dt``).
+    """
+    steps = int(round(duration / params.dt))
+    if steps < 1 or abs(steps * params.dt - duration) > 1e-9:
+        raise ValueError(f"duration must be a positive multiple of dt = {params.dt} s, got {duration}")
+    rise = params.dt / params.rise_time
+    adapt = params.dt / params.adaptation_time
+    coupled = coupling * np.asarray(weights, dtype=float)
+    constant = tonic + np.asarray(feed, dtype=float) + np.asarray(drive, dtype=float)[..., None]
+    w0, beta = params.mutual_inhibition, params.adaptation_gain
+    u, v = u.copy(), v.copy()
+    for _ in range(steps):
+        y = np.maximum(u, 0.0)
+        du = -u - w0 * y[..., ::-1] - beta * v + constant + coupled @ u
+        v += adapt * (y - v)
+        u += rise * du
+    return u, v
+
+
+def outputs(u: np.ndarray, params: KimuraParams) -> tuple[np.ndarray, np.ndarray]:
+    """(output, output') of eq. 2: the J00 and J10 signals of each oscillator, shape (..., N)."""
+    y = np.maximum(u, 0.0)
+    return (
+        -params.m1 * y[..., 0] + params.m2 * y[..., 1],
+        -params.m1_j10 * y[..., 0] + params.m2_j10 * y[..., 1],
+    )
