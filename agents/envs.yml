@@ -40,3 +40,13 @@ BioLoco/MLCPGQuadrupedBody-v0:
   max_episode_steps: 400
   env_kwargs:
     terrain: flat
+
+BioLoco/UBot-v0:
+  max_episode_steps: 400        # 20 s of 50 ms steps on flat ground (~32 strides)
+  env_kwargs:
+    terrain: flat
+
+BioLoco/UBotBody-v0:
+  max_episode_steps: 400
+  env_kwargs:
+    terrain: flat

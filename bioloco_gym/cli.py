@@ -11,7 +11,7 @@ from bioloco_gym.rl.config import VEC_ENVS
 
 #: ``bioloco claims`` reports (the keys of ``bioloco_gym.claims.reports.REPORTS``; a test keeps them equal), named
 #: here so that ``--help`` does not import the simulation stack.
-CLAIM_REPORTS = ("lilibot", "dacbot", "pneumatic", "mlcpg")
+CLAIM_REPORTS = ("lilibot", "dacbot", "pneumatic", "mlcpg", "ubot")
 
 
 def _bench_gaits(args: argparse.Namespace) -> None:

@@ -2,7 +2,7 @@
 
 from pathlib import Path
 
-from bioloco_gym.envs import dacbot_model, lilibot_model, mlcpg_model, pneumatic_model
+from bioloco_gym.envs import dacbot_model, lilibot_model, mlcpg_model, pneumatic_model, ubot_model
 
 ASSETS = Path(__file__).resolve().parents[1] / "envs_assets"
 GENERATED = {
@@ -10,6 +10,7 @@ GENERATED = {
     "dacbot/dacbot.xml": lambda: dacbot_model.robot_xml(),
     "pneumatic_quadruped/pneumatic_quadruped.xml": lambda: pneumatic_model.robot_xml(),
     "mlcpg_quadruped/mlcpg_quadruped.xml": lambda: mlcpg_model.robot_xml(),
+    "ubot/ubot.xml": lambda: ubot_model.robot_xml(),
 }
 
 if __name__ == "__main__":

@@ -259,7 +259,7 @@ def test_claims_cli_offers_every_report_and_refuses_an_unknown_one():
         text=True,
         env=ENV,
     )
-    assert proc.returncode == 2 and "['lilibot', 'dacbot', 'pneumatic', 'mlcpg']" in proc.stderr and not proc.stdout
+    assert proc.returncode == 2 and str(list(CLAIM_REPORTS)) in proc.stderr and not proc.stdout
 
 
 @pytest.mark.parametrize(

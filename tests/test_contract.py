@@ -144,7 +144,9 @@ def test_no_constant_observation_element(env_id):
     env = gym.make(env_id)
     trace = np.array([t[: env.observation_space.shape[0]] for t in _rollout(env, n=60)])
     constant = np.flatnonzero(np.ptp(trace, axis=0) == 0)
-    assert constant.size == 0, f"constant observation indices {constant}"
+    # Event sensors (an obstacle's switch, a range sensor) are declared by the body and tested in their own scenes.
+    unexplained = sorted(set(constant.tolist()) - set(env.unwrapped.event_observations))
+    assert not unexplained, f"constant observation indices {unexplained}"
 
 
 def test_bad_leg_config_lists_valid_names():

@@ -7,12 +7,12 @@ from bioloco_gym.analysis.criteria import is_trot
 from bioloco_gym.claims.mlcpg import (
     PAPER_SPEED,
     crossed_the_hill,
-    furthest_x,
     hill_run,
     limit_cycle_spread,
     mlcpg_run,
     speed,
 )
+from bioloco_gym.claims.runs import furthest_x
 
 
 @pytest.mark.parametrize("seed", [0, 1])

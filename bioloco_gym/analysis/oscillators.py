@@ -18,6 +18,25 @@ def oscillator_phases(outputs: np.ndarray) -> np.ndarray:
     return np.mod(np.arctan2(outputs[..., 0], outputs[..., 1]) / (2 * np.pi), 1.0)
 
 
+def crossing_phase_lags(outputs: np.ndarray, dt: float) -> np.ndarray:
+    """Phase lag (cycles in [0, 1)) of each oscillator behind the first, from upward crossings of its mean.
+
+    For oscillators without a phase variable (e.g. Matsuoka's half-centres): each output's last upward crossing of
+    its own mean, against the first output's crossings and its mean cycle. NaN where an output does not cross.
+
+    Args:
+        outputs: (T, n) one output per oscillator, sampled every ``dt`` seconds.
+        dt: Sampling interval, s.
+    """
+    y = np.asarray(outputs, dtype=float)
+    y = y - y.mean(axis=0)
+    rising = [np.flatnonzero((y[:-1, i] < 0) & (y[1:, i] >= 0)) for i in range(y.shape[1])]
+    if len(rising[0]) < 2:
+        return np.full(y.shape[1], np.nan)
+    period = float(np.mean(np.diff(rising[0])))
+    return np.array([((r[-1] - rising[0][-1]) / period) % 1.0 if len(r) else np.nan for r in rising])
+
+
 def phase_differences(phases: np.ndarray, reference: int = 0) -> np.ndarray:
     """Phase of every oscillator after the reference one, cycles in [0, 1), per time step: (T, n)."""
     phases = np.asarray(phases, dtype=float)

@@ -199,6 +199,32 @@ CONDITIONS: dict[str, list[Condition]] = {
             min_seconds=90.0,
         ),
     ],
+    # UBot (seed 003): the trot network on flat ground and its oscillators uncoupled; each reflex with its scene, on
+    # and off (section V, Table II). The step runs without the pose reflex: together they do not cross (model card).
+    "BioLoco/UBot-v0": [
+        Condition(name="flat", kwargs={}, paper={"label": "trot", "source": "seed 003 section III.C, Fig. 8"}),
+        Condition(name="uncoupled", kwargs={"network": "uncoupled"}),
+        Condition(
+            name="step/flexor_reflex",
+            kwargs={"terrain": "step", "pose_reflex": False},
+            paper={"source": "seed 003 section IV.A, Table II: crossed by the flexor reflex"},
+        ),
+        Condition(
+            name="step/no_flexor_reflex", kwargs={"terrain": "step", "pose_reflex": False, "flexor_reflex": False}
+        ),
+        Condition(
+            name="slope/pose_reflex",
+            kwargs={"terrain": "slope"},
+            paper={"source": "seed 003 section IV.B, Table II: attitude adjustment up and down"},
+        ),
+        Condition(name="slope/no_pose_reflex", kwargs={"terrain": "slope", "pose_reflex": False}),
+        Condition(
+            name="obstacle/avoidance",
+            kwargs={"terrain": "obstacle"},
+            paper={"source": "seed 003 section IV.C, Table II: turns to avoid the obstacle"},
+        ),
+        Condition(name="obstacle/no_avoidance", kwargs={"terrain": "obstacle", "obstacle_avoidance": False}),
+    ],
 }
 
 

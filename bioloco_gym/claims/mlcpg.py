@@ -12,7 +12,7 @@ import numpy as np
 
 from bioloco_gym.analysis.gait import GaitReport, debounce, touchdowns
 from bioloco_gym.bench.rollout import Rollout
-from bioloco_gym.claims.runs import preset_run
+from bioloco_gym.claims.runs import final_speed, furthest_x, preset_run
 from bioloco_gym.envs.mlcpg_body import SLOPE_COURSE
 
 ENV_ID = "BioLoco/MLCPGQuadruped-v0"
@@ -34,8 +34,7 @@ def mlcpg_run(seed: int = 0, seconds: float = RUN_S, **kwargs: Any) -> tuple[Rol
 
 def speed(run: Rollout, window_s: float = WINDOW_S) -> float:
     """Mean forward speed over the last ``window_s`` seconds, m/s."""
-    steps = int(round(window_s / run.step_dt))
-    return float(np.mean(run.x_velocity[-steps:]))
+    return final_speed(run, window_s)
 
 
 def limit_cycle_spread(run: Rollout, window_s: float = WINDOW_S) -> dict[str, float]:
@@ -62,17 +61,6 @@ def limit_cycle_spread(run: Rollout, window_s: float = WINDOW_S) -> dict[str, fl
 def hill_run(seed: int = 0, postural_reflex: bool = True, **kwargs: Any) -> Rollout:
     """A :data:`HILL_S` run over the ``slope`` scene's hill, with or without the postural reflex."""
     return mlcpg_run(seed, seconds=HILL_S, terrain="slope", postural_reflex=postural_reflex, **kwargs)[0]
-
-
-def furthest_x(run: Rollout) -> float:
-    """The torso's furthest position along the course, m."""
-    return float(np.max(run.infos["torso_x"]))
-
-
-def time_at_x(run: Rollout, x: float) -> float:
-    """When the torso first got past ``x`` (s; NaN if it never did)."""
-    past = np.flatnonzero(run.infos["torso_x"] > x)
-    return float((past[0] + 1) * run.step_dt) if len(past) else float("nan")
 
 
 def crossed_the_hill(run: Rollout) -> bool:

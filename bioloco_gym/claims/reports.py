@@ -3,7 +3,7 @@
 Each report runs the claims' runs (:mod:`bioloco_gym.claims.runs`, shared with the tests through its cache when
 called in one process) and yields its lines as they are measured, so a long report shows progress. The README's
 tables are pasted from these lines. Times on one core: Lilibot ~20 s, DACBOT ~1 minute, pneumatic ~1.5 minutes, ML-CPG
-~30 s.
+~30 s, UBot ~1 minute.
 """
 
 from __future__ import annotations
@@ -18,7 +18,8 @@ from bioloco_gym.analysis.criteria import TROT, is_pace
 from bioloco_gym.analysis.oscillators import oscillator_phases
 from bioloco_gym.bench.conditions import CONDITIONS
 from bioloco_gym.bench.rollout import Rollout
-from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic
+from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic, ubot
+from bioloco_gym.claims.runs import furthest_x, time_at_x
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, LilibotDesign
 from bioloco_gym.envs.mlcpg_body import SLOPE_COURSE
 
@@ -252,13 +253,47 @@ def mlcpg_report() -> Iterator[str]:
     for reflex in (True, False):
         for seed in (0, 1, 2, 3):
             run = mlcpg.hill_run(seed, postural_reflex=reflex)
-            at = [mlcpg.time_at_x(run, SLOPE_COURSE[mark]) for mark in ("ramp_up", "plateau", "flat")]
+            at = [time_at_x(run, SLOPE_COURSE[mark]) for mark in ("ramp_up", "plateau", "flat")]
             yield (
                 f"hill, postural reflex {'on' if reflex else 'off'}, seed {seed}: furthest x "
-                f"{mlcpg.furthest_x(run):.2f} m (the hill ends at 4.93 m); crossed {mlcpg.crossed_the_hill(run)}; "
+                f"{furthest_x(run):.2f} m (the hill ends at 4.93 m); crossed {mlcpg.crossed_the_hill(run)}; "
                 f"fell {run.fallen} after {run.duration:.1f} s; torso past the ramp's foot, the plateau, the foot "
                 f"of the ramp down at {_fmt(at, 1)} s"
             )
+
+
+def ubot_report() -> Iterator[str]:
+    """Seed 003's claims per seed: the trot network and its oscillators uncoupled, the wall, the hill, the step."""
+    for seed in (0, 1, 2, 3):
+        run, g = ubot.ubot_run(seed)
+        off, g_off = ubot.ubot_run(seed, network="uncoupled")
+        yield (
+            f"flat, seed {seed}: {g.label}; feet RF, LH, RH after LF {_fmt(g.relative_phase[1:])}; oscillators "
+            f"{_fmt(ubot.cpg_lags(run))}; stride {g.period:.2f} s; speed {ubot.speed(run):.3f} m/s; fell {run.fallen}"
+            f" | uncoupled: {g_off.label}, oscillators {_fmt(ubot.cpg_lags(off))}, speed {ubot.speed(off):.3f} m/s"
+        )
+    for seed in (0, 1, 2, 3):
+        on, off = ubot.with_and_without(seed, "obstacle", "obstacle_avoidance")
+        yield (
+            f"wall, seed {seed}: furthest x with avoidance {furthest_x(on):.2f} m (past the wall: "
+            f"{ubot.crossed(on, ubot.WALL_CLEARED_X)}), without {furthest_x(off):.2f} m "
+            f"({ubot.crossed(off, ubot.WALL_CLEARED_X)}); the wall's face at 1.20 m"
+        )
+    for seed in (0, 1, 2, 3):
+        on, off = ubot.with_and_without(seed, "slope", "pose_reflex")
+        yield (
+            f"hill, seed {seed}: torso pitch on the ramps up, down (deg, nose up +) with the pose neuron "
+            f"{_fmt(ubot.ramp_pitch(on), 1)}, without {_fmt(ubot.ramp_pitch(off), 1)}; crossed "
+            f"{ubot.crossed(on, ubot.SLOPE_COURSE['flat'])}, {ubot.crossed(off, ubot.SLOPE_COURSE['flat'])}"
+        )
+    for seed in (0, 1, 2, 3):
+        cases = {
+            "whole network": {},
+            "flexor reflex, no pose neuron": {"pose_reflex": False},
+            "neither": {"pose_reflex": False, "flexor_reflex": False},
+        }
+        furthest = {name: furthest_x(ubot.ubot_run(seed, terrain="step", **kw)[0]) for name, kw in cases.items()}
+        yield f"step 40 mm, seed {seed}: furthest x " + "; ".join(f"{k} {v:.2f} m" for k, v in furthest.items())
 
 
 #: ``bioloco claims <name>``: the report of each system.
@@ -267,4 +302,5 @@ REPORTS: dict[str, Callable[[], Iterator[str]]] = {
     "dacbot": dacbot_report,
     "pneumatic": pneumatic_report,
     "mlcpg": mlcpg_report,
+    "ubot": ubot_report,
 }

@@ -6,6 +6,7 @@ from functools import lru_cache
 from typing import Any
 
 import gymnasium as gym
+import numpy as np
 
 import bioloco_gym
 from bioloco_gym.bench.rollout import Rollout, rollout
@@ -53,3 +54,20 @@ def _run(env_id: str, seconds: float, seed: int, values: Overrides, record: tupl
 
 
 _cached_run = lru_cache(maxsize=128)(_run)
+
+
+def furthest_x(run: Rollout) -> float:
+    """The torso's furthest position along a course (m; needs ``record=("torso_x",)``)."""
+    return float(np.max(run.infos["torso_x"]))
+
+
+def time_at_x(run: Rollout, x: float) -> float:
+    """When the torso first got past ``x`` (s; NaN if it never did; needs ``record=("torso_x",)``)."""
+    past = np.flatnonzero(run.infos["torso_x"] > x)
+    return float((past[0] + 1) * run.step_dt) if len(past) else float("nan")
+
+
+def final_speed(run: Rollout, window_s: float) -> float:
+    """Mean forward speed over the last ``window_s`` seconds of a run, m/s."""
+    steps = int(round(window_s / run.step_dt))
+    return float(np.mean(run.x_velocity[-steps:]))

@@ -27,7 +27,8 @@ name                   range         unit     meaning
 =====================  ============  =======  ==========================================================
 
 Observation: the body's 38 values, then the oscillators' inner states u (4 x extensor, flexor) and outputs (4).
-``info["cpg"]``: the four J00 outputs y (``output_i`` of eq. 2); ``info["reflex"]``: the flexor reflex outputs (rad),
+``info["cpg"]``: (4, 3) per leg the J00 output y (``output_i`` of eq. 2) and the extensor and flexor outputs
+y_e, y_f it is made of; ``info["reflex"]``: the flexor reflex outputs (rad),
 ``info["turn_signal"]``: S_turn, ``info["tilt"]``: the filtered accelerometer tilt alpha (rad, nose up +),
 ``info["blocked"]``: all three infrared sensors blocked (the seed's deformation trigger; deformation is not modelled).
 
@@ -36,7 +37,8 @@ and reflexes run once a tick; one env step is 5 ticks (50 ms).
 
 Arguments (besides the body's): ``feedback`` (False: every sensory neuron silent, the oscillators and motor neurons
 alone), ``flexor_reflex``, ``pose_reflex``, ``obstacle_avoidance`` (each reflex alone off with False),
-``network`` (``"trot"``, Fig. 8), ``tilt_filter`` (0.99: the share of the filtered tilt kept each tick).
+``network`` (``"trot"``, Fig. 8; ``"uncoupled"``, no connections), ``tilt_filter`` (0.99: the share of the filtered
+tilt kept each tick, a 1 s time constant: the walking's own accelerations would otherwise read as tilt).
 
 Version history: v0, first release.
 """
@@ -54,6 +56,7 @@ from bioloco_gym.controllers.sensors import LowPass
 from bioloco_gym.envs.ubot_body import UBotBodyEnv
 from bioloco_gym.neural.kimura import TROT_WEIGHTS, KimuraParams, initial_state, kimura_step, outputs, turn_drive
 from bioloco_gym.neural.ubot_motor import (
+    FLEXOR_HIP_WEIGHT,
     FlexorReflexParams,
     completely_blocked,
     flexor_reflex_rest,
@@ -63,8 +66,9 @@ from bioloco_gym.neural.ubot_motor import (
 )
 from bioloco_gym.validation import flag, number_in, require_choice
 
-#: The CPG networks the ``network`` keyword takes (rows receiving, legs LF, RF, LH, RH).
-NETWORKS: dict[str, np.ndarray] = {"trot": TROT_WEIGHTS}
+#: The CPG networks the ``network`` keyword takes (rows receiving, legs LF, RF, LH, RH): the trot network of Fig. 8,
+#: and the same four oscillators with no connections (the mechanism of the trot claim switched off).
+NETWORKS: dict[str, np.ndarray] = {"trot": TROT_WEIGHTS, "uncoupled": np.zeros((4, 4))}
 
 
 class UBotController(ControllerWrapper):
@@ -110,12 +114,11 @@ class UBotController(ControllerWrapper):
         self._dy = np.zeros(4)
         self._reflex = flexor_reflex_rest()
         self._reflex_out = np.zeros(4)
+        self._hip_reflex = np.zeros(4)
         self._turn = 0.0
         self._blocked = False
         self._alpha = 0.0
-        self._ctrl = np.zeros(self.robot.nu)
-        # A view of the J00 targets: legs x (hip, knee, ankle); the J10 targets stay 0.
-        self._j00 = self._ctrl.reshape(4, 3, 2)[:, :, 0]
+        self._ctrl = np.zeros(self.robot.nu)  # legs x (hip, knee, ankle) x (J00, J10); the J10 targets stay 0
         super().__init__(
             env,
             feedback=feedback,
@@ -176,21 +179,23 @@ class UBotController(ControllerWrapper):
             slope_hip_gain=slope_hip,
             slope_knee_gain=slope_knee,
             knee_reflex=self._reflex_out,
-            hip_reflex=self._reflex_out,
+            hip_reflex=np.multiply(self._reflex_out, FLEXOR_HIP_WEIGHT, out=self._hip_reflex),
         )
-        self._j00[:, 0], self._j00[:, 1], self._j00[:, 2] = hip, knee, ankle
+        self._ctrl[0::6], self._ctrl[2::6], self._ctrl[4::6] = hip, knee, ankle
         return self._ctrl
 
     def controller_observation(self) -> np.ndarray:
         return np.concatenate([self._u.ravel(), self._y])
 
     def cpg_info(self) -> Any:
-        return self._y.copy()
+        # Per leg: the J00 output y of eq. 2, then the extensor and flexor neurons' outputs it is made of.
+        return np.column_stack([self._y, np.maximum(self._u, 0.0)])
 
     def neural_stance(self, cpg: np.ndarray) -> np.ndarray | None:
         # A leg is in stance while its output falls (phi_1 = 0: the knee still, the hip swinging back).
-        falling = np.zeros_like(cpg, dtype=bool)
-        falling[1:] = np.diff(cpg, axis=0) < 0.0
+        y = cpg[:, :, 0]
+        falling = np.zeros_like(y, dtype=bool)
+        falling[1:] = np.diff(y, axis=0) < 0.0
         return falling
 
     def controller_info(self) -> dict[str, Any]:

@@ -105,6 +105,9 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
     contact_debounce: ClassVar[tuple[float, float]] = (0.06, 0.04)
     #: Analysis window (s) at the end of a run for the gait metrics: several strides of this robot's gait.
     gait_window_s: ClassVar[float] = 5.0
+    #: Observation indices of event sensors that read only what the default scene lacks (a switch that only an obstacle
+    #: presses, a range sensor with nothing in range on open ground); each robot tests them in the scene made for them.
+    event_observations: ClassVar[tuple[int, ...]] = ()
     #: Whether :meth:`_before_substeps` moves something in the scene; when False the sample loop skips the call.
     drives_scene: bool = False
     #: The body a ``push`` acts on (the robot's trunk or torso).

@@ -1,4 +1,4 @@
-"""``BioLoco/UBotBody-v0``: the UBot modular robot in its quadruped configuration, position-servoed joints, no controller.
+"""``BioLoco/UBotBody-v0``: the UBot modular robot as a quadruped, position-servoed joints, no controller.
 
 Env card
 --------
@@ -24,11 +24,11 @@ index      quantity                                               unit
 =========  =====================================================  ======
 
 Sensors (section II, IV): micro switches at each foot and at the front of each ankle module (MuJoCo touch sensors,
-pressed above 0.5 N), the head module's three infrared range sensors at 67.5 degrees left, ahead and 67.5 degrees
-right (rangefinders, cut off at ``design.infrared_range``, reading the range when nothing is seen), and an
-accelerometer. ``info["foot_contact"]``: the foot switches. ``info["x_velocity"]``: the torso's speed along x (the
-paper's course runs along x); ``info["torso_x"]``, ``"torso_y"``, ``"yaw"``, ``"pitch"`` are logging, read by nothing
-in the controller.
+pressed above ``switch_threshold_n``, 0.5 N), the head module's three infrared range sensors at 67.5 degrees left,
+ahead and 67.5 degrees right (rangefinders, cut off at ``design.infrared_range``, reading the range when nothing is
+seen), and an accelerometer. ``info["foot_contact"]``: the foot switches. ``info["x_velocity"]``: the torso's
+speed along x (the paper's course runs along x); ``info["torso_x"]``, ``"torso_y"``, ``"yaw"``, ``"pitch"`` are
+logging, read by nothing in the controller.
 
 Reward: the shared terms of :class:`~bioloco_gym.envs.base.MujocoBodyEnv`. Power (``info["power"]``): the servos'
 mechanical power, sum |tau omega|.
@@ -40,10 +40,11 @@ Episode end: the torso tilted over 60 degrees, or its centre less than 4 cm abov
 Clocks: physics 2 ms (implicitfast); sensors sampled every 5 substeps (10 ms); control tick 10 ms; env step 5 ticks =
 50 ms.
 
-Arguments: ``terrain`` (``"flat"``; ``"step"``: a 30 mm step up at x = 0.6 m, :data:`STEP_COURSE`; ``"slope"``: up
+Arguments: ``terrain`` (``"flat"``; ``"step"``: a 40 mm step up at x = 0.6 m, :data:`STEP_COURSE`; ``"slope"``: up
 and down a 10 degree hill, :data:`SLOPE_COURSE`; ``"obstacle"``: a wall across the path at x = 1.2 m, open on the
 left, :data:`OBSTACLE_COURSE`), ``design`` (a :class:`~bioloco_gym.envs.ubot_model.UBotDesign`, or ``"default"``),
-``target_speed``, ``render_mode``, ``reset_noise_scale``, ``push``, ``timestep_divisor`` (every body's).
+``switch_threshold_n`` (N), ``target_speed``, ``render_mode``, ``reset_noise_scale``, ``push``, ``timestep_divisor``
+(every body's).
 
 Version history: v0, first release.
 """
@@ -60,20 +61,18 @@ from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, o
 from bioloco_gym.envs.push import PushSpec
 from bioloco_gym.envs.ubot_model import DESIGNS, INFRARED, LEG_NAMES, MODULE_JOINTS, MODULES, UBotDesign, robot_xml
 from bioloco_gym.neural.ubot_motor import HIP_OFFSET, KNEE_OFFSET
-from bioloco_gym.validation import instance_or_default, require_choice
+from bioloco_gym.validation import instance_or_default, number_in, require_choice
 
 TERRAINS = ("flat", "step", "slope", "obstacle")
 #: Physics 2 ms; a sensor sample and a control tick every 5 substeps (10 ms); 5 ticks an env step (50 ms).
 CLOCK = Clock(substeps_per_sample=5, samples_per_tick=1, ticks_per_step=5)
 #: The ``step`` scene: where the step's face stands along x and its height, m.
-STEP_COURSE = {"face": 0.6, "height": 0.03}
+STEP_COURSE = {"face": 0.6, "height": 0.04}
 #: The ``slope`` scene along x, m: the ramp up starts, the plateau starts, the ramp down starts and ends; the
 #: plateau's height (10 degrees over 0.8 m of ramp).
 SLOPE_COURSE = {"ramp_up": 0.6, "plateau": 1.3878, "ramp_down": 1.8878, "flat": 2.6757, "height": 0.1389}
 #: The ``obstacle`` scene: the wall's near face along x, and the lateral extent it blocks (y from -1 to ``open_y``).
 OBSTACLE_COURSE = {"face": 1.2, "open_y": 0.15}
-#: Touch force (N) above which a micro switch reads pressed.
-SWITCH_THRESHOLD_N = 0.5
 
 
 class UBotBodyEnv(MujocoBodyEnv):
@@ -85,12 +84,16 @@ class UBotBodyEnv(MujocoBodyEnv):
     #: the ground there for 20-90 ms. Gait analysis keeps stances of 120 ms or more (a stance lasts ~0.3 s).
     contact_debounce = (0.06, 0.12)
     gait_window_s = 10.0
+    #: The ankle-front switches and the infrared sensors read nothing on open flat ground (tested in the step and
+    #: obstacle scenes).
+    event_observations = tuple(range(31, 38))
 
     def __init__(
         self,
         *,
         terrain: str = "flat",
         design: UBotDesign | str | None = None,
+        switch_threshold_n: float = 0.5,
         target_speed: float | None = None,
         render_mode: str | None = None,
         reset_noise_scale: float = 0.0,
@@ -100,6 +103,7 @@ class UBotBodyEnv(MujocoBodyEnv):
         self.design = instance_or_default("design", design, UBotDesign, DESIGNS)
         require_choice("terrain", terrain, TERRAINS)
         self.terrain = terrain
+        self.switch_threshold_n = number_in("switch_threshold_n", switch_threshold_n, 0.0, low_open=True)
         model = load_scene("ubot", terrain, robot_xml(self.design))
         super().__init__(
             model=model,
@@ -119,7 +123,9 @@ class UBotBodyEnv(MujocoBodyEnv):
         sensor = mujoco.mjtObj.mjOBJ_SENSOR
         # Sampled: the foot switches, then the two halves of each ankle-front switch (one site on either body).
         switches = object_ids(
-            model, sensor, [f"{leg}_{part}_switch" for part in ("sole", "front_lower", "front_upper") for leg in LEG_NAMES]
+            model,
+            sensor,
+            [f"{leg}_{part}_switch" for part in ("sole", "front_lower", "front_upper") for leg in LEG_NAMES],
         )
         self._ir_adr = model.sensor_adr[object_ids(model, sensor, [f"ir_{n}" for n, _ in INFRARED])]
         accel = model.sensor_adr[mujoco.mj_name2id(model, sensor, "imu_accel")]
@@ -146,14 +152,14 @@ class UBotBodyEnv(MujocoBodyEnv):
 
     # ---------------------------------------------------------------------------------- sensing
     def _on_tick(self, latest_sample: np.ndarray) -> None:
-        np.greater(latest_sample[:4], SWITCH_THRESHOLD_N, out=self.switches[:4])
-        np.greater(latest_sample[4:8] + latest_sample[8:], SWITCH_THRESHOLD_N, out=self.switches[4:])
+        np.greater(latest_sample[:4], self.switch_threshold_n, out=self.switches[:4])
+        np.greater(latest_sample[4:8] + latest_sample[8:], self.switch_threshold_n, out=self.switches[4:])
 
     def foot_contact(self) -> np.ndarray:
         return self.switches[:4].copy()
 
     def _contacts_from_samples(self, samples: np.ndarray) -> np.ndarray:
-        return samples[:, :4] > SWITCH_THRESHOLD_N
+        return samples[:, :4] > self.switch_threshold_n
 
     @property
     def front_switches(self) -> np.ndarray:

@@ -120,9 +120,7 @@ def _leg_xml(leg: str, spec: UBotModule, servo: ModuleServo) -> str:
     h = 0.5 * e
     # The hip module's upper half is docked to the torso's side: a box on the torso body (written by robot_xml).
     # Each moving body: the lower half of one module and the upper half of the next, one edge tall below the joint.
-    link = (
-        f'<geom class="module" type="box" size="{h} {h} {h}" pos="0 0 {-h}" mass="{spec.mass}"/>'
-    )
+    link = f'<geom class="module" type="box" size="{h} {h} {h}" pos="0 0 {-h}" mass="{spec.mass}"/>'
     foot = (
         f'<geom name="{leg}_foot" class="foot" type="box" size="{h} {h} {0.5 * h}" pos="0 0 {-0.5 * h}"'
         f' mass="{half_mass}"/>'
@@ -133,10 +131,11 @@ def _leg_xml(leg: str, spec: UBotModule, servo: ModuleServo) -> str:
     )
     # The front switch: the front half of the ankle module, its faces and edges (what meets a step first), but the
     # bottom 10 mm (the sole's edge, on the ground in every stance). The module's upper half rides on the knee's
-    # body (tilted with the shank): its part of the switch is a site there.
+    # body (tilted with the shank): its part of the switch is a site on its front face there, short of the bottom
+    # edge (a flexed shank puts that edge on the ground).
     front_upper = (
-        f'<site name="{leg}_front_upper" type="box" size="{0.5 * h + 0.003} {h + 0.002} {0.5 * h + 0.003}"'
-        f' pos="{0.5 * h + 0.003} 0 {-1.5 * h - 0.003}"'
+        f'<site name="{leg}_front_upper" type="box" size="0.006 {h + 0.002} {0.5 * h - 0.003}"'
+        f' pos="{h} 0 {0.003 - 1.5 * h}"'
         f' rgba="1 0 0 0.3"/>'
     )
     return f"""

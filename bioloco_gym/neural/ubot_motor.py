@@ -31,6 +31,12 @@ HIP_OFFSET = np.array([0.262, 0.262, -0.262, -0.262])
 KNEE_OFFSET = np.array([-1.047, -1.047, 1.047, 1.047])
 #: The direction in which each knee flexes (the sign of its offset).
 KNEE_FLEXION = np.sign(KNEE_OFFSET)
+#: w_h / w_k of the flexor reflex (section IV.A: its output goes to "the motor neurons of the hip and knee joints, so
+#: that the leg can be rapidly bent and lifted"; the weights are not given). A fore knee points forward, so its
+#: flexion swings the shank back and draws the foot away from the step it touched: the fore hips swing forward by
+#: 1.5 times the knee's extra flexion, which lifts the foot and carries it over the edge. A hind knee's flexion
+#: already moves its foot forward and up: no hip term (model card, controller choice 3).
+FLEXOR_HIP_WEIGHT = np.array([1.5, 1.5, 0.0, 0.0])
 
 
 def knee_gate(y: np.ndarray, dy: np.ndarray) -> np.ndarray:
@@ -63,8 +69,10 @@ def joint_targets(
         knee_reflex: w_k S_k, the flexor reflex's knee output (rad of extra flexion, >= 0).
         hip_reflex: w_h S_h, the flexor reflex's hip output (rad forward).
     """
-    hip = hip_gain * y + HIP_OFFSET + slope_hip_gain * slope_signal + hip_reflex
-    flex = -knee_gain * y * knee_gate(y, dy) + knee_reflex  # eq. 3 makes y phi_1 <= 0: -y phi_1 is the lift
+    phi = knee_gate(y, dy)
+    swing = np.abs(phi)  # 1 while y rises (the swing), 0 in stance
+    hip = hip_gain * y + HIP_OFFSET + slope_hip_gain * slope_signal + hip_reflex * swing
+    flex = -knee_gain * y * phi + knee_reflex * swing  # eq. 3 makes y phi_1 <= 0: -y phi_1 is the lift
     knee = KNEE_OFFSET + KNEE_FLEXION * flex - slope_knee_gain * slope_signal
     ankle = -(hip + knee)
     return hip, knee, ankle

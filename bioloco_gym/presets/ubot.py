@@ -14,7 +14,7 @@ UBOT_TROT = register_preset(
         env_id="BioLoco/UBot-v0",
         values={
             "hip_gain": 0.4,
-            "knee_gain": 0.6,
+            "knee_gain": 1.0,
             "tonic_input": 1.0,
             "coupling": 0.1,
             "reflex_lift": 0.5,

@@ -1,6 +1,6 @@
-<mujoco model="ubot scene: a 20 mm step">
-  <!-- The first feature of the paper's course (section V, Table II: a step crossed by the flexor reflex): a step up 20 mm
-       high whose face stands at x = 0.6 m, 2 m wide, running on to x = 3 m. The robot starts at x = 0 (its head 0.44 m
+<mujoco model="ubot scene: a 40 mm step">
+  <!-- The first feature of the paper's course (section V, Table II: a step crossed by the flexor reflex): a step up 40 mm
+       high whose face stands at x = 0.6 m, 10 m wide (a veering robot cannot walk round it), running on to x = 3 m. The robot starts at x = 0 (its head 0.44 m
        from the face). bioloco_gym.envs.ubot_body.STEP_COURSE holds the same numbers. The robot is included by name. -->
   <include file="ubot.xml"/>
   <option timestep="0.002" integrator="implicitfast" cone="pyramidal"/>
@@ -15,6 +15,6 @@
   <worldbody>
     <light pos="0 0 3" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="0 0 0.05" material="grid" contype="1" conaffinity="1"/>
-    <geom name="step" type="box" size="1.2 1 0.015" pos="1.8 0 0.015" contype="1" conaffinity="1" rgba="0.6 0.5 0.4 1"/>
+    <geom name="step" type="box" size="1.2 5 0.02" pos="1.8 0 0.02" contype="1" conaffinity="1" rgba="0.6 0.5 0.4 1"/>
   </worldbody>
 </mujoco>

@@ -1,0 +1,86 @@
+"""UBot's claims (seed 003), each beside its mechanism switched off: the trot network, obstacle avoidance, attitude
+adjustment and the flexor reflex (section V, Table II)."""
+
+import numpy as np
+import pytest
+
+from bioloco_gym.analysis.criteria import is_trot
+from bioloco_gym.claims.runs import furthest_x
+from bioloco_gym.claims.ubot import (
+    STEP_CLEARED_X,
+    WALL_CLEARED_X,
+    cpg_lags,
+    crossed,
+    ramp_pitch,
+    speed,
+    ubot_run,
+    with_and_without,
+)
+from bioloco_gym.envs.ubot_body import SLOPE_COURSE
+
+SEEDS = (0, 1, 2, 3)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_the_trot_network_walks_the_robot_in_a_trot_from_a_random_start(seed):
+    # Section III.C, Fig. 8: the trot network's four coupled oscillators, started from a seeded random state, lock
+    # into the trot, and the feet follow it.
+    run, gait = ubot_run(seed)
+    assert not run.fallen
+    assert is_trot(gait) and gait.label == "trot", gait
+    lags = cpg_lags(run)
+    assert np.abs(lags - [0.5, 0.5, 0.0]).max() < 0.05 or np.abs(lags - [0.5, 0.5, 1.0]).max() < 0.05, lags
+    assert speed(run) > 0.15
+
+
+def test_without_the_networks_connections_the_robot_does_not_walk():
+    # The mechanism off: the same oscillators uncoupled keep their random starting phases; no seed walks.
+    runs = [ubot_run(seed, network="uncoupled") for seed in SEEDS]
+    assert all(gait.label != "trot" for _, gait in runs)
+    assert all(abs(speed(run)) < 0.06 for run, _ in runs)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_the_infrared_sensors_turn_the_robot_round_the_wall(seed):
+    # Section IV.C, Table II: an obstacle ahead is avoided by turning (S_turn into the oscillators). Without the
+    # obstacle-avoidance neuron the robot walks into the wall and stays there.
+    with_it, without = with_and_without(seed, "obstacle", "obstacle_avoidance")
+    assert crossed(with_it, WALL_CLEARED_X), furthest_x(with_it)
+    assert not crossed(without, WALL_CLEARED_X) and furthest_x(without) < WALL_CLEARED_X - 0.25
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_the_pose_neuron_levels_the_torso_up_and_down_the_hill(seed):
+    # Section IV.B, Table II: uphill "front low back high", downhill "front high back low". The torso's pitch on
+    # the 10 degree ramps is measured with the pose-sensing neuron and without it; both runs cross the hill.
+    with_it, without = with_and_without(seed, "slope", "pose_reflex")
+    (up, down), (up_off, down_off) = ramp_pitch(with_it), ramp_pitch(without)
+    assert up < up_off - 1.5 and down > down_off + 1.5, (up, down, up_off, down_off)
+    assert up_off > 8.0 and down_off < -9.0  # without it the torso lies along the ramp
+    assert crossed(with_it, SLOPE_COURSE["flat"]) and crossed(without, SLOPE_COURSE["flat"])
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (model card, 'Status'): the gait alone steps up the 40 mm step (4 of 4 seeds, furthest x "
+    "3.1-4.9 m) as the flexor reflex does (4 of 4 with the pose neuron off; 3 of 4 with the whole network, one "
+    "stops at 0.63 m); at 50 mm neither crosses. The reflex fires and lifts the leg at the step, but does not extend "
+    "what the body can climb.",
+)
+def test_the_flexor_reflex_is_what_carries_the_robot_up_the_step():
+    # Section IV.A, Table II: the front switch's touch lifts the leg over the step; without the reflex the step
+    # would stop the robot.
+    for seed in SEEDS:
+        with_it, without = with_and_without(seed, "step", "flexor_reflex", pose_reflex=False)
+        assert crossed(with_it, STEP_CLEARED_X)
+        assert not crossed(without, STEP_CLEARED_X)
+
+
+def test_the_flexor_reflex_fires_at_the_step_and_lifts_only_the_legs_that_touched():
+    # The reflex's mechanism, apart from the claim about what it achieves: at the step the fore legs' front switches
+    # fire and their flexor units rise to Delta h (0.5 rad); on flat ground no unit leaves zero.
+    step, _ = ubot_run(0, terrain="step", pose_reflex=False)
+    flat, _ = ubot_run(0, pose_reflex=False)
+    at_step = np.max(step.infos["reflex"], axis=0)
+    assert np.all(at_step[:2] == pytest.approx(0.5)), at_step
+    assert not np.any(flat.infos["reflex"])

@@ -1,0 +1,276 @@
+"""UBot's parts (seed 003): the two-output Kimura oscillator (eq. 2), the motor neurons (eqs. 3-5), the sensory
+neurons of section IV, and the modular body with its sensors."""
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+import pytest
+
+from bioloco_gym import hand_tuned
+from bioloco_gym.analysis.oscillators import crossing_phase_lags
+from bioloco_gym.envs.base import load_scene
+from bioloco_gym.envs.ubot_body import OBSTACLE_COURSE, SLOPE_COURSE, STEP_COURSE, UBotBodyEnv
+from bioloco_gym.envs.ubot_model import LEG_NAMES, UBotDesign, robot_xml, standing_height
+from bioloco_gym.neural.kimura import TROT_WEIGHTS, KimuraParams, initial_state, kimura_step, outputs, turn_drive
+from bioloco_gym.neural.ubot_motor import (
+    HIP_OFFSET,
+    KNEE_OFFSET,
+    FlexorReflexParams,
+    completely_blocked,
+    flexor_reflex_rest,
+    flexor_reflex_step,
+    joint_targets,
+    knee_gate,
+    turn_signal,
+)
+
+PARAMS = KimuraParams()
+TROT = np.array([0.5, 0.5, 0.0])  # RF, LH, RH after LF
+
+
+def _network_lags(coupling: float, seed: int, seconds: float = 20.0, **kwargs) -> np.ndarray:
+    u, v = initial_state(4, np.random.default_rng(seed))
+    ys = []
+    for _ in range(int(seconds / 0.01)):
+        u, v = kimura_step(u, v, PARAMS, tonic=1.0, coupling=coupling, weights=TROT_WEIGHTS, duration=0.01, **kwargs)
+        ys.append(outputs(u, PARAMS)[0])
+    return crossing_phase_lags(np.array(ys)[-500:], 0.01)[1:]
+
+
+def _cyclic_error(lags: np.ndarray, target: np.ndarray) -> float:
+    d = np.abs(lags - target) % 1.0
+    return float(np.minimum(d, 1.0 - d).max())
+
+
+# ------------------------------------------------------------------------------------------------- oscillator
+def test_one_oscillator_alone_oscillates_and_its_j10_output_stays_still():
+    # Eq. 2 with Matsuoka's condition: a limit cycle without any input but the tonic one; m'1 = m'2 = 0 keeps J10 at 0.
+    u, v = initial_state(1)
+    trace, j10 = [], []
+    for _ in range(300):
+        u, v = kimura_step(u, v, PARAMS, tonic=1.0, coupling=0.0, weights=np.zeros((1, 1)), duration=0.01)
+        out, out_j10 = outputs(u, PARAMS)
+        trace.append(out[0])
+        j10.append(out_j10[0])
+    late = np.array(trace[100:])
+    assert np.ptp(late) > 0.8 and np.all(np.array(j10) == 0.0)
+    crossings = np.flatnonzero((late[:-1] < late.mean()) & (late[1:] >= late.mean()))
+    assert 0.4 < np.mean(np.diff(crossings)) * 0.01 < 0.8  # T_r 40 ms, T_a 0.3 s: a ~0.57 s cycle
+
+
+def test_the_step_is_pure_and_batched_over_envs():
+    u, v = initial_state(4, np.random.default_rng(0))
+    u0, v0 = u.copy(), v.copy()
+    one = kimura_step(u, v, PARAMS, tonic=1.0, coupling=0.1, weights=TROT_WEIGHTS, duration=0.05)
+    assert np.array_equal(u, u0) and np.array_equal(v, v0)
+    batch = kimura_step(
+        np.stack([u, u]), np.stack([v, v]), PARAMS, tonic=1.0, coupling=0.1, weights=TROT_WEIGHTS, duration=0.05
+    )
+    np.testing.assert_allclose(batch[0][1], one[0])
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_the_trot_network_reaches_a_trot_from_any_start(seed):
+    # Fig. 8: four oscillators "connected in a fully symmetrical manner" give the trot's phase interlock.
+    assert _cyclic_error(_network_lags(0.1, seed), TROT) < 0.05
+
+
+def test_uncoupled_oscillators_keep_whatever_phases_they_started_with():
+    # The mechanism off (a = 0): the same oscillators settle to no common pattern; their starts decide.
+    lags = np.array([_network_lags(0.0, seed) for seed in range(5)])
+    assert max(_cyclic_error(row, TROT) for row in lags) > 0.15
+    assert np.ptp(lags[:, 0]) > 0.2
+
+
+def test_the_turn_input_raises_one_sides_amplitude_and_lowers_the_others():
+    # Section IV.C: lambda S_turn into the left oscillators and -lambda S_turn into the right ones.
+    drive = turn_drive(-1.0, 0.5)  # S_turn = -1: turn left
+    assert np.array_equal(np.sign(drive), [-1, 1, -1, 1])
+    u, v = initial_state(4, np.random.default_rng(0))
+    ys = []
+    for _ in range(1500):
+        u, v = kimura_step(u, v, PARAMS, tonic=1.0, coupling=0.1, weights=TROT_WEIGHTS, drive=drive, duration=0.01)
+        ys.append(outputs(u, PARAMS)[0])
+    amplitude = np.ptp(np.array(ys)[-500:], axis=0)
+    assert amplitude[1] > 1.3 * amplitude[0] and amplitude[3] > 1.3 * amplitude[2]
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        {"mutual_inhibition": 5.0},  # above 1 + beta: no oscillation
+        {"m1_j10": 1.0, "m2_j10": 0.0},  # J10 would move against J00 (eq. 1)
+        {"m1_j10": 1.0, "m2_j10": 2.0},  # J10 moving, but with another ratio than J00
+        {"dt": 0.02},
+    ],
+)
+def test_oscillator_parameters_that_break_the_paper_raise(kwargs):
+    with pytest.raises(ValueError):
+        KimuraParams(**kwargs)
+
+
+# ---------------------------------------------------------------------------------------------- motor neurons
+def test_the_knee_gate_of_eq_3():
+    y = np.array([0.5, -0.5, 0.5, -0.5])
+    dy = np.array([0.1, 0.1, -0.1, -0.1])
+    assert np.array_equal(knee_gate(y, dy), [-1.0, 1.0, 0.0, 0.0])
+
+
+def test_the_knee_lifts_only_while_the_output_rises_and_the_ankle_keeps_the_foot_parallel():
+    y = np.full(4, 0.4)
+    rising = joint_targets(y, np.full(4, 0.1), hip_gain=0.4, knee_gain=1.0)
+    falling = joint_targets(y, np.full(4, -0.1), hip_gain=0.4, knee_gain=1.0)
+    assert np.allclose(falling[1], KNEE_OFFSET)  # stance: the knee at its offset
+    assert np.all(np.abs(rising[1]) > np.abs(KNEE_OFFSET))  # swing: every knee flexes further
+    for hip, knee, ankle in (rising, falling):
+        assert np.allclose(hip + knee + ankle, 0.0)  # eq. 5: the foot parallel to the torso
+    assert np.allclose(rising[0], HIP_OFFSET + 0.16)  # eq. 4: a_h y + offset_h
+
+
+def test_the_pose_neuron_lowers_the_front_and_raises_the_back_uphill():
+    # Table I: front knee -1.047 - K_k S_slope (more flexed), back knee 1.047 - K_k S_slope (straighter).
+    flat = joint_targets(np.zeros(4), np.zeros(4), hip_gain=0.4, knee_gain=1.0)
+    uphill = joint_targets(
+        np.zeros(4),
+        np.zeros(4),
+        hip_gain=0.4,
+        knee_gain=1.0,
+        slope_signal=0.2,
+        slope_hip_gain=1.0,
+        slope_knee_gain=2.0,
+    )
+    design = UBotDesign()
+    height = [
+        [standing_height(design, hip, knee) for hip, knee in zip(pose[0], pose[1], strict=True)]
+        for pose in (flat, uphill)
+    ]
+    assert height[1][0] < height[0][0] - 0.01 and height[1][2] > height[0][2]  # front lower, back higher
+
+
+def test_the_flexor_reflex_rises_by_a_cubic_holds_and_comes_down_after_t_without_a_touch():
+    params = FlexorReflexParams(rise_time=0.2, hold_time=0.5)
+    state = flexor_reflex_rest()
+    touch = np.array([True, False, False, False])
+    state, out = flexor_reflex_step(state, touch, 1.0, 0.6, params)
+    assert out[0] == 0.0
+    state, half = flexor_reflex_step(state, ~touch & touch, 1.1, 0.6, params)
+    assert half[0] == pytest.approx(0.3) and np.all(half[1:] == 0.0)  # the cubic's midpoint
+    state, up = flexor_reflex_step(state, ~touch & touch, 1.45, 0.6, params)
+    assert up[0] == pytest.approx(0.6)  # held while T has not passed since the touch
+    state, down_start = flexor_reflex_step(state, ~touch & touch, 1.5, 0.6, params)
+    state, down = flexor_reflex_step(state, ~touch & touch, 1.7, 0.6, params)
+    assert down_start[0] == pytest.approx(0.6) and down[0] == pytest.approx(0.0)
+
+
+def test_the_obstacle_avoidance_neuron_follows_the_seeds_rules():
+    # Section IV.C: B alone or B with C: turn left (-1); T with B: turn right (+1); nothing: straight on.
+    assert turn_signal(False, True, False) == -1.0
+    assert turn_signal(False, True, True) == -1.0
+    assert turn_signal(True, True, False) == 1.0
+    assert turn_signal(False, False, False) == 0.0
+    assert completely_blocked(True, True, True) and not completely_blocked(True, True, False)
+
+
+# ------------------------------------------------------------------------------------------------------ body
+@pytest.mark.parametrize("scene", ["flat", "step", "slope", "obstacle"])
+def test_the_ubot_quadruped_is_sixteen_modules_and_stands_without_warnings(scene):
+    # Section II: 16 modules, two joints each from -90 to 90 degrees; three modules a leg.
+    model = load_scene("ubot", scene, robot_xml())
+    design = UBotDesign()
+    torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+    assert model.body_subtreemass[torso] == pytest.approx(16 * design.module.mass)
+    assert model.nu == 24 and model.njnt == 1 + 24
+    assert np.allclose(model.jnt_range[1:], [[-np.pi / 2, np.pi / 2]] * 24)
+    env = UBotBodyEnv(terrain=scene)
+    env.reset(seed=0)
+    standing = env.joint_positions.copy()  # the walking posture of Table I
+    for _ in range(20):
+        env.begin_step()
+        for _ in range(env.clock.ticks_per_step):
+            env.tick(standing)
+        _, _, terminated, _, info = env.finish_step()
+    assert not terminated and info["foot_contact"].all()
+    assert sum(env.data.warning[w].number for w in range(len(env.data.warning))) == 0
+    assert env.data.xpos[torso, 2] > 0.8 * standing_height(design)
+
+
+def test_a_j10_target_against_its_j00_target_is_held_at_zero():
+    # Eq. 1: alpha_J10 alpha_J00 >= 0, the module's two halves never turn to opposite sides.
+    ctrl = np.zeros(24)
+    ctrl[0], ctrl[1] = 0.5, -0.3  # LF hip: J00 forward, J10 to the right: not allowed
+    ctrl[2], ctrl[3] = 0.5, 0.3  # LF knee: both positive: allowed
+    held = UBotBodyEnv.module_limits(ctrl)
+    assert held[1] == 0.0 and held[3] == 0.3 and ctrl[1] == -0.3
+
+
+def test_the_ankle_front_switch_reads_the_step_and_the_foot_switch_the_ground():
+    # Section IV.A: "the collision information is obtained through the touch switch at the front of the ankle joint
+    # module". Walking into the step without the reflex, a fore leg's front switch fires; on flat ground none does.
+    step = gym.make("BioLoco/UBot-v0", terrain="step", flexor_reflex=False, pose_reflex=False)
+    flat = gym.make("BioLoco/UBot-v0", flexor_reflex=False, pose_reflex=False)
+    for env, fires in ((step, True), (flat, False)):
+        policy = hand_tuned(env)
+        obs, _ = env.reset(seed=0)
+        front = []
+        for _ in range(200):
+            obs, *_, info = env.step(policy.predict(obs)[0])
+            front.append(info["front_switch"].copy())
+        front = np.array(front)
+        assert front[:, :2].any() == fires, env
+        assert not front[:, 2:].any() or fires
+        assert info["foot_contact"].any()
+
+
+def test_the_infrared_sensors_see_the_wall_ahead_and_nothing_on_open_ground():
+    env = UBotBodyEnv(terrain="obstacle")
+    env.reset(seed=0)
+    assert np.all(env.infrared == env.design.infrared_range)
+    env.data.qpos[0] = OBSTACLE_COURSE["face"] - 0.16 - 0.2  # the head's front 0.2 m from the wall
+    mujoco.mj_forward(env.model, env.data)
+    left, ahead, right = env.infrared
+    assert ahead == pytest.approx(0.2, abs=0.005) and left == env.design.infrared_range  # the way on is to the left
+    assert right == pytest.approx(0.2 / np.cos(np.radians(67.5)), abs=0.01)  # C, 67.5 degrees right, meets the wall
+
+
+def test_the_accelerometer_reads_the_tilt_of_gravity_as_the_robot_stands():
+    # Section IV.B: the acceleration sensor judges the tilt angle. Gravity turned 10 degrees backwards is a 10 degree
+    # uphill under the standing robot (it stands on its feet's friction); the filtered reading's tilt is 10 degrees.
+    env = UBotBodyEnv(terrain="flat")
+    angle = np.radians(10.0)
+    env.model.opt.gravity[:] = (-9.81 * np.sin(angle), 0.0, -9.81 * np.cos(angle))
+    env.reset(seed=0)
+    standing = env.joint_positions.copy()
+    readings = []
+    for _ in range(20):
+        env.begin_step()
+        for _ in range(env.clock.ticks_per_step):
+            env.tick(standing)
+            readings.append(env.acceleration.copy())
+        env.finish_step()
+    ax, _, az = np.mean(readings[50:], axis=0)
+    assert np.degrees(np.arctan2(ax, az)) == pytest.approx(10.0, abs=0.5)
+
+
+def test_the_scenes_are_the_courses_the_body_env_names():
+    def top_at(model, data, x: float) -> float:
+        geomid = np.zeros(1, dtype=np.int32)
+        return 2.0 - mujoco.mj_ray(
+            model, data, np.array([x, 0.0, 2.0]), np.array([0.0, 0.0, -1.0]), None, 1, -1, geomid
+        )
+
+    model = load_scene("ubot", "slope", robot_xml())
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    assert top_at(model, data, SLOPE_COURSE["ramp_up"] - 0.05) == pytest.approx(0.0, abs=1e-3)
+    assert top_at(model, data, SLOPE_COURSE["ramp_up"] + 0.4) == pytest.approx(0.4 * np.tan(np.radians(10)), abs=2e-3)
+    assert top_at(model, data, SLOPE_COURSE["plateau"] + 0.25) == pytest.approx(SLOPE_COURSE["height"], abs=2e-3)
+    assert top_at(model, data, SLOPE_COURSE["flat"] + 0.05) == pytest.approx(0.0, abs=1e-3)
+    model = load_scene("ubot", "step", robot_xml())
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    assert top_at(model, data, STEP_COURSE["face"] - 0.01) == pytest.approx(0.0, abs=1e-3)
+    assert top_at(model, data, STEP_COURSE["face"] + 0.01) == pytest.approx(STEP_COURSE["height"], abs=1e-3)
+
+
+def test_every_leg_is_named_in_the_contract_order():
+    assert LEG_NAMES == ("LF", "RF", "LH", "RH")
