@@ -11,7 +11,15 @@ from bioloco_gym.analysis.oscillators import crossing_phase_lags
 from bioloco_gym.envs.base import load_scene
 from bioloco_gym.envs.ubot_body import OBSTACLE_COURSE, SLOPE_COURSE, STEP_COURSE, UBotBodyEnv
 from bioloco_gym.envs.ubot_model import LEG_NAMES, UBotDesign, robot_xml, standing_height
-from bioloco_gym.neural.kimura import TROT_WEIGHTS, KimuraParams, initial_state, kimura_step, outputs, turn_drive
+from bioloco_gym.neural.kimura import (
+    TROT_WEIGHTS,
+    KimuraParams,
+    euler_reference,
+    initial_state,
+    kimura_step,
+    outputs,
+    turn_drive,
+)
 from bioloco_gym.neural.ubot_motor import (
     HIP_OFFSET,
     KNEE_OFFSET,
@@ -274,3 +282,16 @@ def test_the_scenes_are_the_courses_the_body_env_names():
 
 def test_every_leg_is_named_in_the_contract_order():
     assert LEG_NAMES == ("LF", "RF", "LH", "RH")
+
+
+def test_the_fused_update_is_eq_2_term_by_term():
+    # kimura_step folds eq. 2's linear terms into one matrix; the reference writes every term out.
+    rng = np.random.default_rng(3)
+    u, v = rng.uniform(-0.5, 1.0, (4, 2)), rng.uniform(0.0, 0.5, (4, 2))
+    drive = turn_drive(-1.0, 0.4)
+    fast = kimura_step(u, v, PARAMS, tonic=1.2, coupling=0.15, weights=TROT_WEIGHTS, drive=drive, duration=0.05)
+    ref = (u, v)
+    for _ in range(50):
+        ref = euler_reference(*ref, PARAMS, tonic=1.2, coupling=0.15, weights=TROT_WEIGHTS, drive=drive)
+    np.testing.assert_allclose(fast[0], ref[0], atol=1e-12)
+    np.testing.assert_allclose(fast[1], ref[1], atol=1e-12)

@@ -20,12 +20,14 @@ the J10 output must either stay at zero (m'_1 = m'_2 = 0) or move with J00 (m_1 
 
 State: (..., N, 2) arrays u and v, columns (extensor, flexor), any leading batch axes (envs), N oscillators. The
 step is pure and integrates by explicit Euler at ``dt`` (T_r = 40 ms here against a 1 ms step: the Matsuoka
-oscillator is not stiff; ../shared/reference/controllers.md section 6).
+oscillator is not stiff; ../shared/reference/controllers.md section 6); :func:`euler_reference` is eq. 2 written
+out term by term, the check of the fused update.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -102,6 +104,27 @@ def turn_drive(turn_signal: float, gain: float) -> np.ndarray:
     return (gain * turn_signal) * TURN_SIDE
 
 
+@lru_cache(maxsize=32)
+def _update_matrix(params: KimuraParams, coupling: float, weights: bytes, n: int) -> np.ndarray:
+    """The transposed matrix of one Euler step of eq. 2 on w = (u, v, y), each (n x 2) flattened: (6n, 4n).
+
+    u' = (1 - r) u + r a (W x I2) u - r beta v - r w_0 S y + r c and v' = (1 - q) v + q y, with r = dt / T_r,
+    q = dt / T_a and S swapping each oscillator's extensor and flexor (c, the constant inputs, is added apart).
+    """
+    r, q = params.dt / params.rise_time, params.dt / params.adaptation_time
+    m = 2 * n
+    eye = np.eye(m)
+    coupled = np.kron(np.frombuffer(weights).reshape(n, n), np.eye(2))
+    swap = np.kron(np.eye(n), np.array([[0.0, 1.0], [1.0, 0.0]]))
+    step = np.zeros((2 * m, 3 * m))
+    step[:m, :m] = (1.0 - r) * eye + (r * coupling) * coupled
+    step[:m, m : 2 * m] = -r * params.adaptation_gain * eye
+    step[:m, 2 * m :] = -r * params.mutual_inhibition * swap
+    step[m:, m : 2 * m] = (1.0 - q) * eye
+    step[m:, 2 * m :] = q * eye
+    return np.ascontiguousarray(step.T)
+
+
 def kimura_step(
     u: np.ndarray,
     v: np.ndarray,
@@ -115,6 +138,9 @@ def kimura_step(
     duration: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Integrate eq. 2 for ``duration`` seconds; returns the new (u, v) (inputs are not modified).
+
+    Explicit Euler at ``params.dt``, every neuron from the same state; the linear terms of a step are one matrix
+    (cached per parameters, coupling and network), so a substep is four numpy calls on the whole network.
 
     Args:
         u: (..., N, 2) inner states (extensor, flexor).
@@ -130,18 +156,45 @@ def kimura_step(
     steps = int(round(duration / params.dt))
     if steps < 1 or abs(steps * params.dt - duration) > 1e-9:
         raise ValueError(f"duration must be a positive multiple of dt = {params.dt} s, got {duration}")
-    rise = params.dt / params.rise_time
-    adapt = params.dt / params.adaptation_time
-    coupled = coupling * np.asarray(weights, dtype=float)
-    constant = tonic + np.asarray(feed, dtype=float) + np.asarray(drive, dtype=float)[..., None]
-    w0, beta = params.mutual_inhibition, params.adaptation_gain
-    u, v = u.copy(), v.copy()
+    batch, n = u.shape[:-2], u.shape[-2]
+    m = 2 * n
+    step_t = _update_matrix(params, float(coupling), np.asarray(weights, dtype=float).tobytes(), n)
+    constant = np.zeros(batch + (2 * m,))
+    inputs = tonic + np.asarray(feed, dtype=float) + np.asarray(drive, dtype=float)[..., None]
+    constant[..., :m] = (params.dt / params.rise_time) * np.broadcast_to(inputs, u.shape).reshape(batch + (m,))
+    w = np.empty(batch + (3 * m,))
+    w[..., :m] = u.reshape(batch + (m,))
+    w[..., m : 2 * m] = v.reshape(batch + (m,))
+    z = np.empty(batch + (2 * m,))
     for _ in range(steps):
-        y = np.maximum(u, 0.0)
-        du = -u - w0 * y[..., ::-1] - beta * v + constant + coupled @ u
-        v += adapt * (y - v)
-        u += rise * du
-    return u, v
+        np.maximum(w[..., :m], 0.0, out=w[..., 2 * m :])
+        np.matmul(w, step_t, out=z)
+        z += constant
+        w[..., : 2 * m] = z
+    return w[..., :m].reshape(u.shape), w[..., m : 2 * m].reshape(v.shape)
+
+
+def euler_reference(
+    u: np.ndarray,
+    v: np.ndarray,
+    params: KimuraParams,
+    *,
+    tonic: float,
+    coupling: float,
+    weights: np.ndarray,
+    drive: np.ndarray | float = 0.0,
+) -> tuple[np.ndarray, np.ndarray]:
+    """One Euler step of eq. 2 as the paper writes it, term by term (a check; :func:`kimura_step` is the fast form)."""
+    y = np.maximum(u, 0.0)
+    du = (
+        -u
+        - params.mutual_inhibition * y[..., ::-1]
+        - params.adaptation_gain * v
+        + tonic
+        + np.asarray(drive, dtype=float)[..., None]
+        + coupling * (np.asarray(weights) @ u)
+    )
+    return u + (params.dt / params.rise_time) * du, v + (params.dt / params.adaptation_time) * (y - v)
 
 
 def outputs(u: np.ndarray, params: KimuraParams) -> tuple[np.ndarray, np.ndarray]:

@@ -124,8 +124,10 @@ def flexor_reflex_step(
     ``params.rise_time``; a unit that is up and has had no touch for ``params.hold_time`` starts a cubic down to 0.
     The output (rad) is the knee's extra flexion w_k S_k.
     """
-    level = _cubic(state, time, params.rise_time)
     touched = np.asarray(touched, dtype=bool)
+    if not touched.any() and not state.end_level.any() and (time - state.ramp_start >= params.rise_time).all():
+        return state, np.zeros_like(state.end_level)  # every unit down and still: the walking gait's usual tick
+    level = _cubic(state, time, params.rise_time)
     last_touch = np.where(touched, time, state.last_touch)
     going_up = state.end_level > 0.0
     start_up = touched & ~going_up
