@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from bioloco_gym.analysis.criteria import TROT, alternates, is_pace, is_pronk, is_trot
-from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic
+from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic, ubot
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
 HALF = {"timestep_divisor": 2}
@@ -52,3 +52,17 @@ def test_mlcpg_trot_holds_at_half_the_timestep():
     # Measured: 0.159 against 0.146 m/s (seed 0; seeds 0-3 +4-9 %), strides 0.39 and 0.40 s.
     assert mlcpg.speed(run) == pytest.approx(mlcpg.speed(shipped), rel=0.1)
     assert half.period == pytest.approx(report.period, rel=0.05)
+
+
+def test_ubot_trot_wall_and_hill_hold_at_half_the_timestep():
+    shipped, report = ubot.ubot_run(0)
+    run, half = ubot.ubot_run(0, **HALF)
+    assert not run.fallen and is_trot(half), half
+    # Measured (seed 0): 0.250 against 0.247 m/s; the wall passed (5.76 m); ramp pitch 7.3 / -8.6 against 7.1 / -8.4.
+    assert ubot.speed(run) == pytest.approx(ubot.speed(shipped), rel=0.05)
+    assert half.period == pytest.approx(report.period, rel=0.02)
+    wall, _ = ubot.ubot_run(0, terrain="obstacle", **HALF)
+    assert ubot.crossed(wall, ubot.WALL_CLEARED_X)
+    hill, _ = ubot.ubot_run(0, terrain="slope", **HALF)
+    shipped_hill, _ = ubot.ubot_run(0, terrain="slope")
+    np.testing.assert_allclose(ubot.ramp_pitch(hill), ubot.ramp_pitch(shipped_hill), atol=0.5)

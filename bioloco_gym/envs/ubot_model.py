@@ -127,7 +127,7 @@ def _leg_xml(leg: str, spec: UBotModule, servo: ModuleServo) -> str:
         f'<site name="{leg}_sole" type="box" size="{h + 0.002} {h + 0.002} 0.006" pos="0 0 {-h}" rgba="0 0 0 0"/>'
         f'<site name="{leg}_front_lower" type="box" size="{0.5 * h + 0.003} {h + 0.002} {0.5 * h - 0.005}"'
         f' pos="{0.5 * h + 0.003} 0 {0.005 - 0.5 * h}"'
-        f' rgba="1 0 0 0.3"/>'
+        f' rgba="1 0 0 0"/>'
     )
     # The front switch: the front half of the ankle module, its faces and edges (what meets a step first), but the
     # bottom 10 mm (the sole's edge, on the ground in every stance). The module's upper half rides on the knee's
@@ -136,7 +136,7 @@ def _leg_xml(leg: str, spec: UBotModule, servo: ModuleServo) -> str:
     front_upper = (
         f'<site name="{leg}_front_upper" type="box" size="0.006 {h + 0.002} {0.5 * h - 0.003}"'
         f' pos="{h} 0 {0.003 - 1.5 * h}"'
-        f' rgba="1 0 0 0.3"/>'
+        f' rgba="1 0 0 0"/>'
     )
     return f"""
       <body name="{leg}_hip" pos="{x} {y} 0">

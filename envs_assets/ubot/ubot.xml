@@ -25,10 +25,10 @@
         <geom class="module" type="box" size="0.04 0.04 0.04" pos="0 0 -0.04" mass="0.25"/>
         <body name="LF_knee" pos="0 0 -0.08">
           <joint name="LF_knee_j00" axis="0 -1 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/><joint name="LF_knee_j10" axis="1 0 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/>
-          <geom class="module" type="box" size="0.04 0.04 0.04" pos="0 0 -0.04" mass="0.25"/><site name="LF_front_upper" type="box" size="0.006 0.042 0.017" pos="0.04 0 -0.056999999999999995" rgba="1 0 0 0.3"/>
+          <geom class="module" type="box" size="0.04 0.04 0.04" pos="0 0 -0.04" mass="0.25"/><site name="LF_front_upper" type="box" size="0.006 0.042 0.017" pos="0.04 0 -0.056999999999999995" rgba="1 0 0 0"/>
           <body name="LF_ankle" pos="0 0 -0.08">
             <joint name="LF_ankle_j00" axis="0 -1 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/><joint name="LF_ankle_j10" axis="1 0 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/>
-            <geom name="LF_foot" class="foot" type="box" size="0.04 0.04 0.02" pos="0 0 -0.02" mass="0.125"/><site name="LF_sole" type="box" size="0.042 0.042 0.006" pos="0 0 -0.04" rgba="0 0 0 0"/><site name="LF_front_lower" type="box" size="0.023 0.042 0.015" pos="0.023 0 -0.015" rgba="1 0 0 0.3"/>
+            <geom name="LF_foot" class="foot" type="box" size="0.04 0.04 0.02" pos="0 0 -0.02" mass="0.125"/><site name="LF_sole" type="box" size="0.042 0.042 0.006" pos="0 0 -0.04" rgba="0 0 0 0"/><site name="LF_front_lower" type="box" size="0.023 0.042 0.015" pos="0.023 0 -0.015" rgba="1 0 0 0"/>
           </body>
         </body>
       </body>
@@ -37,10 +37,10 @@
         <geom class="module" type="box" size="0.04 0.04 0.04" pos="0 0 -0.04" mass="0.25"/>
         <body name="RF_knee" pos="0 0 -0.08">
           <joint name="RF_knee_j00" axis="0 -1 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/><joint name="RF_knee_j10" axis="1 0 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/>
-          <geom class="module" type="box" size="0.04 0.04 0.04" pos="0 0 -0.04" mass="0.25"/><site name="RF_front_upper" type="box" size="0.006 0.042 0.017" pos="0.04 0 -0.056999999999999995" rgba="1 0 0 0.3"/>
+          <geom class="module" type="box" size="0.04 0.04 0.04" pos="0 0 -0.04" mass="0.25"/><site name="RF_front_upper" type="box" size="0.006 0.042 0.017" pos="0.04 0 -0.056999999999999995" rgba="1 0 0 0"/>
           <body name="RF_ankle" pos="0 0 -0.08">
             <joint name="RF_ankle_j00" axis="0 -1 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/><joint name="RF_ankle_j10" axis="1 0 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/>
-            <geom name="RF_foot" class="foot" type="box" size="0.04 0.04 0.02" pos="0 0 -0.02" mass="0.125"/><site name="RF_sole" type="box" size="0.042 0.042 0.006" pos="0 0 -0.04" rgba="0 0 0 0"/><site name="RF_front_lower" type="box" size="0.023 0.042 0.015" pos="0.023 0 -0.015" rgba="1 0 0 0.3"/>
+            <geom name="RF_foot" class="foot" type="box" size="0.04 0.04 0.02" pos="0 0 -0.02" mass="0.125"/><site name="RF_sole" type="box" size="0.042 0.042 0.006" pos="0 0 -0.04" rgba="0 0 0 0"/><site name="RF_front_lower" type="box" size="0.023 0.042 0.015" pos="0.023 0 -0.015" rgba="1 0 0 0"/>
           </body>
         </body>
       </body>
@@ -49,10 +49,10 @@
         <geom class="module" type="box" size="0.04 0.04 0.04" pos="0 0 -0.04" mass="0.25"/>
         <body name="LH_knee" pos="0 0 -0.08">
           <joint name="LH_knee_j00" axis="0 -1 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/><joint name="LH_knee_j10" axis="1 0 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/>
-          <geom class="module" type="box" size="0.04 0.04 0.04" pos="0 0 -0.04" mass="0.25"/><site name="LH_front_upper" type="box" size="0.006 0.042 0.017" pos="0.04 0 -0.056999999999999995" rgba="1 0 0 0.3"/>
+          <geom class="module" type="box" size="0.04 0.04 0.04" pos="0 0 -0.04" mass="0.25"/><site name="LH_front_upper" type="box" size="0.006 0.042 0.017" pos="0.04 0 -0.056999999999999995" rgba="1 0 0 0"/>
           <body name="LH_ankle" pos="0 0 -0.08">
             <joint name="LH_ankle_j00" axis="0 -1 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/><joint name="LH_ankle_j10" axis="1 0 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/>
-            <geom name="LH_foot" class="foot" type="box" size="0.04 0.04 0.02" pos="0 0 -0.02" mass="0.125"/><site name="LH_sole" type="box" size="0.042 0.042 0.006" pos="0 0 -0.04" rgba="0 0 0 0"/><site name="LH_front_lower" type="box" size="0.023 0.042 0.015" pos="0.023 0 -0.015" rgba="1 0 0 0.3"/>
+            <geom name="LH_foot" class="foot" type="box" size="0.04 0.04 0.02" pos="0 0 -0.02" mass="0.125"/><site name="LH_sole" type="box" size="0.042 0.042 0.006" pos="0 0 -0.04" rgba="0 0 0 0"/><site name="LH_front_lower" type="box" size="0.023 0.042 0.015" pos="0.023 0 -0.015" rgba="1 0 0 0"/>
           </body>
         </body>
       </body>
@@ -61,10 +61,10 @@
         <geom class="module" type="box" size="0.04 0.04 0.04" pos="0 0 -0.04" mass="0.25"/>
         <body name="RH_knee" pos="0 0 -0.08">
           <joint name="RH_knee_j00" axis="0 -1 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/><joint name="RH_knee_j10" axis="1 0 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/>
-          <geom class="module" type="box" size="0.04 0.04 0.04" pos="0 0 -0.04" mass="0.25"/><site name="RH_front_upper" type="box" size="0.006 0.042 0.017" pos="0.04 0 -0.056999999999999995" rgba="1 0 0 0.3"/>
+          <geom class="module" type="box" size="0.04 0.04 0.04" pos="0 0 -0.04" mass="0.25"/><site name="RH_front_upper" type="box" size="0.006 0.042 0.017" pos="0.04 0 -0.056999999999999995" rgba="1 0 0 0"/>
           <body name="RH_ankle" pos="0 0 -0.08">
             <joint name="RH_ankle_j00" axis="0 -1 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/><joint name="RH_ankle_j10" axis="1 0 0" range="-1.57080 1.57080" damping="0.05" armature="0.002"/>
-            <geom name="RH_foot" class="foot" type="box" size="0.04 0.04 0.02" pos="0 0 -0.02" mass="0.125"/><site name="RH_sole" type="box" size="0.042 0.042 0.006" pos="0 0 -0.04" rgba="0 0 0 0"/><site name="RH_front_lower" type="box" size="0.023 0.042 0.015" pos="0.023 0 -0.015" rgba="1 0 0 0.3"/>
+            <geom name="RH_foot" class="foot" type="box" size="0.04 0.04 0.02" pos="0 0 -0.02" mass="0.125"/><site name="RH_sole" type="box" size="0.042 0.042 0.006" pos="0 0 -0.04" rgba="0 0 0 0"/><site name="RH_front_lower" type="box" size="0.023 0.042 0.015" pos="0.023 0 -0.015" rgba="1 0 0 0"/>
           </body>
         </body>
       </body>
