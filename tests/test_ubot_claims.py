@@ -50,14 +50,24 @@ def test_the_infrared_sensors_turn_the_robot_round_the_wall(seed):
 
 
 @pytest.mark.parametrize("seed", SEEDS)
-def test_the_pose_neuron_levels_the_torso_up_and_down_the_hill(seed):
-    # Section IV.B, Table II: uphill "front low back high", downhill "front high back low". The torso's pitch on
-    # the 10 degree ramps is measured with the pose-sensing neuron and without it; both runs cross the hill.
-    with_it, without = with_and_without(seed, "slope", "pose_reflex")
-    (up, down), (up_off, down_off) = ramp_pitch(with_it), ramp_pitch(without)
-    assert up < up_off - 1.5 and down > down_off + 1.5, (up, down, up_off, down_off)
-    assert up_off > 8.0 and down_off < -9.0  # without it the torso lies along the ramp
-    assert crossed(with_it, SLOPE_COURSE["flat"]) and crossed(without, SLOPE_COURSE["flat"])
+def test_the_pose_neuron_carries_the_robot_over_the_hill_with_its_torso_levelled(seed):
+    # Section IV.B, Table II: on a slope "front low back high" uphill and "front high back low" downhill. On the 15
+    # degree ramps the torso stays about 5 degrees more level than the ramp, and the robot crosses the hill.
+    run, _ = with_and_without(seed, "slope", "pose_reflex")
+    up, down = ramp_pitch(run)
+    assert crossed(run, SLOPE_COURSE["flat"]), furthest_x(run)
+    assert up < 12.0 and down > -14.0, (up, down)
+
+
+def test_without_the_pose_neuron_the_torso_lies_along_the_ramps():
+    # The mechanism off: the torso pitches as steeply as the 15 degree ramps or more (measured 16-18 degrees up, 16-17
+    # down, at both timesteps). Two of the four seeds also tip over at the shipped timestep, none at half of it: a
+    # result at a threshold, so not asserted (README, "Timestep convergence").
+    for seed in SEEDS:
+        run = with_and_without(seed, "slope", "pose_reflex")[1]
+        up, down = ramp_pitch(run)
+        assert up > 15.0 or run.fallen, up
+        assert not crossed(run, SLOPE_COURSE["flat"]) or down < -15.0, down
 
 
 @pytest.mark.xfail(

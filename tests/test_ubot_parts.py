@@ -270,7 +270,7 @@ def test_the_scenes_are_the_courses_the_body_env_names():
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     assert top_at(model, data, SLOPE_COURSE["ramp_up"] - 0.05) == pytest.approx(0.0, abs=1e-3)
-    assert top_at(model, data, SLOPE_COURSE["ramp_up"] + 0.4) == pytest.approx(0.4 * np.tan(np.radians(10)), abs=2e-3)
+    assert top_at(model, data, SLOPE_COURSE["ramp_up"] + 0.4) == pytest.approx(0.4 * np.tan(np.radians(15)), abs=2e-3)
     assert top_at(model, data, SLOPE_COURSE["plateau"] + 0.25) == pytest.approx(SLOPE_COURSE["height"], abs=2e-3)
     assert top_at(model, data, SLOPE_COURSE["flat"] + 0.05) == pytest.approx(0.0, abs=1e-3)
     model = load_scene("ubot", "step", robot_xml())

@@ -216,8 +216,9 @@ CONDITIONS: dict[str, list[Condition]] = {
             name="slope/pose_reflex",
             kwargs={"terrain": "slope"},
             paper={"source": "seed 003 section IV.B, Table II: attitude adjustment up and down"},
+            min_seconds=50.0,
         ),
-        Condition(name="slope/no_pose_reflex", kwargs={"terrain": "slope", "pose_reflex": False}),
+        Condition(name="slope/no_pose_reflex", kwargs={"terrain": "slope", "pose_reflex": False}, min_seconds=50.0),
         Condition(
             name="obstacle/avoidance",
             kwargs={"terrain": "obstacle"},

@@ -282,9 +282,10 @@ def ubot_report() -> Iterator[str]:
     for seed in (0, 1, 2, 3):
         on, off = ubot.with_and_without(seed, "slope", "pose_reflex")
         yield (
-            f"hill, seed {seed}: torso pitch on the ramps up, down (deg, nose up +) with the pose neuron "
+            f"hill 15 deg, seed {seed}: torso pitch on the ramps up, down (deg, nose up +) with the pose neuron "
             f"{_fmt(ubot.ramp_pitch(on), 1)}, without {_fmt(ubot.ramp_pitch(off), 1)}; crossed "
-            f"{ubot.crossed(on, ubot.SLOPE_COURSE['flat'])}, {ubot.crossed(off, ubot.SLOPE_COURSE['flat'])}"
+            f"{ubot.crossed(on, ubot.SLOPE_COURSE['flat'])} at {time_at_x(on, ubot.SLOPE_COURSE['flat']):.1f} s, "
+            f"{ubot.crossed(off, ubot.SLOPE_COURSE['flat'])}; fell {on.fallen}, {off.fallen}"
         )
     for seed in (0, 1, 2, 3):
         cases = {

@@ -23,6 +23,8 @@ from bioloco_gym.envs.ubot_body import OBSTACLE_COURSE, SLOPE_COURSE, STEP_COURS
 ENV_ID = "BioLoco/UBot-v0"
 #: A run's length: the step, hill and wall scenes take 15-25 s to cross at the trot's speed.
 RUN_S = 30.0
+#: A run over the hill: it takes 32-36 s with the pose neuron (which slows the climb), 18 s without.
+HILL_S = 50.0
 #: The gait and the speed are read over the last 10 s (16 strides).
 WINDOW_S = 10.0
 #: Past this torso x the whole robot is on the step (the hind hips 0.12 m behind the torso's centre, and margin).
@@ -40,7 +42,10 @@ def ubot_run(seed: int = 0, seconds: float = RUN_S, **kwargs: Any) -> tuple[Roll
 
 
 def with_and_without(seed: int, terrain: str, mechanism: str, **kwargs: Any) -> tuple[Rollout, Rollout]:
-    """Runs on ``terrain`` with the controller keyword ``mechanism`` on and off (the rest as ``kwargs``)."""
+    """Runs on ``terrain`` with the controller keyword ``mechanism`` on and off (the rest as ``kwargs``; the hill's
+    runs last :data:`HILL_S`)."""
+    if terrain == "slope":
+        kwargs.setdefault("seconds", HILL_S)
     on = ubot_run(seed, terrain=terrain, **kwargs)[0]
     off = ubot_run(seed, terrain=terrain, **{mechanism: False, **kwargs})[0]
     return on, off
@@ -66,10 +71,11 @@ def ramp_pitch(run: Rollout) -> tuple[float, float]:
     """Mean torso pitch (degrees, nose up +) while the torso is on the ramp up and on the ramp down.
 
     Only the ramps' middles count (from 0.3 m past a ramp's foot or top to 0.1 m before its end), where the whole
-    robot stands on the incline. NaN for a ramp the robot never reached.
+    robot stands on the incline, and not in the last second before a fall (the tipping over). NaN for a ramp the robot never reached.
     """
-    x = run.infos["torso_x"]
-    nose_up = -np.degrees(run.infos["pitch"])
+    standing = len(run.infos["torso_x"]) - (int(round(1.0 / run.step_dt)) if run.fallen else 0)  # the tipping
+    x = run.infos["torso_x"][:standing]
+    nose_up = -np.degrees(run.infos["pitch"][:standing])
     up = (x > SLOPE_COURSE["ramp_up"] + 0.3) & (x < SLOPE_COURSE["plateau"] - 0.1)
     down = (x > SLOPE_COURSE["ramp_down"] + 0.3) & (x < SLOPE_COURSE["flat"] - 0.1)
     return (

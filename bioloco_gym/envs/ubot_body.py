@@ -41,7 +41,7 @@ Clocks: physics 2 ms (implicitfast); sensors sampled every 5 substeps (10 ms); c
 50 ms.
 
 Arguments: ``terrain`` (``"flat"``; ``"step"``: a 40 mm step up at x = 0.6 m, :data:`STEP_COURSE`; ``"slope"``: up
-and down a 10 degree hill, :data:`SLOPE_COURSE`; ``"obstacle"``: a wall across the path at x = 1.2 m, open on the
+and down a 15 degree hill, :data:`SLOPE_COURSE`; ``"obstacle"``: a wall across the path at x = 1.2 m, open on the
 left, :data:`OBSTACLE_COURSE`), ``design`` (a :class:`~bioloco_gym.envs.ubot_model.UBotDesign`, or ``"default"``),
 ``switch_threshold_n`` (N), ``target_speed``, ``render_mode``, ``reset_noise_scale``, ``push``, ``timestep_divisor``
 (every body's).
@@ -69,8 +69,8 @@ CLOCK = Clock(substeps_per_sample=5, samples_per_tick=1, ticks_per_step=5)
 #: The ``step`` scene: where the step's face stands along x and its height, m.
 STEP_COURSE = {"face": 0.6, "height": 0.04}
 #: The ``slope`` scene along x, m: the ramp up starts, the plateau starts, the ramp down starts and ends; the
-#: plateau's height (10 degrees over 0.8 m of ramp).
-SLOPE_COURSE = {"ramp_up": 0.6, "plateau": 1.3878, "ramp_down": 1.8878, "flat": 2.6757, "height": 0.1389}
+#: plateau's height (15 degrees over 0.8 m of ramp).
+SLOPE_COURSE = {"ramp_up": 0.6, "plateau": 1.3727, "ramp_down": 1.8727, "flat": 2.6455, "height": 0.2071}
 #: The ``obstacle`` scene: the wall's near face along x, and the lateral extent it blocks (y from -1 to ``open_y``).
 OBSTACLE_COURSE = {"face": 1.2, "open_y": 0.15}
 
