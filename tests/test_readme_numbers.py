@@ -9,7 +9,8 @@ from pathlib import Path
 import pytest
 
 from bioloco_gym.analysis.criteria import is_trot
-from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic
+from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic, ubot
+from bioloco_gym.claims.runs import furthest_x
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
 README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
@@ -97,3 +98,13 @@ def test_pneumatic_pace_roll_and_load_estimate():
 def test_mlcpg_flat_speed_range():
     speeds = [mlcpg.speed(mlcpg.mlcpg_run(seed)[0]) for seed in range(4)]
     _in_readme(f"**{min(speeds):.3f}-{max(speeds):.3f} m/s**, 60 s, seeds 0-3")
+
+
+def test_ubot_trot_speed_wall_and_hill():
+    speeds = [ubot.speed(ubot.ubot_run(seed)[0]) for seed in range(4)]
+    _in_readme(f"**{min(speeds):.3f}-{max(speeds):.3f} m/s**")
+    walls = [furthest_x(ubot.with_and_without(seed, "obstacle", "obstacle_avoidance")[0]) for seed in range(4)]
+    _in_readme(f"**furthest x {min(walls):.2f}-{max(walls):.2f} m**")
+    pitch = [ubot.ramp_pitch(ubot.with_and_without(seed, "slope", "pose_reflex")[0]) for seed in range(4)]
+    up, down = sorted(p[0] for p in pitch), sorted(p[1] for p in pitch)
+    _in_readme(f"**{up[0]:.1f}-{up[-1]:.1f}° up and −{-down[-1]:.1f} to −{-down[0]:.1f}° down**")
