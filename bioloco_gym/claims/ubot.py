@@ -42,8 +42,10 @@ def ubot_run(seed: int = 0, seconds: float = RUN_S, **kwargs: Any) -> tuple[Roll
 
 
 def with_and_without(seed: int, terrain: str, mechanism: str, **kwargs: Any) -> tuple[Rollout, Rollout]:
-    """Runs on ``terrain`` with the controller keyword ``mechanism`` on and off (the rest as ``kwargs``; the hill's
-    runs last :data:`HILL_S`)."""
+    """Runs on ``terrain`` with the controller keyword ``mechanism`` on and off (the rest as ``kwargs``).
+
+    The hill's runs last :data:`HILL_S` unless ``kwargs`` say otherwise.
+    """
     if terrain == "slope":
         kwargs.setdefault("seconds", HILL_S)
     on = ubot_run(seed, terrain=terrain, **kwargs)[0]
@@ -71,7 +73,8 @@ def ramp_pitch(run: Rollout) -> tuple[float, float]:
     """Mean torso pitch (degrees, nose up +) while the torso is on the ramp up and on the ramp down.
 
     Only the ramps' middles count (from 0.3 m past a ramp's foot or top to 0.1 m before its end), where the whole
-    robot stands on the incline, and not in the last second before a fall (the tipping over). NaN for a ramp the robot never reached.
+    robot stands on the incline, and not in the last second before a fall (the tipping over). NaN for a ramp the
+    robot never reached.
     """
     standing = len(run.infos["torso_x"]) - (int(round(1.0 / run.step_dt)) if run.fallen else 0)  # the tipping
     x = run.infos["torso_x"][:standing]

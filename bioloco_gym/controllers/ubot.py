@@ -21,8 +21,8 @@ name                   range         unit     meaning
 ``tonic_input``        0.5 - 2.0     1        u_e of eq. 2 (the oscillators' energy: their amplitude)
 ``coupling``           0.0 - 0.3     1        a of eq. 2, the trot network's strength
 ``reflex_lift``        0.0 - 0.8     rad      Delta h of the flexor reflex (section IV.A)
-``slope_hip_gain``     -1.0 - 1.0    rad/rad  K K_h of Table I (hip offset per rad of tilt)
-``slope_knee_gain``    -1.0 - 1.0    rad/rad  K K_k of Table I (knee offset per rad of tilt)
+``slope_hip_gain``     -3.0 - 3.0    rad/rad  K K_h of Table I (hip offset per rad of tilt)
+``slope_knee_gain``    -3.0 - 3.0    rad/rad  K K_k of Table I (knee offset per rad of tilt)
 ``turn_gain``          0.0 - 1.0     1        lambda of section IV.C (oscillator drive per unit S_turn)
 =====================  ============  =======  ==========================================================
 
