@@ -53,3 +53,13 @@ def test_mlcpg_reference_run_trots_faster_than_hand_tuned_without_falls():
     learned = summarise(evaluate_policy("BioLoco/MLCPGQuadruped-v0", policy_for(env, "ppo_mlcpg"), seeds=seeds))
     assert learned["fall_rate"] == 0.0 and learned["label"] == "trot"
     assert learned["speed"] >= 2.0 * hand["speed"]
+
+
+def test_ubot_reference_run_walks_faster_than_hand_tuned_without_falls():
+    # agents/ppo_ubot (200 k steps): 0.383 against 0.240 m/s over 4 seeds (card), an irregular gait, no falls.
+    env = gym.make("BioLoco/UBot-v0")
+    seeds = (0,)
+    hand = summarise(evaluate_policy("BioLoco/UBot-v0", policy_for(env, "hand-tuned"), seeds=seeds))
+    learned = summarise(evaluate_policy("BioLoco/UBot-v0", policy_for(env, "ppo_ubot"), seeds=seeds))
+    assert learned["fall_rate"] == 0.0
+    assert learned["speed"] >= 1.3 * hand["speed"]
