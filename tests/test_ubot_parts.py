@@ -295,3 +295,20 @@ def test_the_fused_update_is_eq_2_term_by_term():
         ref = euler_reference(*ref, PARAMS, tonic=1.2, coupling=0.15, weights=TROT_WEIGHTS, drive=drive)
     np.testing.assert_allclose(fast[0], ref[0], atol=1e-12)
     np.testing.assert_allclose(fast[1], ref[1], atol=1e-12)
+
+
+@pytest.mark.parametrize(("terrain", "indices"), [("step", range(31, 35)), ("obstacle", range(35, 38))])
+def test_the_event_observations_read_their_events_in_their_scenes(terrain, indices):
+    # The contract's no-constant-observation test exempts these elements on open ground (event_observations); in
+    # the scene made for them each changes: the ankle-front switches at the step, the infrared ranges at the wall.
+    env = gym.make("BioLoco/UBot-v0", terrain=terrain, pose_reflex=False)
+    assert set(indices) <= set(env.unwrapped.event_observations)
+    policy = hand_tuned(env)
+    obs, _ = env.reset(seed=0)
+    trace = []
+    for _ in range(300):
+        obs, *_ = env.step(policy.predict(obs)[0])
+        trace.append(obs[list(indices)])
+    moved = np.ptp(np.array(trace), axis=0) > 0
+    # At the step the fore legs' switches; at the wall B (ahead) and C (right, where the wall runs on).
+    assert moved[:2].all() if terrain == "step" else moved[1:].all(), moved
