@@ -29,8 +29,8 @@ MAX_EPISODE_STEPS: dict[str, int] = {
     "BioLoco/PneumaticQuadrupedBody-v0": 600,
     "BioLoco/MLCPGQuadruped-v0": 1800,  # 90 s of 50 ms steps: over the hill takes 65-80 s (model card)
     "BioLoco/MLCPGQuadrupedBody-v0": 1800,
-    "BioLoco/UBot-v0": 1200,  # 60 s of 50 ms steps: the step, hill and wall scenes take 15-40 s (model card)
-    "BioLoco/UBotBody-v0": 1200,
+    "BioLoco/UBot-v0": 2400,  # 120 s of 50 ms steps: one feature takes 15-35 s, the whole course ~50 s (model card)
+    "BioLoco/UBotBody-v0": 2400,
     "BioLoco/DACBOT-v0": 3000,  # 150 s: the paper's runs learn for ~40 s and fail the sensors at ~110 s
 }
 

@@ -7,8 +7,12 @@ import pytest
 from bioloco_gym.analysis.criteria import is_trot
 from bioloco_gym.claims.runs import furthest_x
 from bioloco_gym.claims.ubot import (
+    COURSE_MARKS,
+    COURSE_S,
     STEP_CLEARED_X,
     WALL_CLEARED_X,
+    course_run,
+    course_times,
     cpg_lags,
     crossed,
     ramp_pitch,
@@ -94,3 +98,27 @@ def test_the_flexor_reflex_fires_at_the_step_and_lifts_only_the_legs_that_touche
     at_step = np.max(step.infos["reflex"], axis=0)
     assert np.all(at_step[:2] == pytest.approx(0.5)), at_step
     assert not np.any(flat.infos["reflex"])
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (model card, 'Status'): over the course (the step, the 15 degree hill and the wall in a row, "
+    "120 s) the whole network gets past all three in 2 of 4 seeds (the wall behind it at 49.7 and 51.1 s); one "
+    "falls at the step (7 s) and one stalls on the ramp up (furthest x 2.59 m). Without feedback all 4 cross the "
+    "step and the hill and stop at the wall (4.47-4.57 m).",
+)
+def test_the_whole_network_crosses_the_whole_course():
+    # Section V, Figs. 13-14: the robot crosses the course autonomously, each feature by its reflex.
+    for seed in SEEDS:
+        run = course_run(seed)
+        assert not run.fallen and all(t < COURSE_S for t in course_times(run).values()), course_times(run)
+
+
+def test_without_feedback_the_course_ends_at_the_wall():
+    # The sensory neurons off: the gait alone climbs the step and the hill (the two gaps above) and walks into the
+    # wall, where it stays; the infrared sensors are what gets a robot past it.
+    for seed in SEEDS:
+        run = course_run(seed, feedback=False)
+        times = course_times(run)
+        assert times["hill"] < COURSE_S and not times["wall"] < COURSE_S, times
+        assert COURSE_MARKS["wall"] - 0.5 < furthest_x(run) < COURSE_MARKS["wall"], furthest_x(run)

@@ -9,7 +9,7 @@ import pytest
 from bioloco_gym import hand_tuned
 from bioloco_gym.analysis.oscillators import crossing_phase_lags
 from bioloco_gym.envs.base import load_scene
-from bioloco_gym.envs.ubot_body import OBSTACLE_COURSE, SLOPE_COURSE, STEP_COURSE, UBotBodyEnv
+from bioloco_gym.envs.ubot_body import COURSE, OBSTACLE_COURSE, SLOPE_COURSE, STEP_COURSE, UBotBodyEnv
 from bioloco_gym.envs.ubot_model import LEG_NAMES, UBotDesign, robot_xml, standing_height
 from bioloco_gym.neural.kimura import (
     TROT_WEIGHTS,
@@ -180,7 +180,7 @@ def test_the_obstacle_avoidance_neuron_follows_the_seeds_rules():
 
 
 # ------------------------------------------------------------------------------------------------------ body
-@pytest.mark.parametrize("scene", ["flat", "step", "slope", "obstacle"])
+@pytest.mark.parametrize("scene", ["flat", "step", "slope", "obstacle", "course"])
 def test_the_ubot_quadruped_is_sixteen_modules_and_stands_without_warnings(scene):
     # Section II: 16 modules, two joints each from -90 to 90 degrees; three modules a leg.
     model = load_scene("ubot", scene, robot_xml())
@@ -278,6 +278,22 @@ def test_the_scenes_are_the_courses_the_body_env_names():
     mujoco.mj_forward(model, data)
     assert top_at(model, data, STEP_COURSE["face"] - 0.01) == pytest.approx(0.0, abs=1e-3)
     assert top_at(model, data, STEP_COURSE["face"] + 0.01) == pytest.approx(STEP_COURSE["height"], abs=1e-3)
+    model = load_scene("ubot", "course", robot_xml())
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    for x, height in (
+        (COURSE["step_face"] + 0.01, STEP_COURSE["height"]),
+        (COURSE["step_end"] + 0.01, 0.0),
+        (COURSE["ramp_up"] - 0.05, 0.0),
+        (COURSE["plateau"] + 0.25, SLOPE_COURSE["height"]),
+        (COURSE["flat"] + 0.05, 0.0),
+    ):
+        assert top_at(model, data, x) == pytest.approx(height, abs=2e-3), x
+    geomid = np.zeros(1, dtype=np.int32)
+    to_wall = mujoco.mj_ray(
+        model, data, np.array([COURSE["flat"] + 0.1, 0.0, 0.1]), np.array([1.0, 0.0, 0.0]), None, 1, -1, geomid
+    )
+    assert COURSE["flat"] + 0.1 + to_wall == pytest.approx(COURSE["wall"], abs=1e-3)
 
 
 def test_every_leg_is_named_in_the_contract_order():

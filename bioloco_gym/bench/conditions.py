@@ -225,6 +225,13 @@ CONDITIONS: dict[str, list[Condition]] = {
             paper={"source": "seed 003 section IV.C, Table II: turns to avoid the obstacle"},
         ),
         Condition(name="obstacle/no_avoidance", kwargs={"terrain": "obstacle", "obstacle_avoidance": False}),
+        Condition(
+            name="course",
+            kwargs={"terrain": "course"},
+            paper={"source": "seed 003 section V, Figs. 13-14: the whole course crossed autonomously"},
+            min_seconds=120.0,
+        ),
+        Condition(name="course/feedback_off", kwargs={"terrain": "course", "feedback": False}, min_seconds=120.0),
     ],
 }
 

@@ -295,6 +295,15 @@ def ubot_report() -> Iterator[str]:
         }
         furthest = {name: furthest_x(ubot.ubot_run(seed, terrain="step", **kw)[0]) for name, kw in cases.items()}
         yield f"step 40 mm, seed {seed}: furthest x " + "; ".join(f"{k} {v:.2f} m" for k, v in furthest.items())
+    for feedback in (True, False):
+        for seed in (0, 1, 2, 3):
+            run = ubot.course_run(seed, feedback=feedback)
+            times = ubot.course_times(run)
+            yield (
+                f"course, feedback {'on' if feedback else 'off'}, seed {seed}: past the step, hill, wall at "
+                f"{_fmt(times.values(), 1)} s; furthest x {furthest_x(run):.2f} m; fell {run.fallen} at "
+                f"{run.duration:.1f} s"
+            )
 
 
 #: ``bioloco claims <name>``: the report of each system.

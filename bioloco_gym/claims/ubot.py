@@ -4,7 +4,8 @@ The paper's robot walks a 3.8 m course: a step (crossed by the flexor reflex), u
 adjustment by the pose-sensing neuron), an obstacle (avoided by turning on the infrared sensors), and a blocked path
 (deformation, not modelled here). It reports behaviours, not numbers; each claim here is a measured run with its
 mechanism switched off beside it. The scenes are :data:`~bioloco_gym.envs.ubot_body.STEP_COURSE`,
-:data:`~bioloco_gym.envs.ubot_body.SLOPE_COURSE` and :data:`~bioloco_gym.envs.ubot_body.OBSTACLE_COURSE`.
+:data:`~bioloco_gym.envs.ubot_body.SLOPE_COURSE` and :data:`~bioloco_gym.envs.ubot_body.OBSTACLE_COURSE`, one
+feature each, and :data:`~bioloco_gym.envs.ubot_body.COURSE`, the three in a row.
 """
 
 from __future__ import annotations
@@ -17,14 +18,18 @@ import numpy as np
 from bioloco_gym.analysis.gait import GaitReport
 from bioloco_gym.analysis.oscillators import crossing_phase_lags
 from bioloco_gym.bench.rollout import Rollout
-from bioloco_gym.claims.runs import final_speed, furthest_x, preset_run
-from bioloco_gym.envs.ubot_body import OBSTACLE_COURSE, SLOPE_COURSE, STEP_COURSE
+from bioloco_gym.claims.runs import final_speed, furthest_x, preset_run, time_at_x
+from bioloco_gym.envs.ubot_body import COURSE, OBSTACLE_COURSE, SLOPE_COURSE, STEP_COURSE
 
 ENV_ID = "BioLoco/UBot-v0"
 #: A run's length: the step, hill and wall scenes take 15-25 s to cross at the trot's speed.
 RUN_S = 30.0
 #: A run over the hill: it takes 32-36 s with the pose neuron (which slows the climb), 18 s without.
 HILL_S = 50.0
+#: A run over the whole course: 50 s past the wall where the network gets there.
+COURSE_S = 120.0
+#: The course's features in order, with the torso x past which each is behind the robot.
+COURSE_MARKS = {"step": COURSE["step_end"], "hill": COURSE["flat"], "wall": COURSE["wall"] + 0.3}
 #: The gait and the speed are read over the last 10 s (16 strides).
 WINDOW_S = 10.0
 #: Past this torso x the whole robot is on the step (the hind hips 0.12 m behind the torso's centre, and margin).
@@ -85,3 +90,13 @@ def ramp_pitch(run: Rollout) -> tuple[float, float]:
         float(nose_up[up].mean()) if up.any() else math.nan,
         float(nose_up[down].mean()) if down.any() else math.nan,
     )
+
+
+def course_run(seed: int = 0, **kwargs: Any) -> Rollout:
+    """A :data:`COURSE_S` run over the ``course`` scene (``kwargs``: ``gym.make``)."""
+    return ubot_run(seed, seconds=COURSE_S, terrain="course", **kwargs)[0]
+
+
+def course_times(run: Rollout) -> dict[str, float]:
+    """When the torso got past each feature of the course (:data:`COURSE_MARKS`; s, NaN if it never did)."""
+    return {name: time_at_x(run, x) for name, x in COURSE_MARKS.items()}

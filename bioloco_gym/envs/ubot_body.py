@@ -42,9 +42,9 @@ Clocks: physics 2 ms (implicitfast); sensors sampled every 5 substeps (10 ms); c
 
 Arguments: ``terrain`` (``"flat"``; ``"step"``: a 40 mm step up at x = 0.6 m, :data:`STEP_COURSE`; ``"slope"``: up
 and down a 15 degree hill, :data:`SLOPE_COURSE`; ``"obstacle"``: a wall across the path at x = 1.2 m, open on the
-left, :data:`OBSTACLE_COURSE`), ``design`` (a :class:`~bioloco_gym.envs.ubot_model.UBotDesign`, or ``"default"``),
-``switch_threshold_n`` (N), ``target_speed``, ``render_mode``, ``reset_noise_scale``, ``push``, ``timestep_divisor``
-(every body's).
+left, :data:`OBSTACLE_COURSE`; ``"course"``: the three in a row, :data:`COURSE`), ``design`` (a
+:class:`~bioloco_gym.envs.ubot_model.UBotDesign`, or ``"default"``), ``switch_threshold_n`` (N), ``target_speed``,
+``render_mode``, ``reset_noise_scale``, ``push``, ``timestep_divisor`` (every body's).
 
 Version history: v0, first release.
 """
@@ -63,7 +63,7 @@ from bioloco_gym.envs.ubot_model import DESIGNS, INFRARED, LEG_NAMES, MODULE_JOI
 from bioloco_gym.neural.ubot_motor import HIP_OFFSET, KNEE_OFFSET
 from bioloco_gym.validation import instance_or_default, number_in, require_choice
 
-TERRAINS = ("flat", "step", "slope", "obstacle")
+TERRAINS = ("flat", "step", "slope", "obstacle", "course")
 #: Physics 2 ms; a sensor sample and a control tick every 5 substeps (10 ms); 5 ticks an env step (50 ms).
 CLOCK = Clock(substeps_per_sample=5, samples_per_tick=1, ticks_per_step=5)
 #: The ``step`` scene: where the step's face stands along x and its height, m.
@@ -73,6 +73,16 @@ STEP_COURSE = {"face": 0.6, "height": 0.04}
 SLOPE_COURSE = {"ramp_up": 0.6, "plateau": 1.3727, "ramp_down": 1.8727, "flat": 2.6455, "height": 0.2071}
 #: The ``obstacle`` scene: the wall's near face along x, and the lateral extent it blocks (y from -1 to ``open_y``).
 OBSTACLE_COURSE = {"face": 1.2, "open_y": 0.15}
+#: The ``course`` scene along x, m: the three features in a row (the step up and down again, the hill, the wall).
+COURSE = {
+    "step_face": 0.6,
+    "step_end": 1.4,
+    "ramp_up": 1.9,
+    "plateau": 2.6727,
+    "ramp_down": 3.1727,
+    "flat": 3.9455,
+    "wall": 4.6455,
+}
 
 
 class UBotBodyEnv(MujocoBodyEnv):
