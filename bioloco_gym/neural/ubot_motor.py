@@ -9,7 +9,8 @@ Section III.B (eqs. 3-5) turns each leg's CPG output y into the J00 targets of i
 
 so the knee flexes only while y rises (the swing: the hip swings forward at the same time) and is still in stance.
 Section IV adds sensory neurons: the flexor reflex (IV.A: a touch at the front of the ankle module lifts the leg by
-Delta h over Delta t through a cubic, and lets it down the same way after T without a touch), the pose-sensing
+Delta h over Delta t through a cubic, and lets it down the same way after T without a touch; here it acts in swing),
+the pose-sensing
 neuron (IV.B: S_slope = K alpha shifts the hip and knee offsets by K_h S_slope and -K_k S_slope, Table I), and the
 obstacle-avoidance neuron (IV.C: three infrared sensors T, B, C give the turn signal S_turn).
 
@@ -68,6 +69,9 @@ def joint_targets(
         slope_knee_gain: K_k of Table I.
         knee_reflex: w_k S_k, the flexor reflex's knee output (rad of extra flexion, >= 0).
         hip_reflex: w_h S_h, the flexor reflex's hip output (rad forward).
+
+    The reflex terms act in swing only (phi_1 != 0): the seed's flexor reflex changes "the swing amplitude of the knee
+    joint" (model card, controller choice 3).
     """
     phi = knee_gate(y, dy)
     swing = np.abs(phi)  # 1 while y rises (the swing), 0 in stance
