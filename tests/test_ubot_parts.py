@@ -133,6 +133,11 @@ def test_the_knee_lifts_only_while_the_output_rises_and_the_ankle_keeps_the_foot
     for hip, knee, ankle in (rising, falling):
         assert np.allclose(hip + knee + ankle, 0.0)  # eq. 5: the foot parallel to the torso
     assert np.allclose(rising[0], HIP_OFFSET + 0.16)  # eq. 4: a_h y + offset_h
+    # The flexor reflex changes the swing only: in stance the legs keep their offsets whatever its output.
+    lifted = joint_targets(y, np.full(4, -0.1), hip_gain=0.4, knee_gain=1.0, knee_reflex=0.5, hip_reflex=0.5)
+    assert np.allclose(lifted[1], KNEE_OFFSET) and np.allclose(lifted[0], falling[0])
+    swinging = joint_targets(y, np.full(4, 0.1), hip_gain=0.4, knee_gain=1.0, knee_reflex=0.5)
+    assert np.allclose(np.abs(swinging[1]) - np.abs(rising[1]), 0.5)
 
 
 def test_the_pose_neuron_lowers_the_front_and_raises_the_back_uphill():
