@@ -15,7 +15,8 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
-from bioloco_gym.claims.mlcpg import furthest_x, hill_run, mlcpg_run, speed
+from bioloco_gym.claims.mlcpg import hill_run, mlcpg_run, speed
+from bioloco_gym.claims.runs import furthest_x
 from bioloco_gym.presets.mlcpg import MLCPG_LIU_2018
 
 #: Preset values the neighbourhood moves (the postural gain is the paper's own).

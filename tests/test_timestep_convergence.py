@@ -9,6 +9,7 @@ import pytest
 
 from bioloco_gym.analysis.criteria import TROT, alternates, is_pace, is_pronk, is_trot
 from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic, ubot
+from bioloco_gym.claims.runs import crossed
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
 HALF = {"timestep_divisor": 2}
@@ -62,8 +63,8 @@ def test_ubot_trot_wall_and_hill_hold_at_half_the_timestep():
     assert ubot.speed(run) == pytest.approx(ubot.speed(shipped), rel=0.05)
     assert half.period == pytest.approx(report.period, rel=0.02)
     wall, _ = ubot.ubot_run(0, terrain="obstacle", **HALF)
-    assert ubot.crossed(wall, ubot.WALL_CLEARED_X)
+    assert crossed(wall, ubot.WALL_CLEARED_X)
     hill, shipped_hill = (ubot.with_and_without(0, "slope", "pose_reflex", **kw)[0] for kw in (HALF, {}))
-    assert ubot.crossed(hill, ubot.SLOPE_COURSE["flat"])
+    assert crossed(hill, ubot.SLOPE_COURSE["flat"])
     # Measured: 10.0 / -12.3 against 10.0 / -13.0 degrees (the neuron's levelling is 6-8 degrees).
     np.testing.assert_allclose(ubot.ramp_pitch(hill), ubot.ramp_pitch(shipped_hill), atol=1.0)

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from bioloco_gym.analysis.criteria import is_trot
-from bioloco_gym.claims.runs import furthest_x
+from bioloco_gym.claims.runs import crossed, furthest_x
 from bioloco_gym.claims.ubot import (
     COURSE_MARKS,
     COURSE_S,
@@ -14,7 +14,6 @@ from bioloco_gym.claims.ubot import (
     course_run,
     course_times,
     cpg_lags,
-    crossed,
     ramp_pitch,
     speed,
     ubot_run,

@@ -12,7 +12,7 @@ import numpy as np
 
 from bioloco_gym.analysis.gait import GaitReport, debounce, touchdowns
 from bioloco_gym.bench.rollout import Rollout
-from bioloco_gym.claims.runs import final_speed, furthest_x, preset_run
+from bioloco_gym.claims.runs import crossed, final_speed, preset_run
 from bioloco_gym.envs.mlcpg_body import SLOPE_COURSE
 
 ENV_ID = "BioLoco/MLCPGQuadruped-v0"
@@ -65,4 +65,4 @@ def hill_run(seed: int = 0, postural_reflex: bool = True, **kwargs: Any) -> Roll
 
 def crossed_the_hill(run: Rollout) -> bool:
     """Whether the torso got past the foot of the ramp down (:data:`SLOPE_COURSE`) without a fall."""
-    return not run.fallen and furthest_x(run) > SLOPE_COURSE["flat"]
+    return crossed(run, SLOPE_COURSE["flat"])

@@ -19,7 +19,7 @@ from bioloco_gym.analysis.oscillators import oscillator_phases
 from bioloco_gym.bench.conditions import CONDITIONS
 from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic, ubot
-from bioloco_gym.claims.runs import furthest_x, time_at_x
+from bioloco_gym.claims.runs import crossed, furthest_x, time_at_x
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, LilibotDesign
 from bioloco_gym.envs.mlcpg_body import SLOPE_COURSE
 
@@ -276,16 +276,16 @@ def ubot_report() -> Iterator[str]:
         on, off = ubot.with_and_without(seed, "obstacle", "obstacle_avoidance")
         yield (
             f"wall, seed {seed}: furthest x with avoidance {furthest_x(on):.2f} m (past the wall: "
-            f"{ubot.crossed(on, ubot.WALL_CLEARED_X)}), without {furthest_x(off):.2f} m "
-            f"({ubot.crossed(off, ubot.WALL_CLEARED_X)}); the wall's face at 1.20 m"
+            f"{crossed(on, ubot.WALL_CLEARED_X)}), without {furthest_x(off):.2f} m "
+            f"({crossed(off, ubot.WALL_CLEARED_X)}); the wall's face at 1.20 m"
         )
     for seed in (0, 1, 2, 3):
         on, off = ubot.with_and_without(seed, "slope", "pose_reflex")
         yield (
             f"hill 15 deg, seed {seed}: torso pitch on the ramps up, down (deg, nose up +) with the pose neuron "
             f"{_fmt(ubot.ramp_pitch(on), 1)}, without {_fmt(ubot.ramp_pitch(off), 1)}; crossed "
-            f"{ubot.crossed(on, ubot.SLOPE_COURSE['flat'])} at {time_at_x(on, ubot.SLOPE_COURSE['flat']):.1f} s, "
-            f"{ubot.crossed(off, ubot.SLOPE_COURSE['flat'])}; fell {on.fallen}, {off.fallen}"
+            f"{crossed(on, ubot.SLOPE_COURSE['flat'])} at {time_at_x(on, ubot.SLOPE_COURSE['flat']):.1f} s, "
+            f"{crossed(off, ubot.SLOPE_COURSE['flat'])}; fell {on.fallen}, {off.fallen}"
         )
     for seed in (0, 1, 2, 3):
         cases = {

@@ -61,6 +61,11 @@ def furthest_x(run: Rollout) -> float:
     return float(np.max(run.infos["torso_x"]))
 
 
+def crossed(run: Rollout, x: float) -> bool:
+    """Whether the torso got past ``x`` without a fall (needs ``record=("torso_x",)``)."""
+    return not run.fallen and furthest_x(run) > x
+
+
 def time_at_x(run: Rollout, x: float) -> float:
     """When the torso first got past ``x`` (s; NaN if it never did; needs ``record=("torso_x",)``)."""
     past = np.flatnonzero(run.infos["torso_x"] > x)

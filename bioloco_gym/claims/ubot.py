@@ -18,7 +18,7 @@ import numpy as np
 from bioloco_gym.analysis.gait import GaitReport
 from bioloco_gym.analysis.oscillators import crossing_phase_lags
 from bioloco_gym.bench.rollout import Rollout
-from bioloco_gym.claims.runs import final_speed, furthest_x, preset_run, time_at_x
+from bioloco_gym.claims.runs import final_speed, preset_run, time_at_x
 from bioloco_gym.envs.ubot_body import COURSE, OBSTACLE_COURSE, SLOPE_COURSE, STEP_COURSE
 
 ENV_ID = "BioLoco/UBot-v0"
@@ -67,11 +67,6 @@ def cpg_lags(run: Rollout) -> np.ndarray:
     """Phase lags (cycles) of the RF, LH and RH oscillators' outputs behind LF's, over the last :data:`WINDOW_S`."""
     steps = int(round(WINDOW_S / run.step_dt))
     return crossing_phase_lags(run.cpg[-steps:, :, 0], run.step_dt)[1:]
-
-
-def crossed(run: Rollout, x: float) -> bool:
-    """Whether the torso got past ``x`` without a fall."""
-    return not run.fallen and furthest_x(run) > x
 
 
 def ramp_pitch(run: Rollout) -> tuple[float, float]:

@@ -2,6 +2,33 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True, kw_only=True)
+class PositionServo:
+    """A joint's position control: a PD servo with a torque limit (MuJoCo's ``position`` actuator).
+
+    With the joint's passive damping and armature; each robot's model card gives its values.
+
+    Attributes:
+        kp: Stiffness, N·m/rad.
+        kv: Damping, N·m·s/rad.
+        torque_limit: Largest torque, N·m.
+        damping: Passive joint damping, N·m·s/rad.
+        armature: Reflected rotor inertia, kg·m².
+    """
+
+    kp: float
+    kv: float
+    torque_limit: float
+    damping: float
+    armature: float
+
+    def __post_init__(self) -> None:
+        if min(self.kp, self.torque_limit) <= 0 or min(self.kv, self.damping, self.armature) < 0:
+            raise ValueError("servo gains and limit must be positive, damping and armature >= 0")
+
 
 def mjcf_header(
     model: str,

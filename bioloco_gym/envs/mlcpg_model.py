@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from bioloco_gym.envs.mjcf import mjcf_header
+from bioloco_gym.envs.mjcf import PositionServo, mjcf_header
 
 LEG_NAMES: tuple[str, ...] = ("LF", "RF", "LH", "RH")
 JOINTS: tuple[str, ...] = ("hip", "knee")
@@ -89,29 +89,6 @@ class MLCPGTorso:
 
 
 @dataclass(frozen=True, kw_only=True)
-class PositionServo:
-    """The joints' position control (choice 4): a PD servo with a torque limit, MuJoCo's ``position`` actuator.
-
-    Attributes:
-        kp: Stiffness, N·m/rad.
-        kv: Damping, N·m·s/rad.
-        torque_limit: Largest torque, N·m.
-        damping: Passive joint damping, N·m·s/rad.
-        armature: Reflected rotor inertia, kg·m².
-    """
-
-    kp: float = 41.0
-    kv: float = 2.3
-    torque_limit: float = 8.0
-    damping: float = 0.1
-    armature: float = 0.01
-
-    def __post_init__(self) -> None:
-        if min(self.kp, self.torque_limit) <= 0 or min(self.kv, self.damping, self.armature) < 0:
-            raise ValueError("servo gains and limit must be positive, damping and armature >= 0")
-
-
-@dataclass(frozen=True, kw_only=True)
 class MLCPGDesign:
     """Everything about the body the paper leaves open, in one value (the env's ``design`` keyword).
 
@@ -123,7 +100,8 @@ class MLCPGDesign:
 
     leg: MLCPGLeg = MLCPGLeg()
     torso: MLCPGTorso = MLCPGTorso()
-    servo: PositionServo = PositionServo()
+    #: Choice 4 of the model card.
+    servo: PositionServo = PositionServo(kp=41.0, kv=2.3, torque_limit=8.0, damping=0.1, armature=0.01)
 
 
 #: The designs the ``design`` keyword takes by name.

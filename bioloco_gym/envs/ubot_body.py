@@ -127,9 +127,8 @@ class UBotBodyEnv(MujocoBodyEnv):
         names = [f"{leg}_{m}_{j}" for leg in LEG_NAMES for m in MODULES for j in MODULE_JOINTS]
         joints = object_ids(model, mujoco.mjtObj.mjOBJ_JOINT, names)
         self._qpos_idx = model.jnt_qposadr[joints]
-        self._j00 = slice(0, None, 2)
         standing = np.stack([HIP_OFFSET, KNEE_OFFSET, -(HIP_OFFSET + KNEE_OFFSET)], axis=1).ravel()
-        self._init_qpos[self._qpos_idx[self._j00]] = standing
+        self._init_qpos[self._qpos_idx[0::2]] = standing  # the J00 joints; every J10 stays at 0
         sensor = mujoco.mjtObj.mjOBJ_SENSOR
         # Sampled: the foot switches, then the two halves of each ankle-front switch (one site on either body).
         switches = object_ids(

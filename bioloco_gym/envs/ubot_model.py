@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from bioloco_gym.envs.mjcf import mjcf_header
+from bioloco_gym.envs.mjcf import PositionServo, mjcf_header
 
 LEG_NAMES: tuple[str, ...] = ("LF", "RF", "LH", "RH")
 #: The modules of a leg, hip (docked to the torso) to ankle (the foot).
@@ -52,29 +52,6 @@ class UBotModule:
 
 
 @dataclass(frozen=True, kw_only=True)
-class ModuleServo:
-    """A module joint's servo (choice 3): a PD position servo with a torque limit.
-
-    Attributes:
-        kp: Stiffness, N·m/rad.
-        kv: Damping, N·m·s/rad.
-        torque_limit: Largest torque, N·m.
-        damping: Passive joint damping, N·m·s/rad.
-        armature: Reflected rotor inertia, kg·m².
-    """
-
-    kp: float = 12.0
-    kv: float = 0.3
-    torque_limit: float = 3.0
-    damping: float = 0.05
-    armature: float = 0.002
-
-    def __post_init__(self) -> None:
-        if min(self.kp, self.torque_limit) <= 0 or min(self.kv, self.damping, self.armature) < 0:
-            raise ValueError("servo gains and limit must be positive, damping and armature >= 0")
-
-
-@dataclass(frozen=True, kw_only=True)
 class UBotDesign:
     """Everything about the body the paper leaves open, in one value (the env's ``design`` keyword).
 
@@ -86,7 +63,8 @@ class UBotDesign:
     """
 
     module: UBotModule = UBotModule()
-    servo: ModuleServo = ModuleServo()
+    #: Choice 4 of the model card.
+    servo: PositionServo = PositionServo(kp=12.0, kv=0.3, torque_limit=3.0, damping=0.05, armature=0.002)
     infrared_range: float = 0.6
     foot_friction: float = 0.9
 
@@ -104,7 +82,7 @@ class UBotDesign:
 DESIGNS: dict[str, UBotDesign] = {"default": UBotDesign()}
 
 
-def _module_joints(leg: str, module: str, spec: UBotModule, servo: ModuleServo) -> str:
+def _module_joints(leg: str, module: str, spec: UBotModule, servo: PositionServo) -> str:
     lo, hi = spec.joint_range
     common = f'range="{lo:.5f} {hi:.5f}" damping="{servo.damping}" armature="{servo.armature}"'
     return (
@@ -113,7 +91,7 @@ def _module_joints(leg: str, module: str, spec: UBotModule, servo: ModuleServo) 
     )
 
 
-def _leg_xml(leg: str, spec: UBotModule, servo: ModuleServo) -> str:
+def _leg_xml(leg: str, spec: UBotModule, servo: PositionServo) -> str:
     e, half_mass = spec.edge, 0.5 * spec.mass
     x = 1.5 * e if leg.endswith("F") else -1.5 * e
     y = e if leg.startswith("L") else -e
