@@ -10,12 +10,15 @@ from bioloco_gym.claims.ubot import (
     COURSE_MARKS,
     COURSE_S,
     STEP_CLEARED_X,
+    STEP_SEEDS,
     WALL_CLEARED_X,
     course_run,
     course_times,
     cpg_lags,
+    onto_the_step,
     ramp_pitch,
     speed,
+    step_runs,
     ubot_run,
     with_and_without,
 )
@@ -73,16 +76,28 @@ def test_without_the_pose_neuron_the_torso_lies_along_the_ramps():
         assert not crossed(run, SLOPE_COURSE["flat"]) or down < -15.0, down
 
 
+def test_the_flexor_reflex_is_what_carries_the_robot_up_the_step():
+    # Section IV.A, Table II: at the step the front switch's touch lifts the leg over it; the whole network runs, as
+    # on the paper's course. Measured over STEP_SEEDS: with the reflex 12 of 12 get onto the 40 mm step, none falls;
+    # without it 9 of 12 stop with the hind feet against its face (torso x 0.66-0.70 m) and 3 climb it anyway.
+    with_it = step_runs()
+    without = step_runs(flexor_reflex=False)
+    assert onto_the_step(with_it) == len(STEP_SEEDS) and not any(run.fallen for run in with_it)
+    assert onto_the_step(without) <= len(STEP_SEEDS) // 3
+    # What lifts them is mostly the hind legs' reflex: their units fired in 10 of the 12 runs (the fore legs climb on
+    # the gait; with the reflex on the hind legs alone 12 of 12 get up, on the fore legs alone 5: scratch, model card).
+    assert sum(np.max(run.infos["reflex"][:, 2:]) > 0.0 for run in with_it) >= 2 * len(STEP_SEEDS) // 3
+
+
 @pytest.mark.xfail(
     strict=True,
-    reason="known gap (model card, 'Status'): the gait alone steps up the 40 mm step (4 of 4 seeds, furthest x "
-    "3.1-4.9 m) as the flexor reflex does (4 of 4 with the pose neuron off; 3 of 4 with the whole network, one "
-    "stops at 0.63 m); at 50 mm neither crosses. The reflex fires and lifts the leg at the step, but does not extend "
-    "what the body can climb.",
+    reason="known gap (model card, 'Status'): without the pose neuron the gait alone climbs the 40 mm step (4 of 4 "
+    "seeds, furthest x 3.1-4.9 m), and with the reflex's straight lift only 1 of 4 does (the hind feet rise but stay "
+    "below the edge, torso x 0.58-0.64 m): the reflex is needed, and suffices, only with the whole network, whose pose "
+    "neuron straightens the hind knees as the fore legs climb.",
 )
-def test_the_flexor_reflex_is_what_carries_the_robot_up_the_step():
-    # Section IV.A, Table II: the front switch's touch lifts the leg over the step; without the reflex the step
-    # would stop the robot.
+def test_without_the_pose_neuron_the_flexor_reflex_is_what_carries_the_robot_up_the_step():
+    # The same claim with the pose neuron off: the flexor reflex alone against nothing.
     for seed in SEEDS:
         with_it, without = with_and_without(seed, "step", "flexor_reflex", pose_reflex=False)
         assert crossed(with_it, STEP_CLEARED_X)
@@ -92,8 +107,8 @@ def test_the_flexor_reflex_is_what_carries_the_robot_up_the_step():
 def test_the_flexor_reflex_fires_at_the_step_and_lifts_only_the_legs_that_touched():
     # The reflex's mechanism, apart from the claim about what it achieves: at the step the fore legs' front switches
     # fire and their flexor units rise to Delta h (0.5 rad); on flat ground no unit leaves zero.
-    step, _ = ubot_run(0, terrain="step", pose_reflex=False)
-    flat, _ = ubot_run(0, pose_reflex=False)
+    step, _ = ubot_run(0, terrain="step")
+    flat, _ = ubot_run(0)
     at_step = np.max(step.infos["reflex"], axis=0)
     assert np.all(at_step[:2] == pytest.approx(0.5)), at_step
     assert not np.any(flat.infos["reflex"])
@@ -102,9 +117,9 @@ def test_the_flexor_reflex_fires_at_the_step_and_lifts_only_the_legs_that_touche
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (model card, 'Status'): over the course (the step, the 15 degree hill and the wall in a row, "
-    "120 s) the whole network gets past all three in 2 of 4 seeds (the wall behind it at 49.7 and 51.1 s); one "
-    "falls at the step (7 s) and one stalls on the ramp up (furthest x 2.59 m). Without feedback all 4 cross the "
-    "step and the hill and stop at the wall (4.47-4.57 m).",
+    "120 s) the whole network gets past all three in 3 of 4 seeds (the wall behind it at 44.6-50.0 s); seed 3 "
+    "stalls on the ramp up (furthest x 2.59 m). Without feedback all 4 cross the step and the hill and stop at the "
+    "wall (4.47-4.57 m).",
 )
 def test_the_whole_network_crosses_the_whole_course():
     # Section V, Figs. 13-14: the robot crosses the course autonomously, each feature by its reflex.

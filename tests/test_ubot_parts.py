@@ -21,6 +21,7 @@ from bioloco_gym.neural.kimura import (
     turn_drive,
 )
 from bioloco_gym.neural.ubot_motor import (
+    FLEXOR_HIP_WEIGHTS,
     HIP_OFFSET,
     KNEE_OFFSET,
     FlexorReflexParams,
@@ -138,6 +139,34 @@ def test_the_knee_lifts_only_while_the_output_rises_and_the_ankle_keeps_the_foot
     assert np.allclose(lifted[1], KNEE_OFFSET) and np.allclose(lifted[0], falling[0])
     swinging = joint_targets(y, np.full(4, 0.1), hip_gain=0.4, knee_gain=1.0, knee_reflex=0.5)
     assert np.allclose(np.abs(swinging[1]) - np.abs(rising[1]), 0.5)
+
+
+def test_the_straight_flexor_lift_raises_each_ankle_straight_towards_its_hip():
+    # The default lift rule: the hip turns back by half the knee's extra flexion, so on the model (links of one module
+    # edge each) the hip-to-ankle line keeps its direction and shortens; the "forward" rule swings the fore feet ahead.
+    env = UBotBodyEnv()
+    model, data = env.model, env.data
+    hips = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{leg}_hip") for leg in LEG_NAMES]
+    ankles = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{leg}_ankle") for leg in LEG_NAMES]
+    y, rising = np.full(4, -0.3), np.full(4, 0.1)  # in swing
+
+    def hip_to_ankle(rule: str | None) -> np.ndarray:
+        lift = 0.0 if rule is None else 0.5
+        weights = 0.0 if rule is None else FLEXOR_HIP_WEIGHTS[rule]
+        hip, knee, ankle = joint_targets(
+            y, rising, hip_gain=0.4, knee_gain=1.0, knee_reflex=lift, hip_reflex=weights * lift
+        )
+        data.qpos[env._qpos_idx[0::2]] = np.column_stack([hip, knee, ankle]).ravel()
+        mujoco.mj_kinematics(model, data)
+        return data.xpos[ankles] - data.xpos[hips]
+
+    def heading(d: np.ndarray) -> np.ndarray:
+        return np.arctan2(d[:, 0], -d[:, 2])  # the hip-to-ankle line's angle from straight down, + forward
+
+    before, straight, forward = hip_to_ankle(None), hip_to_ankle("straight"), hip_to_ankle("forward")
+    np.testing.assert_allclose(heading(straight), heading(before), atol=1e-9)
+    assert np.all(np.linalg.norm(straight, axis=1) < np.linalg.norm(before, axis=1) - 0.01)  # the leg shortened
+    assert np.all(forward[:2, 0] > straight[:2, 0] + 0.02)  # fore feet ahead
 
 
 def test_the_pose_neuron_lowers_the_front_and_raises_the_back_uphill():
@@ -322,7 +351,7 @@ def test_the_fused_update_is_eq_2_term_by_term():
 def test_the_event_observations_read_their_events_in_their_scenes(terrain, indices):
     # The contract's no-constant-observation test exempts these elements on open ground (event_observations); in
     # the scene made for them each changes: the ankle-front switches at the step, the infrared ranges at the wall.
-    env = gym.make("BioLoco/UBot-v0", terrain=terrain, pose_reflex=False)
+    env = gym.make("BioLoco/UBot-v0", terrain=terrain)
     assert set(indices) <= set(env.unwrapped.event_observations)
     policy = hand_tuned(env)
     obs, _ = env.reset(seed=0)

@@ -200,18 +200,16 @@ CONDITIONS: dict[str, list[Condition]] = {
         ),
     ],
     # UBot (seed 003): the trot network on flat ground and its oscillators uncoupled; each reflex with its scene, on
-    # and off (section V, Table II). The step runs without the pose reflex: together they do not cross (model card).
+    # and off, the rest of the network running (section V, Table II).
     "BioLoco/UBot-v0": [
         Condition(name="flat", kwargs={}, paper={"label": "trot", "source": "seed 003 section III.C, Fig. 8"}),
         Condition(name="uncoupled", kwargs={"network": "uncoupled"}),
         Condition(
             name="step/flexor_reflex",
-            kwargs={"terrain": "step", "pose_reflex": False},
+            kwargs={"terrain": "step"},
             paper={"source": "seed 003 section IV.A, Table II: crossed by the flexor reflex"},
         ),
-        Condition(
-            name="step/no_flexor_reflex", kwargs={"terrain": "step", "pose_reflex": False, "flexor_reflex": False}
-        ),
+        Condition(name="step/no_flexor_reflex", kwargs={"terrain": "step", "flexor_reflex": False}),
         Condition(
             name="slope/pose_reflex",
             kwargs={"terrain": "slope"},

@@ -263,7 +263,10 @@ def mlcpg_report() -> Iterator[str]:
 
 
 def ubot_report() -> Iterator[str]:
-    """Seed 003's claims per seed: the trot network and its oscillators uncoupled, the wall, the hill, the step."""
+    """Seed 003's claims: the trot network, the wall, the hill, the step and the course.
+
+    Per seed, but the step: counted over :data:`~bioloco_gym.claims.ubot.STEP_SEEDS`, its two reflexes each on and off.
+    """
     for seed in (0, 1, 2, 3):
         run, g = ubot.ubot_run(seed)
         off, g_off = ubot.ubot_run(seed, network="uncoupled")
@@ -287,14 +290,18 @@ def ubot_report() -> Iterator[str]:
             f"{crossed(on, ubot.SLOPE_COURSE['flat'])} at {time_at_x(on, ubot.SLOPE_COURSE['flat']):.1f} s, "
             f"{crossed(off, ubot.SLOPE_COURSE['flat'])}; fell {on.fallen}, {off.fallen}"
         )
-    for seed in (0, 1, 2, 3):
-        cases = {
-            "whole network": {},
-            "flexor reflex, no pose neuron": {"pose_reflex": False},
-            "neither": {"pose_reflex": False, "flexor_reflex": False},
-        }
-        furthest = {name: furthest_x(ubot.ubot_run(seed, terrain="step", **kw)[0]) for name, kw in cases.items()}
-        yield f"step 40 mm, seed {seed}: furthest x " + "; ".join(f"{k} {v:.2f} m" for k, v in furthest.items())
+    step_cases: dict[str, dict[str, Any]] = {
+        "whole network": {},
+        "no flexor reflex": {"flexor_reflex": False},
+        "no pose neuron": {"pose_reflex": False},
+        "neither": {"pose_reflex": False, "flexor_reflex": False},
+    }
+    for name, kw in step_cases.items():
+        runs = ubot.step_runs(**kw)
+        yield (
+            f"step 40 mm, {name}: onto the step in {ubot.onto_the_step(runs)} of {len(runs)} seeds, fell in "
+            f"{sum(run.fallen for run in runs)}; furthest x {_fmt([furthest_x(run) for run in runs])} m"
+        )
     for feedback in (True, False):
         for seed in (0, 1, 2, 3):
             run = ubot.course_run(seed, feedback=feedback)

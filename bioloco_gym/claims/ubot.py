@@ -11,6 +11,7 @@ feature each, and :data:`~bioloco_gym.envs.ubot_body.COURSE`, the three in a row
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from typing import Any
 
 import numpy as np
@@ -18,7 +19,7 @@ import numpy as np
 from bioloco_gym.analysis.gait import GaitReport
 from bioloco_gym.analysis.oscillators import crossing_phase_lags
 from bioloco_gym.bench.rollout import Rollout
-from bioloco_gym.claims.runs import final_speed, preset_run, time_at_x
+from bioloco_gym.claims.runs import crossed, final_speed, preset_run, time_at_x
 from bioloco_gym.envs.ubot_body import COURSE, OBSTACLE_COURSE, SLOPE_COURSE, STEP_COURSE
 
 ENV_ID = "BioLoco/UBot-v0"
@@ -38,6 +39,9 @@ STEP_CLEARED_X = STEP_COURSE["face"] + 0.4
 WALL_CLEARED_X = OBSTACLE_COURSE["face"] + 0.3
 #: Runs record the torso's pose and the flexor reflex units' outputs as well as the gait.
 RECORD = ("torso_x", "torso_y", "yaw", "pitch", "reflex")
+#: The step claim's seeds: where in its stride each foot meets the step's face depends on the oscillators' random
+#: start, so the claim is a count over twelve starts.
+STEP_SEEDS = tuple(range(12))
 
 
 def ubot_run(seed: int = 0, seconds: float = RUN_S, **kwargs: Any) -> tuple[Rollout, GaitReport]:
@@ -56,6 +60,16 @@ def with_and_without(seed: int, terrain: str, mechanism: str, **kwargs: Any) -> 
     on = ubot_run(seed, terrain=terrain, **kwargs)[0]
     off = ubot_run(seed, terrain=terrain, **{mechanism: False, **kwargs})[0]
     return on, off
+
+
+def step_runs(*, seeds: Iterable[int] = STEP_SEEDS, **kwargs: Any) -> list[Rollout]:
+    """One :data:`RUN_S` run a seed on the step scene under the preset (``kwargs``: ``gym.make``)."""
+    return [ubot_run(seed, terrain="step", **kwargs)[0] for seed in seeds]
+
+
+def onto_the_step(runs: Iterable[Rollout]) -> int:
+    """How many of ``runs`` got the whole robot onto the step (the torso past :data:`STEP_CLEARED_X`, no fall)."""
+    return sum(crossed(run, STEP_CLEARED_X) for run in runs)
 
 
 def speed(run: Rollout) -> float:

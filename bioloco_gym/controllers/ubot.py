@@ -38,9 +38,12 @@ and reflexes run once a tick; one env step is 5 ticks (50 ms).
 Arguments (besides the body's): ``feedback`` (False: every sensory neuron silent, the oscillators and motor neurons
 alone), ``flexor_reflex``, ``pose_reflex``, ``obstacle_avoidance`` (each reflex alone off with False),
 ``network`` (``"trot"``, Fig. 8; ``"uncoupled"``, no connections), ``tilt_filter`` (0.99: the share of the filtered
-tilt kept each tick, a 1 s time constant: the walking's own accelerations would otherwise read as tilt).
+tilt kept each tick, a 1 s time constant: the walking's own accelerations would otherwise read as tilt),
+``flexor_lift`` (how the flexor reflex moves the hip with the knee: ``"straight"``, the ankle rises straight towards
+the hip; ``"forward"``, the fore hips swing forward and the hind hips stay: :data:`FLEXOR_HIP_WEIGHTS`).
 
-Version history: v0, first release.
+Version history: v0, first release; before the first tagged release the flexor reflex's hip weights changed once
+(twenty-second session: the twenty-first session's rule is ``flexor_lift="forward"``).
 """
 
 from __future__ import annotations
@@ -56,7 +59,7 @@ from bioloco_gym.controllers.sensors import LowPass
 from bioloco_gym.envs.ubot_body import UBotBodyEnv
 from bioloco_gym.neural.kimura import TROT_WEIGHTS, KimuraParams, initial_state, kimura_step, outputs, turn_drive
 from bioloco_gym.neural.ubot_motor import (
-    FLEXOR_HIP_WEIGHT,
+    FLEXOR_HIP_WEIGHTS,
     FlexorReflexParams,
     completely_blocked,
     flexor_reflex_rest,
@@ -95,6 +98,7 @@ class UBotController(ControllerWrapper):
         obstacle_avoidance: bool = True,
         network: str = "trot",
         tilt_filter: float = 0.99,
+        flexor_lift: str = "straight",
     ) -> None:
         if not isinstance(env.unwrapped, UBotBodyEnv):
             raise TypeError("UBotController wraps a UBotBodyEnv")
@@ -106,6 +110,8 @@ class UBotController(ControllerWrapper):
         require_choice("network", network, NETWORKS)
         self.weights = NETWORKS[network]
         self.tilt_filter = number_in("tilt_filter", tilt_filter, 0.0, 1.0, high_open=True)
+        require_choice("flexor_lift", flexor_lift, FLEXOR_HIP_WEIGHTS)
+        self.flexor_hip_weight = FLEXOR_HIP_WEIGHTS[flexor_lift]
         self.oscillator = KimuraParams()
         self.reflex_params = FlexorReflexParams()
         self._tilt = LowPass(self.tilt_filter, 1.0 - self.tilt_filter)
@@ -127,6 +133,7 @@ class UBotController(ControllerWrapper):
             obstacle_avoidance=obstacle_avoidance,
             network=network,
             tilt_filter=tilt_filter,
+            flexor_lift=flexor_lift,
         )
 
     def reset_controller(self, rng: np.random.Generator) -> None:
@@ -179,7 +186,7 @@ class UBotController(ControllerWrapper):
             slope_hip_gain=slope_hip,
             slope_knee_gain=slope_knee,
             knee_reflex=self._reflex_out,
-            hip_reflex=np.multiply(self._reflex_out, FLEXOR_HIP_WEIGHT, out=self._hip_reflex),
+            hip_reflex=np.multiply(self._reflex_out, self.flexor_hip_weight, out=self._hip_reflex),
         )
         self._ctrl[0::6], self._ctrl[2::6], self._ctrl[4::6] = hip, knee, ankle
         return self._ctrl

@@ -32,12 +32,19 @@ HIP_OFFSET = np.array([0.262, 0.262, -0.262, -0.262])
 KNEE_OFFSET = np.array([-1.047, -1.047, 1.047, 1.047])
 #: The direction in which each knee flexes (the sign of its offset).
 KNEE_FLEXION = np.sign(KNEE_OFFSET)
-#: w_h / w_k of the flexor reflex (section IV.A: its output goes to "the motor neurons of the hip and knee joints, so
-#: that the leg can be rapidly bent and lifted"; the weights are not given). A fore knee points forward, so its
-#: flexion swings the shank back and draws the foot away from the step it touched: the fore hips swing forward by
-#: 1.5 times the knee's extra flexion, which lifts the foot and carries it over the edge. A hind knee's flexion
-#: already moves its foot forward and up: no hip term (model card, controller choice 3).
-FLEXOR_HIP_WEIGHT = np.array([1.5, 1.5, 0.0, 0.0])
+#: w_h / w_k of the flexor reflex, by lift rule (section IV.A: its output goes to "the motor neurons of the hip and
+#: knee joints, so that the leg can be rapidly bent and lifted"; the weights are not given; model card, controller
+#: choice 3). ``"straight"`` (the default): the hip turns the other way by half the knee's extra flexion. The hip-knee
+#: and knee-ankle links are equally long (one module edge), so the hip-to-ankle line bisects the knee's angle and keeps
+#: its direction: the ankle rises straight towards the hip, fore and hind alike (a test checks it on the model).
+#: ``"forward"`` (the twenty-first session's rule): the fore hips swing forward by 1.5 times the knee's extra
+#: flexion, carrying the foot over the edge, and the hind hips not at all, since a hind knee's flexion already moves
+#: its foot forward; with the whole network the hind feet then meet the step's face and the robot rears over in 6 of
+#: 24 seeds (model card).
+FLEXOR_HIP_WEIGHTS: dict[str, np.ndarray] = {
+    "straight": -0.5 * KNEE_FLEXION,
+    "forward": np.array([1.5, 1.5, 0.0, 0.0]),
+}
 
 
 def knee_gate(y: np.ndarray, dy: np.ndarray) -> np.ndarray:
