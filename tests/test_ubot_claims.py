@@ -97,7 +97,7 @@ def test_the_flexor_reflex_is_what_carries_the_robot_up_the_step():
     "neuron straightens the hind knees as the fore legs climb.",
 )
 def test_without_the_pose_neuron_the_flexor_reflex_is_what_carries_the_robot_up_the_step():
-    # The same claim with the pose neuron off: the flexor reflex alone against nothing.
+    # The same claim with the pose neuron off: the flexor reflex against the gait alone.
     for seed in SEEDS:
         with_it, without = with_and_without(seed, "step", "flexor_reflex", pose_reflex=False)
         assert crossed(with_it, STEP_CLEARED_X)
