@@ -263,6 +263,19 @@ def test_the_ankle_front_switch_reads_the_step_and_the_foot_switch_the_ground():
         assert info["foot_contact"].any()
 
 
+def test_step_height_sets_the_step_scenes_step_and_nothing_else():
+    step_top = {}
+    for height in (None, 0.03, 0.06):
+        env = UBotBodyEnv(terrain="step", step_height=height)
+        step = mujoco.mj_name2id(env.model, mujoco.mjtObj.mjOBJ_GEOM, "step")
+        step_top[height] = env.model.geom_pos[step, 2] + env.model.geom_size[step, 2]
+    assert step_top == pytest.approx({None: STEP_COURSE["height"], 0.03: 0.03, 0.06: 0.06})
+    with pytest.raises(ValueError, match="terrain='step'"):
+        UBotBodyEnv(terrain="flat", step_height=0.03)
+    with pytest.raises(ValueError, match="step_height"):
+        UBotBodyEnv(terrain="step", step_height=0.2)
+
+
 def test_the_infrared_sensors_see_the_wall_ahead_and_nothing_on_open_ground():
     env = UBotBodyEnv(terrain="obstacle")
     env.reset(seed=0)

@@ -20,7 +20,7 @@ from __future__ import annotations
 import inspect
 import math
 from abc import abstractmethod
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Any, ClassVar, TypeVar
 
@@ -591,17 +591,28 @@ def body_of(env: gym.Env[Any, Any]) -> MujocoBodyEnv:
     return body
 
 
-def load_scene(robot: str, scene: str, robot_xml: str, *, history: HistoryRequest | None = None) -> mujoco.MjModel:
+def load_scene(
+    robot: str,
+    scene: str,
+    robot_xml: str,
+    *,
+    history: HistoryRequest | None = None,
+    edit: Callable[[mujoco.MjSpec], None] | None = None,
+) -> mujoco.MjModel:
     """Compile ``envs_assets/<robot>/scene_<scene>.xml`` with ``<robot>.xml`` supplied from memory.
 
     The scene includes the robot file by name; the generated robot MJCF is handed to MuJoCo from memory, so one
     scene file serves every generated variant of the robot. With ``history``, the model also gets the recording
     sensors of :mod:`bioloco_gym.envs.sample_history`, with which the env samples its sensors inside ``mj_step``
-    (the physics is the same: sensors do not act on the simulation).
+    (the physics is the same: sensors do not act on the simulation). ``edit`` changes the scene's spec before it is
+    compiled (a keyword's variant of a scene, such as a step's height), so that the variant needs no file of its own.
     """
     path = asset_path(robot, f"scene_{scene}.xml")
-    if history is None:
+    if history is None and edit is None:
         return mujoco.MjModel.from_xml_string(path.read_text(), assets={f"{robot}.xml": robot_xml.encode()})
     spec = mujoco.MjSpec.from_string(path.read_text(), include={f"{robot}.xml": robot_xml.encode()})
-    add_history_sensors(spec, history)
+    if edit is not None:
+        edit(spec)
+    if history is not None:
+        add_history_sensors(spec, history)
     return spec.compile()

@@ -42,7 +42,8 @@ Clocks: physics 2 ms (implicitfast); sensors sampled every 5 substeps (10 ms); c
 
 Arguments: ``terrain`` (``"flat"``; ``"step"``: a 40 mm step up at x = 0.6 m, :data:`STEP_COURSE`; ``"slope"``: up
 and down a 15 degree hill, :data:`SLOPE_COURSE`; ``"obstacle"``: a wall across the path at x = 1.2 m, open on the
-left, :data:`OBSTACLE_COURSE`; ``"course"``: the three in a row, :data:`COURSE`), ``design`` (a
+left, :data:`OBSTACLE_COURSE`; ``"course"``: the three in a row, :data:`COURSE`), ``step_height`` (m, 0.005-0.08:
+the ``step`` scene's step at that height instead of 40 mm, for studies of what the flexor reflex adds), ``design`` (a
 :class:`~bioloco_gym.envs.ubot_model.UBotDesign`, or ``"default"``), ``switch_threshold_n`` (N), ``target_speed``,
 ``render_mode``, ``reset_noise_scale``, ``push``, ``timestep_divisor`` (every body's).
 
@@ -52,6 +53,7 @@ Version history: v0, first release.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 import mujoco
@@ -104,6 +106,7 @@ class UBotBodyEnv(MujocoBodyEnv):
         terrain: str = "flat",
         design: UBotDesign | str | None = None,
         switch_threshold_n: float = 0.5,
+        step_height: float | None = None,
         target_speed: float | None = None,
         render_mode: str | None = None,
         reset_noise_scale: float = 0.0,
@@ -114,7 +117,12 @@ class UBotBodyEnv(MujocoBodyEnv):
         require_choice("terrain", terrain, TERRAINS)
         self.terrain = terrain
         self.switch_threshold_n = number_in("switch_threshold_n", switch_threshold_n, 0.0, low_open=True)
-        model = load_scene("ubot", terrain, robot_xml(self.design))
+        edit = None
+        if step_height is not None:
+            if terrain != "step":
+                raise ValueError(f"step_height needs terrain='step', got terrain={terrain!r}")
+            edit = _step_at(number_in("step_height", step_height, 0.005, 0.08))
+        model = load_scene("ubot", terrain, robot_xml(self.design), edit=edit)
         super().__init__(
             model=model,
             clock=CLOCK,
@@ -222,6 +230,16 @@ class UBotBodyEnv(MujocoBodyEnv):
             "torso_x": float(self.data.xpos[self._torso, 0]),
             "torso_y": float(self.data.xpos[self._torso, 1]),
         }
+
+
+def _step_at(height: float) -> Callable[[mujoco.MjSpec], None]:
+    """An edit of the ``step`` scene that puts the step's top at ``height`` (m) above the floor."""
+
+    def edit(spec: mujoco.MjSpec) -> None:
+        step = spec.geom("step")
+        step.size[2] = step.pos[2] = 0.5 * height
+
+    return edit
 
 
 def make_ubot_body(**kwargs: Any) -> UBotBodyEnv:
