@@ -1,6 +1,8 @@
 """UBot's parts (seed 003): the two-output Kimura oscillator (eq. 2), the motor neurons (eqs. 3-5), the sensory
 neurons of section IV, and the modular body with its sensors."""
 
+import pickle
+
 import gymnasium as gym
 import mujoco
 import numpy as np
@@ -13,6 +15,7 @@ from bioloco_gym.envs.ubot_body import COURSE, OBSTACLE_COURSE, SLOPE_COURSE, ST
 from bioloco_gym.envs.ubot_model import LEG_NAMES, UBotDesign, robot_xml, standing_height
 from bioloco_gym.neural.kimura import (
     TROT_WEIGHTS,
+    KimuraNetwork,
     KimuraParams,
     euler_reference,
     initial_state,
@@ -76,6 +79,27 @@ def test_the_step_is_pure_and_batched_over_envs():
         np.stack([u, u]), np.stack([v, v]), PARAMS, tonic=1.0, coupling=0.1, weights=TROT_WEIGHTS, duration=0.05
     )
     np.testing.assert_allclose(batch[0][1], one[0])
+
+
+def test_the_in_place_network_follows_the_pure_step_through_a_coupling_change_and_a_pickle():
+    # The controller's KimuraNetwork must integrate exactly as kimura_step does, rebuild its matrix when the coupling
+    # changes (a learned policy changes it every tick), and keep one buffer for its state views after a copy.
+    u, v = initial_state(4, np.random.default_rng(1))
+    network = KimuraNetwork(PARAMS, TROT_WEIGHTS)
+    network.set_state(u, v)
+    drive = turn_drive(1.0, 0.3)
+    for coupling, duration in [(0.1, 0.05), (0.0, 0.02), (0.25, 0.03)]:
+        u, v = kimura_step(
+            u, v, PARAMS, tonic=1.1, coupling=coupling, weights=TROT_WEIGHTS, drive=drive, duration=duration
+        )
+        network.advance(tonic=1.1, coupling=coupling, drive=drive, duration=duration)
+        assert np.array_equal(network.u, u) and np.array_equal(network.v, v)
+    copy = pickle.loads(pickle.dumps(network))
+    for net in (network, copy):
+        net.advance(tonic=1.1, coupling=0.25, duration=0.05)
+    assert np.array_equal(copy.u, network.u) and not np.array_equal(copy.u, u)
+    with pytest.raises(ValueError, match="multiple of dt"):
+        network.advance(tonic=1.0, coupling=0.1, duration=0.0105)
 
 
 @pytest.mark.parametrize("seed", range(5))

@@ -57,7 +57,7 @@ import numpy as np
 from bioloco_gym.controllers.base import ControllerWrapper, ParamSpec, make_stack
 from bioloco_gym.controllers.sensors import LowPass
 from bioloco_gym.envs.ubot_body import UBotBodyEnv
-from bioloco_gym.neural.kimura import TROT_WEIGHTS, KimuraParams, initial_state, kimura_step, outputs, turn_drive
+from bioloco_gym.neural.kimura import TROT_WEIGHTS, KimuraNetwork, KimuraParams, initial_state, outputs, turn_drive
 from bioloco_gym.neural.ubot_motor import (
     FLEXOR_HIP_WEIGHTS,
     FlexorReflexParams,
@@ -115,7 +115,8 @@ class UBotController(ControllerWrapper):
         self.oscillator = KimuraParams()
         self.reflex_params = FlexorReflexParams()
         self._tilt = LowPass(self.tilt_filter, 1.0 - self.tilt_filter)
-        self._u, self._v = initial_state(4)
+        self._network = KimuraNetwork(self.oscillator, self.weights)
+        self._network.set_state(*initial_state(4))
         self._y = np.zeros(4)
         self._dy = np.zeros(4)
         self._reflex = flexor_reflex_rest()
@@ -137,8 +138,8 @@ class UBotController(ControllerWrapper):
         )
 
     def reset_controller(self, rng: np.random.Generator) -> None:
-        self._u, self._v = initial_state(4, rng)
-        self._y = outputs(self._u, self.oscillator)[0]
+        self._network.set_state(*initial_state(4, rng))
+        self._y = outputs(self._network.u, self.oscillator)[0]
         self._dy = np.zeros(4)
         self._reflex = flexor_reflex_rest()
         self._reflex_out = np.zeros(4)
@@ -160,17 +161,8 @@ class UBotController(ControllerWrapper):
             self._turn = turn_signal(*seen)
             self._blocked = completely_blocked(*seen)
         drive = turn_drive(self._turn, turn_gain) if self.obstacle_avoidance else 0.0
-        self._u, self._v = kimura_step(
-            self._u,
-            self._v,
-            self.oscillator,
-            tonic=tonic,
-            coupling=coupling,
-            weights=self.weights,
-            drive=drive,
-            duration=robot.tick_dt,
-        )
-        y = outputs(self._u, self.oscillator)[0]
+        self._network.advance(tonic=tonic, coupling=coupling, drive=drive, duration=robot.tick_dt)
+        y = outputs(self._network.u, self.oscillator)[0]
         self._dy, self._y = y - self._y, y
         if self.flexor_reflex:
             self._reflex, self._reflex_out = flexor_reflex_step(
@@ -192,11 +184,11 @@ class UBotController(ControllerWrapper):
         return self._ctrl
 
     def controller_observation(self) -> np.ndarray:
-        return np.concatenate([self._u.ravel(), self._y])
+        return np.concatenate([self._network.u.ravel(), self._y])
 
     def cpg_info(self) -> Any:
         # Per leg: the J00 output y of eq. 2, then the extensor and flexor neurons' outputs it is made of.
-        return np.column_stack([self._y, np.maximum(self._u, 0.0)])
+        return np.column_stack([self._y, np.maximum(self._network.u, 0.0)])
 
     def neural_stance(self, cpg: np.ndarray) -> np.ndarray | None:
         # A leg is in stance while its output falls (phi_1 = 0: the knee still, the hip swinging back).

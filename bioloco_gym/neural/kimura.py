@@ -18,16 +18,17 @@ The UBot module's two joints may not turn to opposite sides of zero at once (eq.
 the J10 output must either stay at zero (m'_1 = m'_2 = 0) or move with J00 (m_1 / m_2 = m'_1 / m'_2);
 :meth:`KimuraParams.__post_init__` holds the output weights to one of the two.
 
-State: (..., N, 2) arrays u and v, columns (extensor, flexor), any leading batch axes (envs), N oscillators. The
-step is pure and integrates by explicit Euler at ``dt`` (T_r = 40 ms here against a 1 ms step: the Matsuoka
-oscillator is not stiff; ../shared/reference/controllers.md section 6); :func:`euler_reference` is eq. 2 written
-out term by term, the check of the fused update.
+State: (..., N, 2) arrays u and v, columns (extensor, flexor), any leading batch axes (envs), N oscillators.
+Integration is explicit Euler at ``dt`` (T_r = 40 ms here against a 1 ms step: the Matsuoka oscillator is not stiff;
+../shared/reference/controllers.md section 6), with eq. 2's linear terms folded into one matrix:
+:class:`KimuraNetwork` integrates in place on buffers it owns (the controller's form), :func:`kimura_step` is the
+same as a pure function, and :func:`euler_reference` is eq. 2 written out term by term, the check of the fused
+update.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
@@ -104,17 +105,21 @@ def turn_drive(turn_signal: float, gain: float) -> np.ndarray:
     return (gain * turn_signal) * TURN_SIDE
 
 
-@lru_cache(maxsize=32)
-def _update_matrix(params: KimuraParams, coupling: float, weights: bytes, n: int) -> np.ndarray:
+#: 0-d zero: np.maximum converts a Python scalar on every call, an array it takes as it is.
+_ZERO = np.zeros(())
+
+
+def _update_matrix(params: KimuraParams, coupling: float, weights: np.ndarray) -> np.ndarray:
     """The transposed matrix of one Euler step of eq. 2 on w = (u, v, y), each (n x 2) flattened: (6n, 4n).
 
     u' = (1 - r) u + r a (W x I2) u - r beta v - r w_0 S y + r c and v' = (1 - q) v + q y, with r = dt / T_r,
     q = dt / T_a and S swapping each oscillator's extensor and flexor (c, the constant inputs, is added apart).
     """
+    n = weights.shape[0]
     r, q = params.dt / params.rise_time, params.dt / params.adaptation_time
     m = 2 * n
     eye = np.eye(m)
-    coupled = np.kron(np.frombuffer(weights).reshape(n, n), np.eye(2))
+    coupled = np.kron(weights, np.eye(2))
     swap = np.kron(np.eye(n), np.array([[0.0, 1.0], [1.0, 0.0]]))
     step = np.zeros((2 * m, 3 * m))
     step[:m, :m] = (1.0 - r) * eye + (r * coupling) * coupled
@@ -123,6 +128,96 @@ def _update_matrix(params: KimuraParams, coupling: float, weights: bytes, n: int
     step[m:, m : 2 * m] = (1.0 - q) * eye
     step[m:, 2 * m :] = q * eye
     return np.ascontiguousarray(step.T)
+
+
+class KimuraNetwork:
+    """A network of N coupled Kimura oscillators (eq. 2) over any leading batch axes, integrated in place.
+
+    The state lives in one work vector w = (u, v, y) per batch element; :attr:`u` and :attr:`v` are (..., N, 2)
+    views of it. The update matrix is rebuilt only when the coupling coefficient changes (a learned policy may change
+    it every tick, the presets never), and every buffer is allocated here, so :meth:`advance` allocates nothing but
+    the input broadcast (the controller's tick is the env's inner loop).
+
+    Args:
+        params: Oscillator parameters.
+        weights: (N, N) W, rows receiving.
+        batch: Leading batch shape (``()`` for one network).
+    """
+
+    def __init__(self, params: KimuraParams, weights: np.ndarray, batch: tuple[int, ...] = ()) -> None:
+        self.params = params
+        self.weights = np.array(weights, dtype=float)
+        if self.weights.ndim != 2 or self.weights.shape[0] != self.weights.shape[1]:
+            raise ValueError(f"weights must be a square (N, N) matrix, got shape {self.weights.shape}")
+        n = self.weights.shape[0]
+        self._m = m = 2 * n
+        self._work = np.zeros(batch + (3 * m,))
+        self._next = np.empty(batch + (2 * m,))
+        self._constant = np.zeros(batch + (2 * m,))
+        self._coupling: float | None = None
+        self._step_t = np.empty((3 * m, 2 * m))
+
+    # Views are made on access, not stored: a pickled or copied network then keeps one buffer, not copies of it.
+    @property
+    def u(self) -> np.ndarray:
+        """(..., N, 2) view of the inner states (extensor, flexor)."""
+        return self._work[..., : self._m].reshape(self._work.shape[:-1] + (-1, 2))
+
+    @property
+    def v(self) -> np.ndarray:
+        """(..., N, 2) view of the self-inhibition states."""
+        return self._work[..., self._m : 2 * self._m].reshape(self._work.shape[:-1] + (-1, 2))
+
+    def set_state(self, u: np.ndarray, v: np.ndarray) -> None:
+        """Copy (u, v), each broadcastable to (..., N, 2), into the network."""
+        self.u[...] = u
+        self.v[...] = v
+
+    def advance(
+        self,
+        *,
+        tonic: float,
+        coupling: float,
+        feed: np.ndarray | float = 0.0,
+        drive: np.ndarray | float = 0.0,
+        duration: float,
+    ) -> None:
+        """Integrate eq. 2 for ``duration`` seconds in place (explicit Euler at ``params.dt``, every neuron at once).
+
+        Args:
+            tonic: u_e, the external tonic input.
+            coupling: a, the influence coefficient of the other oscillators.
+            feed: feed_{e,f,i}, broadcast to (..., N, 2) (sensory feedback; 0 in the paper's walking network).
+            drive: a per-oscillator input to both neurons, broadcast to (..., N) (the turning term).
+            duration: Seconds to integrate (a whole number of ``params.dt``).
+        """
+        params = self.params
+        steps = int(round(duration / params.dt))
+        if steps < 1 or abs(steps * params.dt - duration) > 1e-9:
+            raise ValueError(f"duration must be a positive multiple of dt = {params.dt} s, got {duration}")
+        if coupling != self._coupling:
+            self._step_t[...] = _update_matrix(params, float(coupling), self.weights)
+            self._coupling = coupling
+        # The constant inputs of the u rows, r (u_e + feed + drive): one value per neuron for the whole duration.
+        inputs = self._constant[..., : self._m].reshape(self._constant.shape[:-1] + (-1, 2))
+        inputs[...] = tonic
+        if not _is_zero(feed):
+            inputs += feed
+        if not _is_zero(drive):
+            inputs += np.asarray(drive, dtype=float)[..., None]
+        inputs *= params.dt / params.rise_time
+        m, w, z, step_t, constant = self._m, self._work, self._next, self._step_t, self._constant
+        u, y, uv = w[..., :m], w[..., 2 * m :], w[..., : 2 * m]
+        for _ in range(steps):
+            np.maximum(u, _ZERO, out=y)  # y = max(0, u) of the state the step starts from
+            np.dot(w, step_t, out=z)  # for these sizes np.dot's call costs less than np.matmul's
+            z += constant
+            uv[...] = z
+
+
+def _is_zero(term: np.ndarray | float) -> bool:
+    """Whether an input term is the scalar 0 (the default, skipped); an array is added whatever it holds."""
+    return not isinstance(term, np.ndarray) and term == 0.0
 
 
 def kimura_step(
@@ -139,8 +234,8 @@ def kimura_step(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Integrate eq. 2 for ``duration`` seconds; returns the new (u, v) (inputs are not modified).
 
-    Explicit Euler at ``params.dt``, every neuron from the same state; the linear terms of a step are one matrix
-    (cached per parameters, coupling and network), so a substep is four numpy calls on the whole network.
+    The pure form of :class:`KimuraNetwork` (which a controller keeps, to integrate in place): a network is built
+    for the call, so repeated calls rebuild its update matrix.
 
     Args:
         u: (..., N, 2) inner states (extensor, flexor).
@@ -149,29 +244,14 @@ def kimura_step(
         tonic: u_e, the external tonic input.
         coupling: a, the influence coefficient of the other oscillators.
         weights: (N, N) W, rows receiving.
-        feed: feed_{e,f,i}, broadcast to (..., N, 2) (sensory feedback; 0 in the paper's walking network).
-        drive: a per-oscillator input to both neurons, broadcast to (..., N) (the turning term).
+        feed: feed_{e,f,i}, broadcast to (..., N, 2).
+        drive: a per-oscillator input to both neurons, broadcast to (..., N).
         duration: Seconds to integrate (a whole number of ``params.dt``).
     """
-    steps = int(round(duration / params.dt))
-    if steps < 1 or abs(steps * params.dt - duration) > 1e-9:
-        raise ValueError(f"duration must be a positive multiple of dt = {params.dt} s, got {duration}")
-    batch, n = u.shape[:-2], u.shape[-2]
-    m = 2 * n
-    step_t = _update_matrix(params, float(coupling), np.asarray(weights, dtype=float).tobytes(), n)
-    constant = np.zeros(batch + (2 * m,))
-    inputs = tonic + np.asarray(feed, dtype=float) + np.asarray(drive, dtype=float)[..., None]
-    constant[..., :m] = (params.dt / params.rise_time) * np.broadcast_to(inputs, u.shape).reshape(batch + (m,))
-    w = np.empty(batch + (3 * m,))
-    w[..., :m] = u.reshape(batch + (m,))
-    w[..., m : 2 * m] = v.reshape(batch + (m,))
-    z = np.empty(batch + (2 * m,))
-    for _ in range(steps):
-        np.maximum(w[..., :m], 0.0, out=w[..., 2 * m :])
-        np.matmul(w, step_t, out=z)
-        z += constant
-        w[..., : 2 * m] = z
-    return w[..., :m].reshape(u.shape), w[..., m : 2 * m].reshape(v.shape)
+    network = KimuraNetwork(params, weights, batch=u.shape[:-2])
+    network.set_state(u, v)
+    network.advance(tonic=tonic, coupling=coupling, feed=feed, drive=drive, duration=duration)
+    return network.u.copy(), network.v.copy()
 
 
 def euler_reference(
