@@ -21,7 +21,7 @@ def controller_env():
 
 def test_leg_feedback_is_the_load_sigmoid_while_the_foot_stands_in_the_extensor_phase(controller_env):
     body = controller_env.unwrapped
-    outputs = controller_env.get_wrapper_attr("_outputs")  # f(V) of the current state, (legs, neurons)
+    outputs = controller_env.get_wrapper_attr("_network").outputs  # f(V) of the current state, (legs, neurons)
     outputs[:, IDX["RG_F"]] = (0.1, 0.9, 0.1, 0.1)  # RF in its flexor phase, the others extending
     outputs[:, IDX["RG_E"]] = (0.9, 0.1, 0.9, 0.9)
     body.foot_force[:] = (20.0, 20.0, 20.0, 0.0)  # RH in the air
@@ -37,7 +37,7 @@ def test_the_preset_sigmoid_gain_saturates_over_the_load_range_and_a_small_one_g
     # Centred at 5 N (the seed), the sigmoid saturates over the 121-338 N the tension estimate spans at the preset's
     # k_f 0.05 (it then acts as the stance gate alone; model card, "Feedback gain"), and grades it at k_f 0.005.
     body = controller_env.unwrapped
-    outputs = controller_env.get_wrapper_attr("_outputs")
+    outputs = controller_env.get_wrapper_attr("_network").outputs
     outputs[:, IDX["RG_F"]], outputs[:, IDX["RG_E"]] = 0.1, 0.9
     body.foot_force[:] = 20.0
     body.tension[body._load_muscle] = (*LOAD_RANGE_N, *LOAD_RANGE_N)

@@ -3,6 +3,8 @@
 Runs and measures: :mod:`bioloco_gym.claims.two_level_cpg`.
 """
 
+import pickle
+
 import numpy as np
 import pytest
 
@@ -10,7 +12,9 @@ from bioloco_gym.claims.two_level_cpg import extensor_phase_ms, gated_feedback_r
 from bioloco_gym.neural.two_level_cpg import (
     IDX,
     MOTOR_MAPS,
+    TwoLevelNetwork,
     TwoLevelParams,
+    TwoLevelState,
     population_output,
     two_level_initial_state,
     two_level_step,
@@ -68,6 +72,36 @@ def test_given_outputs_give_the_same_step():
     np.testing.assert_array_equal(plain.v, given.v)
     np.testing.assert_array_equal(plain.h, given.h)
     assert not np.array_equal(plain.v, state.v)
+
+
+def test_the_in_place_network_batches_over_envs_keeps_its_state_when_reconfigured_and_survives_a_pickle():
+    # The controller's TwoLevelNetwork: two robots' CPGs in one (envs, legs) batch step as two networks of one robot
+    # each; configure() changes the parameters and nothing else; a pickled network goes on as the original.
+    coupling = np.array([[0.0, -0.1, 0.1, 0.0], [-0.1, 0.0, 0.0, 0.1], [0.1, 0.0, 0.0, -0.1], [0.0, 0.1, -0.1, 0.0]])
+    params = TwoLevelParams(drive=1.9, feedback_gain=0.05)
+    starts = [two_level_initial_state(4, extensor_first=np.array(e)) for e in ([0, 1, 1, 0], [1, 1, 0, 0])]
+    singles = [TwoLevelNetwork(params, (4,), coupling) for _ in starts]
+    batch = TwoLevelNetwork(params, (2, 4), coupling)
+    batch.set_state(TwoLevelState(v=np.stack([s.v for s in starts]), h=np.stack([s.h for s in starts])))
+    feedback = np.array([[0.0, 1.0, 0.5, 0.0], [1.0, 0.0, 0.0, 0.2]])
+    for network, start in zip(singles, starts, strict=True):
+        network.set_state(start)
+    for _ in range(400):
+        batch.step(feedback)
+        for i, network in enumerate(singles):
+            network.step(feedback[i])
+    for i, network in enumerate(singles):
+        np.testing.assert_allclose(batch.state.v[i], network.state.v, rtol=0, atol=1e-9)
+    before = singles[0].state
+    singles[0].configure(TwoLevelParams(drive=1.4), None)
+    np.testing.assert_array_equal(singles[0].state.v, before.v)
+    copy = pickle.loads(pickle.dumps(singles[0]))
+    for network in (singles[0], copy):
+        for _ in range(50):
+            network.step()
+    np.testing.assert_array_equal(copy.state.v, singles[0].state.v)
+    np.testing.assert_array_equal(copy.outputs, population_output(copy.state.v, copy.params.neuron))
+    assert not np.array_equal(copy.state.v, before.v)
 
 
 def test_leg_load_feedback_lengthens_stance_and_cycle_and_too_much_stops_it():

@@ -1,6 +1,6 @@
 """The pneumatic quadruped's neural model alone (seed 000, Appendix A): its rhythm, and what leg load does to it.
 
-Runs integrate :func:`~bioloco_gym.neural.two_level_cpg.two_level_step` at its 1 ms step without a body and drop
+Runs integrate a :class:`~bioloco_gym.neural.two_level_cpg.TwoLevelNetwork` at its 1 ms step without a body and drop
 the first 3 s (the start-up); traces are the populations' outputs f(V), one row per ms.
 """
 
@@ -8,13 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from bioloco_gym.neural.two_level_cpg import (
-    IDX,
-    TwoLevelParams,
-    population_output,
-    two_level_initial_state,
-    two_level_step,
-)
+from bioloco_gym.neural.two_level_cpg import IDX, TwoLevelNetwork, TwoLevelParams
 
 #: Milliseconds dropped at the start of every run (the network settles onto its rhythm).
 START_UP_MS = 3000
@@ -22,12 +16,11 @@ START_UP_MS = 3000
 
 def network_run(drive: float, ms: int = 8000, legs: int = 1, motor_map: str = "fill_in") -> np.ndarray:
     """(ms - :data:`START_UP_MS`, legs, populations) outputs of the uncoupled network at tonic ``drive``, no load."""
-    params = TwoLevelParams(drive=drive, motor_map=motor_map)
-    state = two_level_initial_state(legs)
+    network = TwoLevelNetwork(TwoLevelParams(drive=drive, motor_map=motor_map), (legs,))
     out = []
     for _ in range(ms):
-        state = two_level_step(state, params)
-        out.append(population_output(state.v, params.neuron))
+        network.step()
+        out.append(network.outputs.copy())
     return np.array(out)[START_UP_MS:]
 
 
@@ -51,18 +44,17 @@ def gated_feedback_run(
     ``window`` limits the load to part of each extensor phase: from ``window[0]`` to ``window[1]`` x ``extensor_ms``
     after the phase's onset (ms; the default: the whole phase), as a foot that lands late or lifts early.
     """
-    params = TwoLevelParams(drive=drive, feedback_gain=gain)
-    state = two_level_initial_state(1)
+    network = TwoLevelNetwork(TwoLevelParams(drive=drive, feedback_gain=gain), (1,))
     ext, flex = [], []
     since_onset = 0  # ms into the current extensor phase
     for _ in range(ms):
-        out = population_output(state.v, params.neuron)[0]
-        extensor = out[IDX["RG_E"]] > out[IDX["RG_F"]]
+        rg_e, rg_f = network.outputs[0, IDX["RG_E"]], network.outputs[0, IDX["RG_F"]]
+        extensor = rg_e > rg_f
         since_onset = since_onset + 1 if extensor else 0
         loaded = extensor and window[0] * extensor_ms <= since_onset < window[1] * extensor_ms
-        state = two_level_step(state, params, feedback=np.array([float(loaded)]))
-        ext.append(out[IDX["RG_E"]])
-        flex.append(out[IDX["RG_F"]])
+        network.step(np.array([float(loaded)]))
+        ext.append(rg_e)
+        flex.append(rg_f)
     return np.array(ext[START_UP_MS:]), np.array(flex[START_UP_MS:])
 
 

@@ -52,14 +52,7 @@ import numpy as np
 from bioloco_gym.controllers.base import ControllerWrapper, ParamSpec, make_stack
 from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
 from bioloco_gym.envs.pneumatics import fill_share
-from bioloco_gym.neural.two_level_cpg import (
-    IDX,
-    TwoLevelParams,
-    TwoLevelState,
-    population_output,
-    two_level_initial_state,
-    two_level_step,
-)
+from bioloco_gym.neural.two_level_cpg import IDX, TwoLevelNetwork, TwoLevelParams, two_level_initial_state
 from bioloco_gym.validation import flag, require_choice
 
 COUPLINGS = ("weak", "strong")
@@ -131,66 +124,61 @@ class PneumaticQuadrupedController(ControllerWrapper):
         self.preset_name = f"pneumatic_fukuoka2022_{coupling}"
         self.cpg = TwoLevelParams(motor_map=motor_map)  # raises ValueError naming the maps for an unknown one
         n = len(self.quadruped.leg_names)
-        self._state: TwoLevelState = two_level_initial_state(n)
-        self._outputs = population_output(self._state.v, self.cpg.neuron)  # f(V) of the current state
+        self._network = TwoLevelNetwork(self.cpg, (n,))  # the four CPGs' state and outputs f(V), integrated in place
+        self._network_key: tuple[float, ...] | None = None  # the parameters the network was last configured with
         # 1 ms exponential-Euler steps per control tick (2 per 2 ms tick).
         self._cpg_steps = max(1, int(round(self.quadruped.tick_dt * 1000.0 / self.cpg.dt_ms)))
         self._shares = np.zeros(self.quadruped.nu)
         self._feedback = np.zeros(n)
         self._tick_in_step = 0
-        self._network: tuple[tuple[float, ...], TwoLevelParams, np.ndarray] | None = None
         super().__init__(env, feedback=feedback, coupling=coupling, motor_map=motor_map, cpg_init=cpg_init)
 
     def reset_controller(self, rng: np.random.Generator) -> None:
         # All four CPGs start in the same state (the paper: legs in phase while suspended); only the foot
         # switches' noise and the body can pull them apart. "perturbed": the same, each potential off by a little.
-        self._state = two_level_initial_state(len(self.quadruped.leg_names))
+        state = two_level_initial_state(len(self.quadruped.leg_names))
         if self.cpg_init == "perturbed":
-            self._state.v[:] += rng.uniform(-PERTURBED_START_MV, PERTURBED_START_MV, self._state.v.shape)
-        self._outputs = population_output(self._state.v, self.cpg.neuron)
+            state.v[:] += rng.uniform(-PERTURBED_START_MV, PERTURBED_START_MV, state.v.shape)
+        self._network.set_state(state)
         self._shares[:] = 0.0
         self._feedback[:] = 0.0
         self._tick_in_step = 0
 
     def leg_feedback(self, load_gain: float) -> np.ndarray:
         """(legs,) eq. A5 with the stance gate of the lab's code."""
-        stance = self.quadruped.foot_contact() & extensor_phase(self._outputs[:, _RG])  # foot switch >= 5 N
+        stance = self.quadruped.foot_contact() & extensor_phase(self._network.outputs[:, _RG])  # foot switch >= 5 N
         sigmoid = 1.0 / (1.0 + np.exp(-(self.quadruped.leg_load - LOAD_CENTRE_N) * load_gain))
         return np.where(stance, sigmoid, 0.0)
 
-    def _network_for(self, drive: float, gain: float, alpha: float, beta: float) -> tuple[TwoLevelParams, np.ndarray]:
-        # Rebuilt only when the parameters change (a learned policy changes them per step, the presets never).
+    def _configure_network(self, drive: float, gain: float, alpha: float, beta: float) -> None:
+        # Only when the parameters change (a learned policy changes them per step, the presets never).
         key = (drive, gain, alpha, beta)
-        if self._network is None or self._network[0] != key:
+        if key != self._network_key:
             params = TwoLevelParams(drive=drive, feedback_gain=gain, motor_map=self.motor_map)
-            self._network = (key, params, coupling_matrix(self.quadruped.leg_names, alpha, beta))
-        return self._network[1], self._network[2]
+            self._network.configure(params, coupling_matrix(self.quadruped.leg_names, alpha, beta))
+            self._network_key = key
 
     def control_tick(self, values: np.ndarray) -> np.ndarray:
         drive, gain, alpha, beta, load_gain = values.tolist()
-        params, coupling = self._network_for(drive, gain if self.feedback else 0.0, alpha, beta)
+        self._configure_network(drive, gain if self.feedback else 0.0, alpha, beta)
         self._feedback = self.leg_feedback(float(load_gain))
-        outputs: np.ndarray | None = self._outputs  # f(V) of the current state, known from the last tick
         for _ in range(self._cpg_steps):
-            self._state = two_level_step(
-                self._state, params, feedback=self._feedback, coupling=coupling, outputs=outputs
-            )
-            outputs = None
-        self._outputs = population_output(self._state.v, self.cpg.neuron)
+            self._network.step(self._feedback)
+        outputs = self._network.outputs
         # The valve duty of a 50 ms window is set at its start from the motoneurons' f(V) (section 2.3.2).
         if self._tick_in_step == 0:
-            self._shares = fill_share(self._outputs[:, _MN], self.quadruped.muscle).ravel()
+            self._shares = fill_share(outputs[:, _MN], self.quadruped.muscle).ravel()
         self._tick_in_step = (self._tick_in_step + 1) % self.quadruped.clock.ticks_per_step
         return self._shares
 
     def controller_observation(self) -> np.ndarray:
-        return self._outputs[:, _RG].ravel()
+        return self._network.outputs[:, _RG].ravel()
 
     def neural_stance(self, cpg: np.ndarray) -> np.ndarray | None:
         return extensor_phase(cpg)
 
     def cpg_info(self) -> Any:
-        return self._outputs[:, _RG].copy()
+        return self._network.outputs[:, _RG].copy()
 
     def controller_info(self) -> dict[str, Any]:
         return {"load_feedback": self._feedback.copy()}

@@ -13,6 +13,8 @@ Integrated by exponential Euler at 1 ms: with the gating frozen over a step V re
 conductance-weighted reversal potential, which is stable at any step although the fastest membrane time
 constant is below 1 ms (the reference code's RK2 at 2 ms needs V clipped to stay bounded). h_NaP likewise.
 The period shifts by about 2 % against a 0.25 ms step (modelling notes).
+:class:`TwoLevelNetwork` integrates in place on buffers it owns (the controller's form); :func:`two_level_step` is
+the same step as a pure function.
 
 Network per leg (names in :data:`NEURONS`): the Markin half-centre RG-F / RG-E with In-F / In-E; four PF
 neurons; six motoneurons, driven by the PF neurons through a motor map (:data:`MOTOR_MAPS`: the reference notes'
@@ -252,6 +254,137 @@ def two_level_initial_state(n_legs: int, extensor_first: np.ndarray | None = Non
     return TwoLevelState(v=v, h=np.zeros_like(v))
 
 
+class TwoLevelNetwork:
+    """A batch of two-level CPGs integrated in place: the form a controller keeps from tick to tick.
+
+    Holds the state (v, h) and its outputs f(V) in buffers of its own and steps them by exponential Euler with the
+    arithmetic of :func:`two_level_step` in the same order, so the two give the same numbers bit for bit; each NumPy
+    call on arrays this small costs more than its arithmetic, so the step writes into those buffers instead of
+    allocating its temporaries (a quarter less time a step than the pure form), and the synaptic constants of a
+    parameter setting (drive input, split coupling) are built once by :meth:`configure`.
+
+    Args:
+        params: Parameters.
+        batch: Leading shape of the state, legs last (``(4,)`` for one robot; ``(envs, 4)`` for several).
+        coupling: Optional (legs, legs) inter-leg RG weights (see :func:`two_level_step`).
+    """
+
+    def __init__(self, params: TwoLevelParams, batch: tuple[int, ...], coupling: np.ndarray | None = None) -> None:
+        shape = batch + (len(NEURONS),)
+        self._v, self._h, self._f = np.zeros(shape), np.zeros(shape), np.zeros(shape)
+        self._v_next, self._h_next = np.empty(shape), np.empty(shape)
+        self._exc, self._inh, self._g_na, self._g_k, self._g_total, self._v_inf, self._work, self._h_inf = (
+            np.empty(shape) for _ in range(8)
+        )
+        self._rg_input = np.empty(batch + (2,))
+        self.configure(params, coupling)
+        self.set_state(two_level_initial_state(batch[-1]) if batch else TwoLevelState(self._v, self._h))
+
+    def configure(self, params: TwoLevelParams, coupling: np.ndarray | None = None) -> None:
+        """Set the parameters and the coupling (the state is kept)."""
+        self.params = params
+        p = params.neuron
+        self._const = _constants(p)
+        self._a = _A_BY_MAP[params.motor_map]
+        self._drive_input = _C * params.drive
+        self._excitatory_coupling: np.ndarray | None = None if coupling is None else np.maximum(coupling, 0.0).T
+        self._inhibitory_coupling: np.ndarray | None = None if coupling is None else np.maximum(-coupling, 0.0).T
+        # 0-d arrays: NumPy converts a Python scalar operand on every call, an array it takes as it is.
+        self._scalars = {
+            name: np.array(float(getattr(p, name)))
+            for name in ("g_syn_e", "g_syn_i", "g_leak", "e_na", "e_k", "e_syn_e", "e_syn_i", "c")
+        }
+
+    def set_state(self, state: TwoLevelState, outputs: np.ndarray | None = None) -> None:
+        """Copy ``state`` in; ``outputs``, its f(V) if the caller has it (it saves computing it again)."""
+        self._v[...] = state.v
+        self._h[...] = state.h
+        if outputs is None:
+            self._update_outputs()
+        else:
+            self._f[...] = outputs
+
+    @property
+    def state(self) -> TwoLevelState:
+        """A copy of the current state."""
+        return TwoLevelState(v=self._v.copy(), h=self._h.copy())
+
+    @property
+    def outputs(self) -> np.ndarray:
+        """f(V) of the current state, (..., 16): the network's buffer (read it, copy it to keep it)."""
+        return self._f
+
+    def _update_outputs(self) -> None:
+        # population_output's operations, into the outputs' buffer.
+        p, c, f, v = self.params.neuron, self._const, self._f, self._v
+        np.subtract(v, c.v_half, out=f)
+        np.negative(f, out=f)
+        f /= c.k
+        np.exp(f, out=f)
+        f += 1.0
+        np.divide(1.0, f, out=f)
+        f *= v >= p.v_th
+
+    def step(self, feedback: np.ndarray | float = 0.0) -> None:
+        """One exponential-Euler step (``params.dt_ms``) with the leg-load ``feedback`` (legs,) of eq. A5."""
+        params, const, k = self.params, self._const, self._scalars
+        v, h, f = self._v, self._h, self._f
+        exc = np.matmul(f, self._a, out=self._exc)
+        exc += self._drive_input
+        inh = np.matmul(f, _B, out=self._inh)
+        inh[..., _RG_F] += params.feedback_gain * np.asarray(feedback)
+        if self._excitatory_coupling is not None and self._inhibitory_coupling is not None:
+            f_rg = f[..., _RG]  # RG-F couples to RG-F, RG-E to RG-E
+            exc[..., _RG] += np.matmul(self._excitatory_coupling, f_rg, out=self._rg_input)
+            inh[..., _RG] += np.matmul(self._inhibitory_coupling, f_rg, out=self._rg_input)
+
+        m_nap = _logistic_into(np.add(v, 47.1, out=self._g_na), 3.1)  # 1 / (1 + exp(-(v + 47.1) / 3.1))
+        m_k = _logistic_into(np.add(v, 44.5, out=self._g_k), 5.0)
+        g_na = np.multiply(const.g_nap, m_nap, out=m_nap)
+        g_na *= h
+        g_k = np.power(m_k, 4, out=m_k)
+        np.multiply(const.g_k, g_k, out=g_k)
+        g_e = np.multiply(k["g_syn_e"], exc, out=exc)
+        g_i = np.multiply(k["g_syn_i"], inh, out=inh)
+        g_total = np.add(g_na, g_k, out=self._g_total)
+        g_total += k["g_leak"]
+        g_total += g_e
+        g_total += g_i
+        # V relaxes towards the conductance-weighted mean of the reversal potentials over the step.
+        work = self._work
+        v_inf = np.multiply(g_na, k["e_na"], out=self._v_inf)
+        v_inf += np.multiply(g_k, k["e_k"], out=work)
+        v_inf += const.leak_current_drive
+        v_inf += np.multiply(g_e, k["e_syn_e"], out=work)
+        v_inf += np.multiply(g_i, k["e_syn_i"], out=work)
+        v_inf /= g_total
+        decay = np.multiply(-params.dt_ms, g_total, out=g_total)
+        decay /= k["c"]
+        np.exp(decay, out=decay)
+        v_new = np.subtract(v, v_inf, out=self._v_next)
+        v_new *= decay
+        v_new += v_inf
+
+        shifted = np.add(v, 51.0, out=work)
+        h_inf = np.divide(shifted, 4.0, out=self._h_inf)  # 1 / (1 + exp((v + 51) / 4))
+        np.exp(h_inf, out=h_inf)
+        h_inf += 1.0
+        np.divide(1.0, h_inf, out=h_inf)
+        tau_h = np.divide(shifted, 8.0, out=shifted)  # tau_h,max / cosh((v + 51) / 8)
+        np.cosh(tau_h, out=tau_h)
+        np.divide(const.tau_h_max, tau_h, out=tau_h)
+        h_decay = np.divide(-params.dt_ms, tau_h, out=tau_h)
+        np.exp(h_decay, out=h_decay)
+        h_new = np.subtract(h, h_inf, out=self._h_next)
+        h_new *= h_decay
+        h_new += h_inf
+        h_new *= _TYPE1  # interneurons have no NaP current: h stays 0 (h_new >= 0, so this is np.where exactly)
+
+        self._v, self._v_next = v_new, v
+        self._h, self._h_next = h_new, h
+        self._update_outputs()
+
+
 def two_level_step(
     state: TwoLevelState,
     params: TwoLevelParams,
@@ -260,7 +393,7 @@ def two_level_step(
     coupling: np.ndarray | None = None,
     outputs: np.ndarray | None = None,
 ) -> TwoLevelState:
-    """One exponential-Euler step of a batch of legs.
+    """One exponential-Euler step of a batch of legs (the pure form of :class:`TwoLevelNetwork`).
 
     Args:
         state: State at t.
@@ -269,64 +402,11 @@ def two_level_step(
         coupling: Optional (legs, legs) inter-leg weights between RG neurons of the same kind (w_kj: from
             leg k to leg j); negative = inhibitory (the paper's alpha), positive = excitatory (beta).
         outputs: f(V) of ``state`` if the caller has it already (it saves computing it again).
-
-    The arithmetic runs in place on a few buffers (each NumPy call on arrays this small costs more than its
-    arithmetic); the order of operations is that of the equations, so results do not depend on the buffering.
     """
-    p = params.neuron
-    const = _constants(p)
-    v, h = state.v, state.h
-    f = population_output(v, p) if outputs is None else outputs
-    exc = f @ _A_BY_MAP[params.motor_map]
-    exc += _C * params.drive
-    inh = f @ _B
-    inh[..., _RG_F] += params.feedback_gain * np.asarray(feedback)
-    if coupling is not None:
-        f_rg = f[..., _RG]  # RG-F couples to RG-F, RG-E to RG-E
-        exc[..., _RG] += np.maximum(coupling, 0.0).T @ f_rg
-        inh[..., _RG] += np.maximum(-coupling, 0.0).T @ f_rg
-
-    m_nap = _logistic_into(np.add(v, 47.1), 3.1)  # 1 / (1 + exp(-(v + 47.1) / 3.1))
-    m_k = _logistic_into(np.add(v, 44.5), 5.0)
-    g_na = const.g_nap * m_nap
-    g_na *= h
-    g_k = m_k**4
-    np.multiply(const.g_k, g_k, out=g_k)
-    g_e = np.multiply(p.g_syn_e, exc, out=exc)
-    g_i = np.multiply(p.g_syn_i, inh, out=inh)
-    g_total = g_na + g_k
-    g_total += p.g_leak
-    g_total += g_e
-    g_total += g_i
-    # V relaxes towards the conductance-weighted mean of the reversal potentials over the step.
-    v_inf = g_na * p.e_na
-    v_inf += g_k * p.e_k
-    v_inf += const.leak_current_drive
-    v_inf += g_e * p.e_syn_e
-    v_inf += g_i * p.e_syn_i
-    v_inf /= g_total
-    decay = np.multiply(-params.dt_ms, g_total, out=g_total)
-    decay /= p.c
-    np.exp(decay, out=decay)
-    v_new = v - v_inf
-    v_new *= decay
-    v_new += v_inf
-
-    shifted = v + 51.0
-    h_inf = shifted / 4.0  # 1 / (1 + exp((v + 51) / 4))
-    np.exp(h_inf, out=h_inf)
-    h_inf += 1.0
-    np.divide(1.0, h_inf, out=h_inf)
-    tau_h = np.divide(shifted, 8.0, out=shifted)  # tau_h,max / cosh((v + 51) / 8)
-    np.cosh(tau_h, out=tau_h)
-    np.divide(const.tau_h_max, tau_h, out=tau_h)
-    h_decay = np.divide(-params.dt_ms, tau_h, out=tau_h)
-    np.exp(h_decay, out=h_decay)
-    h_new = h - h_inf
-    h_new *= h_decay
-    h_new += h_inf
-    h_new *= _TYPE1  # interneurons have no NaP current: h stays 0 (h_new >= 0, so this is np.where exactly)
-    return TwoLevelState(v=v_new, h=h_new)
+    network = TwoLevelNetwork(params, state.v.shape[:-1], coupling)
+    network.set_state(state, outputs)
+    network.step(feedback)
+    return network.state
 
 
 def _logistic_into(x: np.ndarray, scale: float) -> np.ndarray:
