@@ -311,6 +311,20 @@ def test_the_infrared_sensors_see_the_wall_ahead_and_nothing_on_open_ground():
     assert right == pytest.approx(0.2 / np.cos(np.radians(67.5)), abs=0.01)  # C, 67.5 degrees right, meets the wall
 
 
+def test_tilted_infrared_beams_rise_by_their_pitch_and_meet_the_wall_further_along():
+    # UBotDesign(infrared_pitch=...): the beams tilt up from the head's front face (a study keyword; level by default).
+    pitch = np.radians(10.0)
+    env = UBotBodyEnv(terrain="obstacle", design=UBotDesign(infrared_pitch=pitch))
+    env.reset(seed=0)
+    env.data.qpos[0] = OBSTACLE_COURSE["face"] - 0.16 - 0.2  # the head's front 0.2 m from the wall, as above
+    mujoco.mj_forward(env.model, env.data)
+    beam = env.data.site_xmat[mujoco.mj_name2id(env.model, mujoco.mjtObj.mjOBJ_SITE, "ir_B")].reshape(3, 3)[:, 2]
+    assert beam[2] == pytest.approx(np.sin(pitch), abs=0.01)  # the torso stands level
+    assert env.infrared[1] == pytest.approx(0.2 / np.cos(pitch), abs=0.005)
+    with pytest.raises(ValueError, match="infrared_pitch"):
+        UBotDesign(infrared_pitch=-0.1)
+
+
 def test_the_accelerometer_reads_the_tilt_of_gravity_as_the_robot_stands():
     # Section IV.B: the acceleration sensor judges the tilt angle. Gravity turned 10 degrees backwards is a 10 degree
     # uphill under the standing robot (it stands on its feet's friction); the filtered reading's tilt is 10 degrees.

@@ -59,6 +59,7 @@ class UBotDesign:
         module: The module shared by all 16.
         servo: The servo shared by all 24 leg joints.
         infrared_range: Largest distance the infrared sensors report, m (Fig. 12's measurement range).
+        infrared_pitch: Upward tilt of the infrared sensors' beams from the head module's front face, rad.
         foot_friction: Sliding friction of the modules on the ground.
     """
 
@@ -66,11 +67,14 @@ class UBotDesign:
     #: Choice 4 of the model card.
     servo: PositionServo = PositionServo(kp=12.0, kv=0.3, torque_limit=3.0, damping=0.05, armature=0.002)
     infrared_range: float = 0.6
+    infrared_pitch: float = 0.0
     foot_friction: float = 0.9
 
     def __post_init__(self) -> None:
         if self.infrared_range <= 0 or self.foot_friction <= 0:
             raise ValueError("infrared_range and foot_friction must be positive")
+        if not 0.0 <= self.infrared_pitch < math.pi / 4:
+            raise ValueError("infrared_pitch must lie in [0, pi/4) rad")
 
     @property
     def mass(self) -> float:
@@ -155,8 +159,10 @@ def robot_xml(design: UBotDesign | None = None) -> str:
         for x in (1.5 * e, -1.5 * e)
         for y in (e, -e)
     )
+    tilt = math.cos(design.infrared_pitch)
     infrared = "".join(
-        f'<site name="ir_{n}" pos="{2 * e + 0.001:.4f} 0 0" zaxis="{math.cos(a):.5f} {math.sin(a):.5f} 0"'
+        f'<site name="ir_{n}" pos="{2 * e + 0.001:.4f} 0 0" zaxis="{tilt * math.cos(a):.5f} {tilt * math.sin(a):.5f}'
+        f' {math.sin(design.infrared_pitch):.5f}"'
         f' size="0.005" rgba="1 0 0 1"/>'
         for n, a in INFRARED
     )
