@@ -10,8 +10,15 @@ import pytest
 
 from bioloco_gym.claims.two_level_cpg import extensor_phase_ms, gated_feedback_run, network_run, period_ms
 from bioloco_gym.neural.two_level_cpg import (
+    DRIVE,
+    EXCITATORY,
     IDX,
+    INHIBITORY,
     MOTOR_MAPS,
+    N_TYPE1,
+    NEURONS,
+    TRANSITION_G_NAP,
+    TRANSITION_TAU_H,
     TwoLevelNetwork,
     TwoLevelParams,
     TwoLevelState,
@@ -102,6 +109,78 @@ def test_the_in_place_network_batches_over_envs_keeps_its_state_when_reconfigure
     np.testing.assert_array_equal(copy.state.v, singles[0].state.v)
     np.testing.assert_array_equal(copy.outputs, population_output(copy.state.v, copy.params.neuron))
     assert not np.array_equal(copy.state.v, before.v)
+
+
+def _reference_step(v, h, params, feedback, coupling):
+    """One exponential-Euler step of eqs. A1-A4 written neuron by neuron from the currents (controllers.md 1.1).
+
+    With the gating frozen over the step, C dV/dt = -I(V) is linear in V: V relaxes towards V - I / g_total, where
+    g_total = dI/dV, with time constant C / g_total. An independent check of the network's buffered arithmetic.
+    """
+    p = params.neuron
+    excitatory = EXCITATORY + MOTOR_MAPS[params.motor_map]
+    legs = v.shape[0]
+    out = np.zeros_like(v)
+    for leg in range(legs):
+        for i, name in enumerate(NEURONS):
+            v_half, k = (p.v_half_mn, p.k_mn) if name.startswith("Mn") else (p.v_half, p.k)
+            x = v[leg, i]
+            out[leg, i] = 1.0 / (1.0 + np.exp(-(x - v_half) / k)) if x >= p.v_th else 0.0  # eq. A4
+    v_new, h_new = np.zeros_like(v), np.zeros_like(h)
+    for leg in range(legs):
+        for i, name in enumerate(NEURONS):
+            x = v[leg, i]
+            exc = sum(w * out[leg, IDX[pre]] for pre, post, w in excitatory if post == name)
+            exc += DRIVE.get(name, 0.0) * params.drive
+            inh = sum(w * out[leg, IDX[pre]] for pre, post, w in INHIBITORY if post == name)
+            if name == "RG_F":
+                inh += params.feedback_gain * feedback[leg]  # eq. A5's term, onto RG-F only
+            if name in ("RG_F", "RG_E"):
+                for other in range(legs):  # coupling[k, j]: from leg k onto leg j, RG-F to RG-F and RG-E to RG-E
+                    w = coupling[other, leg]
+                    exc, inh = (exc + w * out[other, i], inh) if w > 0 else (exc, inh - w * out[other, i])
+            conductances = [(p.g_leak, p.e_leak if i < N_TYPE1 else p.e_leak_inter)]
+            conductances += [(p.g_syn_e * exc, p.e_syn_e), (p.g_syn_i * inh, p.e_syn_i)]
+            if i < N_TYPE1:  # type-1 populations: NaP and K currents too (A1); interneurons leak and synapses (A2)
+                g_nap = {"RG": p.g_nap[0], "Mn": p.g_nap[2]}.get(name[:2], p.g_nap[1])
+                g_nap = TRANSITION_G_NAP if name in ("PF_Td", "PF_Lo") else g_nap
+                m_nap = 1.0 / (1.0 + np.exp(-(x + 47.1) / 3.1))
+                m_k = 1.0 / (1.0 + np.exp(-(x + 44.5) / 5.0))
+                conductances += [(g_nap * m_nap * h[leg, i], p.e_na), (p.g_k * m_k**4, p.e_k)]
+            current = sum(g * (x - e) for g, e in conductances)
+            g_total = sum(g for g, _ in conductances)
+            v_inf = x - current / g_total
+            v_new[leg, i] = v_inf + (x - v_inf) * np.exp(-params.dt_ms * g_total / p.c)
+            if i < N_TYPE1:
+                tau_max = {"RG": p.tau_h_rg}.get(name[:2], p.tau_h_other)
+                tau_max = TRANSITION_TAU_H if name in ("PF_Td", "PF_Lo") else tau_max
+                h_inf = 1.0 / (1.0 + np.exp((x + 51.0) / 4.0))
+                tau_h = tau_max / np.cosh((x + 51.0) / 8.0)
+                h_new[leg, i] = h_inf + (h[leg, i] - h_inf) * np.exp(-params.dt_ms / tau_h)
+    return v_new, h_new
+
+
+@pytest.mark.parametrize("motor_map", sorted(MOTOR_MAPS))
+def test_the_network_step_is_eqs_a1_to_a4_neuron_by_neuron(motor_map):
+    # The network folds the equations into a few array operations on buffers; the reference writes them out. The
+    # coupling is not symmetric (the paper's is), so that a transposed one would show.
+    coupling = np.array(
+        [[0.0, -0.1, 0.05, 0.0], [-0.02, 0.0, 0.0, 0.1], [0.1, 0.0, 0.0, -0.05], [0.0, 0.02, -0.1, 0.0]]
+    )
+    params = TwoLevelParams(drive=1.9, feedback_gain=0.3, motor_map=motor_map)
+    rng = np.random.default_rng(5)
+    network = TwoLevelNetwork(params, (4,), coupling)
+    network.set_state(two_level_initial_state(4, extensor_first=np.array([False, True, True, False])))
+    for _ in range(150):  # into the rhythm, so that every current and gate is away from its start
+        network.step(rng.uniform(0.0, 1.0, 4))
+    v, h = network.state.v, network.state.h
+    assert np.ptp(v) > 30.0 and np.ptp(h[:, :N_TYPE1]) > 0.05
+    for _ in range(20):
+        feedback = rng.uniform(0.0, 1.0, 4)
+        network.step(feedback)
+        v, h = _reference_step(v, h, params, feedback, coupling)
+        np.testing.assert_allclose(network.state.v, v, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(network.state.h, h, rtol=0, atol=1e-12)
 
 
 def test_leg_load_feedback_lengthens_stance_and_cycle_and_too_much_stops_it():

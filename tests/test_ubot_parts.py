@@ -385,15 +385,18 @@ def test_every_leg_is_named_in_the_contract_order():
     assert LEG_NAMES == ("LF", "RF", "LH", "RH")
 
 
-def test_the_fused_update_is_eq_2_term_by_term():
-    # kimura_step folds eq. 2's linear terms into one matrix; the reference writes every term out.
+@pytest.mark.parametrize("network", ["trot", "asymmetric"])
+def test_the_fused_update_is_eq_2_term_by_term(network):
+    # kimura_step folds eq. 2's linear terms into one matrix; the reference writes every term out. The trot network
+    # is symmetric, so a random one (rows receiving) checks that the matrix is not transposed.
     rng = np.random.default_rng(3)
+    weights = TROT_WEIGHTS if network == "trot" else rng.uniform(-1.0, 1.0, (4, 4)) * (1.0 - np.eye(4))
     u, v = rng.uniform(-0.5, 1.0, (4, 2)), rng.uniform(0.0, 0.5, (4, 2))
     drive = turn_drive(-1.0, 0.4)
-    fast = kimura_step(u, v, PARAMS, tonic=1.2, coupling=0.15, weights=TROT_WEIGHTS, drive=drive, duration=0.05)
+    fast = kimura_step(u, v, PARAMS, tonic=1.2, coupling=0.15, weights=weights, drive=drive, duration=0.05)
     ref = (u, v)
     for _ in range(50):
-        ref = euler_reference(*ref, PARAMS, tonic=1.2, coupling=0.15, weights=TROT_WEIGHTS, drive=drive)
+        ref = euler_reference(*ref, PARAMS, tonic=1.2, coupling=0.15, weights=weights, drive=drive)
     np.testing.assert_allclose(fast[0], ref[0], atol=1e-12)
     np.testing.assert_allclose(fast[1], ref[1], atol=1e-12)
 
