@@ -281,7 +281,7 @@ def stance_muscles_and_leg_length(design: PneumaticDesign | None = None) -> None
             for joint, coef in coefs.items():
                 turn[joint] = -coef / leg.moment_arm  # contracting shortens the muscle: against its coefficient
             moves[muscle] = turn @ jacobian
-        stance = sum(moves[m] for m in stance_muscles)
+        stance = np.sum([moves[m] for m in stance_muscles], axis=0)
         parts = ", ".join(f"{m} {1e3 * moves[m][1]:+.0f}" for m in stance_muscles)
         print(
             f"  {leg_name}: stance set moves the foot {1e3 * stance[0]:+.0f} mm fore-aft and {1e3 * stance[1]:+.0f} mm "
