@@ -1,6 +1,6 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
 fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet, gate_timing,
-loaded_stance or lateral_push.
+loaded_stance, lateral_push or drive.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -67,6 +67,13 @@ at a time").
 - ``feedback_gain`` (not in ``all``; ~8 minutes): the shipped body over the feedback gains :data:`GAINS`, with the
   strong network over seeds 0-3 as well. The preset's w was chosen on the first body; this is its sweep on the present
   one.
+- ``drive`` (not in ``all``; twenty-fourth session, ~2 minutes): the seed's reason for the strong network's failure
+  is that the legs it swings cannot "synchronize with the roll body oscillation", which the weak network, moved by
+  the load feedback, can. If the body's roll had a period of its own, moving the CPGs' own cycle with the tonic drive
+  d (:data:`DRIVES`) would find drives at which the strong network loses the pace that the weak one keeps. Both
+  networks with feedback on the 0.75 m/s belt, 20 s, seed 0 from the exact start and seed 1 from a 0.01 disturbance,
+  on the shipped body (fill-in map) and ``LOADED_STANCE_DESIGN`` (the seed's synergy): pace, fall, footfall cycle and
+  the roll's strongest period.
 """
 
 from __future__ import annotations
@@ -518,6 +525,47 @@ def loaded_stance_scan() -> None:
 PUSH_TIMES = tuple(15.0 + 0.06 * k for k in range(8))
 
 
+#: Tonic drives of the ``drive`` scan (the preset: 1.9, the paper's 0.47 s CPG cycle).
+DRIVES = (1.5, 1.6, 1.7, 1.8, 1.9, 2.0, 2.1, 2.2, 2.4)
+#: The bodies of the ``drive`` scan: (label, gym.make keywords).
+DRIVE_BODIES: dict[str, dict[str, object]] = {
+    "shipped body": {},
+    "loaded_stance": {"design": LOADED_STANCE_DESIGN, "motor_map": "paper_touchdown"},
+}
+
+
+def drive_run(body: str, coupling: str, drive: float, seed: int) -> tuple[bool, float, float]:
+    """One run of the ``drive`` scan: (paces without a fall, footfall cycle s, roll period s)."""
+    run, report = pneumatic_run(
+        seconds=20.0,
+        seed=seed,
+        feedback=True,
+        belt_speed=0.75,
+        coupling=coupling,
+        reset_noise_scale=0.01 if seed else 0.0,
+        values=(("drive", drive),),
+        **DRIVE_BODIES[body],
+    )
+    return bool(is_pace(report) and not run.fallen), float(report.period), roll_period_s(run)
+
+
+def drive_scan() -> None:
+    jobs = [(body, c, d, seed) for body in DRIVE_BODIES for c in ("weak", "strong") for d in DRIVES for seed in (0, 1)]
+    with ProcessPoolExecutor(2) as pool:
+        runs = dict(zip(jobs, pool.map(drive_run, *zip(*jobs, strict=True)), strict=True))
+    for body in DRIVE_BODIES:
+        print(f"{body}:")
+        for coupling in ("weak", "strong"):
+            cells = []
+            for d in DRIVES:
+                both = [runs[(body, coupling, d, seed)] for seed in (0, 1)]
+                paces = sum(paced for paced, _, _ in both)
+                cycles = "/".join(f"{cycle:.2f}" for _, cycle, _ in both)
+                rolls = "/".join(f"{roll:.2f}" for _, _, roll in both)
+                cells.append(f"d {d}: pace {paces}/2, cycle {cycles} s, roll {rolls} s")
+            print(f"  {coupling} network: " + "; ".join(cells), flush=True)
+
+
 def survives_push(feedback: bool, start: float, force: float) -> bool:
     """Whether the shipped body stays up for 5 s after a sideways push of ``force`` N for 0.1 s at ``start``."""
     run, _ = pneumatic_run(start + 5.0, feedback=feedback, belt_speed=0.75, push=(start, 0.1, (0.0, force, 0.0)))
@@ -548,28 +596,23 @@ def lateral_push_scan() -> None:
         )
 
 
+#: The scans that are not one lever on every claim (not in ``all``), by name.
+NAMED_SCANS = {
+    "lateral_push": lateral_push_scan,
+    "lean": lean_scan,
+    "feet": feet_scan,
+    "gate_timing": gate_timing_scan,
+    "loaded_stance": loaded_stance_scan,
+    "feedback_gain": feedback_gain_scan,
+    "load_gain": load_gain_scan,
+    "drive": drive_scan,
+}
+
+
 def main() -> None:
     scan = sys.argv[1] if len(sys.argv) > 1 else "all"
-    if scan == "lateral_push":
-        lateral_push_scan()
-        return
-    if scan == "lean":
-        lean_scan()
-        return
-    if scan == "feet":
-        feet_scan()
-        return
-    if scan == "gate_timing":
-        gate_timing_scan()
-        return
-    if scan == "loaded_stance":
-        loaded_stance_scan()
-        return
-    if scan == "feedback_gain":
-        feedback_gain_scan()
-        return
-    if scan == "load_gain":
-        load_gain_scan()
+    if scan in NAMED_SCANS:
+        NAMED_SCANS[scan]()
         return
     chosen = SCANS if scan == "all" else (scan,)
     runs = [v for s in chosen for v in variants(s)]
