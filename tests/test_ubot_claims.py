@@ -89,6 +89,17 @@ def test_the_flexor_reflex_is_what_carries_the_robot_up_the_step():
     assert sum(np.max(run.infos["reflex"][:, 2:]) > 0.0 for run in with_it) >= 2 * len(STEP_SEEDS) // 3
 
 
+def test_a_higher_step_is_climbed_only_with_the_flexor_reflex():
+    # What the reflex adds to what the gait climbs, at a step 10 mm higher than the course's. Measured over
+    # STEP_SEEDS (bioloco claims ubot): with the reflex 6 of 12 get onto the 50 mm step (4 fall at its face), without
+    # it none (2 fall); the same counts on MuJoCo 4.1 and 4.2, though which seeds climb differs between them (the runs
+    # part where the feet meet the edge). At 30 mm the gait alone climbs in 12 of 12.
+    with_it = step_runs(step_height=0.05)
+    without = step_runs(step_height=0.05, flexor_reflex=False)
+    assert onto_the_step(with_it) >= len(STEP_SEEDS) // 4
+    assert onto_the_step(without) <= 1
+
+
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (model card, 'Status'): without the pose neuron the gait alone climbs the 40 mm step (4 of 4 "

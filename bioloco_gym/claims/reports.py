@@ -303,11 +303,11 @@ def ubot_report() -> Iterator[str]:
             f"{sum(run.fallen for run in runs)}; furthest x {_fmt([furthest_x(run) for run in runs])} m"
         )
     for height in (0.03, 0.05):  # what the reflex adds to what the gait climbs
-        pair = [ubot.step_runs(seeds=range(4), step_height=height, flexor_reflex=on) for on in (True, False)]
+        pair = [ubot.step_runs(step_height=height, flexor_reflex=on) for on in (True, False)]
         yield (
-            f"step {1000 * height:.0f} mm, whole network, seeds 0-3: onto the step with the flexor reflex in "
-            f"{ubot.onto_the_step(pair[0])} of 4, without it in {ubot.onto_the_step(pair[1])} of 4; fell in "
-            f"{sum(run.fallen for run in pair[0])} and {sum(run.fallen for run in pair[1])}"
+            f"step {1000 * height:.0f} mm, whole network, seeds 0-{len(pair[0]) - 1}: onto the step with the flexor "
+            f"reflex in {ubot.onto_the_step(pair[0])} of {len(pair[0])}, without it in {ubot.onto_the_step(pair[1])}; "
+            f"fell in {sum(run.fallen for run in pair[0])} and {sum(run.fallen for run in pair[1])}"
         )
     for feedback in (True, False):
         for seed in (0, 1, 2, 3):
