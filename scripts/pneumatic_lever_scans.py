@@ -1,6 +1,6 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
 fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet, gate_timing,
-loaded_stance, lateral_push or drive.
+loaded_stance, lateral_push, drive or seeds.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -74,6 +74,9 @@ at a time").
   networks with feedback on the 0.75 m/s belt, 20 s, seed 0 from the exact start and seed 1 from a 0.01 disturbance,
   on the shipped body (fill-in map) and ``LOADED_STANCE_DESIGN`` (the seed's synergy): pace, fall, footfall cycle and
   the roll's strongest period.
+- ``seeds`` (not in ``all``; twenty-fourth session, ~1.5 minutes): the pace test's run (weak network, 30 s) and the
+  strong-network test's run (20 s) over seeds 0-11 (the tests run seed 0, or 0-3), on both bodies of ``drive``: how
+  many pace without a fall, how far off the pace pattern, and the footfall cycles.
 """
 
 from __future__ import annotations
@@ -90,7 +93,7 @@ from pneumatic_alignment_search import BODY_X, NEAR_X_PACER, STRONG_PACERS, body
 from pneumatic_diagnosis import TICK_S, gate_at_extensor_end, record_ticks
 from pneumatic_synergy_search import BodyClaims, design_claims, feedback_values
 
-from bioloco_gym.analysis.criteria import is_pace
+from bioloco_gym.analysis.criteria import PACE, is_pace
 from bioloco_gym.analysis.gait import GaitReport
 from bioloco_gym.analysis.oscillators import cycle_averages, true_runs
 from bioloco_gym.analysis.plots import cycle_profiles
@@ -566,6 +569,30 @@ def drive_scan() -> None:
             print(f"  {coupling} network: " + "; ".join(cells), flush=True)
 
 
+def seed_run(body: str, coupling: str, seed: int) -> tuple[bool, float, float]:
+    """One run of the ``seeds`` scan: (paces without a fall, cycles off the pace pattern, footfall cycle s)."""
+    seconds = 30.0 if coupling == "weak" else 20.0
+    run, report = pneumatic_run(
+        seconds, seed=seed, feedback=True, belt_speed=0.75, coupling=coupling, **DRIVE_BODIES[body]
+    )
+    return bool(is_pace(report) and not run.fallen), PACE.deviation(report.relative_phase), float(report.period)
+
+
+def seeds_scan(seeds: range = range(12)) -> None:
+    jobs = [(body, c, seed) for body in DRIVE_BODIES for c in ("weak", "strong") for seed in seeds]
+    with ProcessPoolExecutor(2) as pool:
+        runs = dict(zip(jobs, pool.map(seed_run, *zip(*jobs, strict=True)), strict=True))
+    for body in DRIVE_BODIES:
+        for coupling in ("weak", "strong"):
+            rs = [runs[(body, coupling, seed)] for seed in seeds]
+            print(
+                f"{body}, {coupling} network: pace in {sum(r[0] for r in rs)} of {len(rs)} seeds; "
+                f"{min(r[1] for r in rs):.3f}-{max(r[1] for r in rs):.3f} off the pattern, "
+                f"cycles {min(r[2] for r in rs):.3f}-{max(r[2] for r in rs):.3f} s",
+                flush=True,
+            )
+
+
 def survives_push(feedback: bool, start: float, force: float) -> bool:
     """Whether the shipped body stays up for 5 s after a sideways push of ``force`` N for 0.1 s at ``start``."""
     run, _ = pneumatic_run(start + 5.0, feedback=feedback, belt_speed=0.75, push=(start, 0.1, (0.0, force, 0.0)))
@@ -606,6 +633,7 @@ NAMED_SCANS = {
     "feedback_gain": feedback_gain_scan,
     "load_gain": load_gain_scan,
     "drive": drive_scan,
+    "seeds": seeds_scan,
 }
 
 
