@@ -14,11 +14,16 @@ asks how common a rising cadence is among plausible bodies, with the network and
    the paper's belt change (the run of ``test_faster_belt_raises_the_cpg_frequency_within_10_s``), and the same for
    bodies within +-10 % of it in every parameter: how often the CPG frequency rises by 5 % and settles within 2 %.
 
+``python scripts/dacbot_body_search.py slow_hips`` (twenty-fourth session, ~30 s) runs instead a grid of hips slower
+than the search's (:data:`SLOW_HIP_SPEEDS` x :data:`SLOW_HIP_TORQUES`, the model card body otherwise): at or below
+the ~1 rad/s at which the 0.21 m/s belt would carry a stance leg, does the belt set the stance and so the cadence?
+
 Numbers go on the model card (envs_assets/dacbot/README.md, "Belt speed and the body").
 """
 
 from __future__ import annotations
 
+import sys
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 
@@ -94,6 +99,27 @@ def belt_change(p: dict[str, float]) -> tuple[float, float, float]:
     return float(np.min(settled / slow)), float(np.max(spread)), float(np.max(slow))
 
 
+#: Hip free speeds (rad/s at G = 2.2) and stall torques (N·m) of the ``slow_hips`` grid.
+SLOW_HIP_SPEEDS = (0.5, 0.7, 1.0, 1.3, 1.6, 2.0, 2.5, 3.5)
+SLOW_HIP_TORQUES = (0.3, 0.5, 0.7, 1.0, 1.5)
+
+
+def slow_hips() -> None:
+    """The reflex cadence on both belts for the :data:`SLOW_HIP_SPEEDS` x :data:`SLOW_HIP_TORQUES` hips."""
+    grid = [(v, t) for v in SLOW_HIP_SPEEDS for t in SLOW_HIP_TORQUES]
+    bodies = [{**parameters_of(DacbotDesign()), "hip_speed": v, "hip_torque": t} for v, t in grid]
+    with ProcessPoolExecutor(2) as pool:
+        cadences = list(pool.map(reflex_cadence, bodies))
+    walking = [(hip, c) for hip, c in zip(grid, cadences, strict=True) if not np.isnan(c[:2]).any()]
+    for (v, t), (slow, fast, flight) in walking:
+        print(f"hip {v} rad/s, {t} N·m: {slow:.3f} -> {fast:.3f} Hz (x{fast / slow:.3f}), both feet off {flight:.2f}")
+    ratios = np.array([c[1] / c[0] for _, c in walking])
+    print(
+        f"{len(walking)} of {len(grid)} walk alternating on both belts; the cadence rises > 5 % in "
+        f"{int(np.sum(ratios > 1.05))}, stays within x0.98-1.03 in {int(np.sum((ratios >= 0.98) & (ratios <= 1.03)))}"
+    )
+
+
 def main(samples: int = 200) -> None:
     rng = np.random.default_rng(0)
     bodies = random_bodies(RANGES, samples, rng)
@@ -129,4 +155,7 @@ def main(samples: int = 200) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:] == ["slow_hips"]:
+        slow_hips()
+    else:
+        main()
