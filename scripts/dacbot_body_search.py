@@ -17,6 +17,9 @@ asks how common a rising cadence is among plausible bodies, with the network and
 ``python scripts/dacbot_body_search.py slow_hips`` (twenty-fourth session, ~30 s) runs instead a grid of hips slower
 than the search's (:data:`SLOW_HIP_SPEEDS` x :data:`SLOW_HIP_TORQUES`, the model card body otherwise): at or below
 the ~1 rad/s at which the 0.21 m/s belt would carry a stance leg, does the belt set the stance and so the cadence?
+``... fast_knees`` (twenty-fourth session, ~3 minutes) searches slow to middling hips with fast knees and the AEA
+threshold (:data:`FAST_KNEE_RANGES`) on the model card's frame, which lifts nothing: does a cadence that follows the
+belt need flight there too?
 
 Numbers go on the model card (envs_assets/dacbot/README.md, "Belt speed and the body").
 """
@@ -81,10 +84,12 @@ def parameters_of(design: DacbotDesign) -> dict[str, float]:
 
 def reflex_cadence(p: dict[str, float]) -> tuple[float, float, float]:
     """Stride frequency (Hz) of the reflex on the 0.21 and 0.37 m/s belts (NaN where it falls or does not
-    alternate), and the share of the time both feet are off the slower belt (30-50 s)."""
+    alternate), and the share of the time both feet are off the slower belt (30-50 s). An ``aea_threshold`` in ``p``
+    replaces the preset's Theta_A (deg)."""
     hz, flight = [], 0.0
+    values = (("aea_threshold", p["aea_threshold"]),) if "aea_threshold" in p else ()
     for belt in (0.21, 0.37):
-        run = reflex_run(50.0, belt, design_from(p))
+        run = reflex_run(50.0, belt, design_from(p), values=values)
         report = run.gait_between(30.0, 50.0)
         walks = all(report.stepping) and not run.fallen and report.label == "alternating"
         hz.append(1.0 / report.period if walks else float("nan"))
@@ -118,6 +123,40 @@ def slow_hips() -> None:
         f"{len(walking)} of {len(grid)} walk alternating on both belts; the cadence rises > 5 % in "
         f"{int(np.sum(ratios > 1.05))}, stays within x0.98-1.03 in {int(np.sum((ratios >= 0.98) & (ratios <= 1.03)))}"
     )
+
+
+#: Ranges of the ``fast_knees`` search: slow to middling hips, fast knees, and the AEA threshold (deg); the frame
+#: stays the model card's, so the feet stay on the belt unless the gait itself lifts them.
+FAST_KNEE_RANGES: Ranges = {
+    "hip_speed": (0.7, 4.0, False),
+    "hip_torque": (0.2, 1.0, False),
+    "knee_speed": (6.0, 16.0, False),
+    "knee_torque": (0.5, 1.5, False),
+    "aea_threshold": (85.0, 100.0, False),
+}
+
+
+def fast_knees(samples: int = 200) -> None:
+    """A random search (seed 1) over :data:`FAST_KNEE_RANGES`: rising cadences by the share of flight."""
+    frame = parameters_of(DacbotDesign())
+    bodies = [{**frame, **b} for b in random_bodies(FAST_KNEE_RANGES, samples, np.random.default_rng(1))]
+    with ProcessPoolExecutor(2) as pool:
+        cadences = list(pool.map(reflex_cadence, bodies))
+    walking = [(b, c) for b, c in zip(bodies, cadences, strict=True) if not np.isnan(c).any()]
+    rising = [(b, c) for b, c in walking if c[1] > 1.05 * c[0]]
+    print(f"{samples} random bodies: {len(walking)} alternate on both belts, {len(rising)} of them rise > 5 %")
+    for lo, hi in FLIGHT_BANDS:
+        band = [c for _, c in walking if lo <= c[2] < hi]
+        ratios = [c[1] / c[0] for c in band]
+        spread = f" (x{min(ratios):.2f}-{max(ratios):.2f})" if band else ""
+        up = sum(r > 1.05 for r in ratios)
+        print(f"  both feet off the 0.21 m/s belt {lo:.0%}-{hi:.0%} of the time: {up} of {len(band)} rise{spread}")
+    speeds = np.array([b["knee_speed"] for b, _ in walking])
+    flights = np.array([c[2] for _, c in walking])
+    print(
+        f"  knee free speed against flight: correlation {np.corrcoef(speeds, flights)[0, 1]:.2f}; rising bodies' knees"
+    )
+    print("  " + ", ".join(f"{b['knee_speed']:.1f}" for b, _ in sorted(rising, key=lambda r: r[0]["knee_speed"])))
 
 
 def main(samples: int = 200) -> None:
@@ -155,7 +194,4 @@ def main(samples: int = 200) -> None:
 
 
 if __name__ == "__main__":
-    if sys.argv[1:] == ["slow_hips"]:
-        slow_hips()
-    else:
-        main()
+    {"slow_hips": slow_hips, "fast_knees": fast_knees}.get(sys.argv[1] if len(sys.argv) > 1 else "", main)()
