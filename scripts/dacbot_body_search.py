@@ -19,7 +19,7 @@ than the search's (:data:`SLOW_HIP_SPEEDS` x :data:`SLOW_HIP_TORQUES`, the model
 the ~1 rad/s at which the 0.21 m/s belt would carry a stance leg, does the belt set the stance and so the cadence?
 ``... fast_knees`` (twenty-fourth session, ~3 minutes) searches slow to middling hips with fast knees and the AEA
 threshold (:data:`FAST_KNEE_RANGES`) on the model card's frame, which lifts nothing: does a cadence that follows the
-belt need flight there too?
+belt need flight there too? ``... damped_frame`` (~3 minutes) draws the frame's up-down damping as well.
 
 Numbers go on the model card (envs_assets/dacbot/README.md, "Belt speed and the body").
 """
@@ -61,6 +61,7 @@ def design_from(p: dict[str, float]) -> DacbotDesign:
         support_z_stiffness=p["frame_z"],
         support_z_lift=p["frame_lift"],
         support_pitch_stiffness=p["frame_pitch"],
+        support_z_damping=p.get("frame_z_damping", base.torso.support_z_damping),
     )
     hip = replace(base.hip_motor, no_load_speed=p["hip_speed"], stall_torque=p["hip_torque"])
     knee = replace(base.knee_motor, no_load_speed=p["knee_speed"], stall_torque=p["knee_torque"])
@@ -136,10 +137,15 @@ FAST_KNEE_RANGES: Ranges = {
 }
 
 
-def fast_knees(samples: int = 200) -> None:
-    """A random search (seed 1) over :data:`FAST_KNEE_RANGES`: rising cadences by the share of flight."""
+#: The ``damped_frame`` search: :data:`FAST_KNEE_RANGES` with the frame's up-down damping drawn too (N·s/m; the
+#: model card's 1.0), to damp the bouncing landings that the fast knees' rising cadences come with.
+DAMPED_FRAME_RANGES: Ranges = {**FAST_KNEE_RANGES, "frame_z_damping": (1.0, 20.0, True)}
+
+
+def fast_knees(samples: int = 200, ranges: Ranges = FAST_KNEE_RANGES, seed: int = 1) -> None:
+    """A random search over ``ranges`` (:data:`FAST_KNEE_RANGES`): rising cadences by the share of flight."""
     frame = parameters_of(DacbotDesign())
-    bodies = [{**frame, **b} for b in random_bodies(FAST_KNEE_RANGES, samples, np.random.default_rng(1))]
+    bodies = [{**frame, **b} for b in random_bodies(ranges, samples, np.random.default_rng(seed))]
     with ProcessPoolExecutor(2) as pool:
         cadences = list(pool.map(reflex_cadence, bodies))
     walking = [(b, c) for b, c in zip(bodies, cadences, strict=True) if not np.isnan(c).any()]
@@ -157,6 +163,14 @@ def fast_knees(samples: int = 200) -> None:
         f"  knee free speed against flight: correlation {np.corrcoef(speeds, flights)[0, 1]:.2f}; rising bodies' knees"
     )
     print("  " + ", ".join(f"{b['knee_speed']:.1f}" for b, _ in sorted(rising, key=lambda r: r[0]["knee_speed"])))
+    if "frame_z_damping" in ranges:
+        damping = np.log([b["frame_z_damping"] for b, _ in walking])
+        print(f"  frame up-down damping (log) against flight: correlation {np.corrcoef(damping, flights)[0, 1]:.2f}")
+
+
+def damped_frame() -> None:
+    """:func:`fast_knees` over :data:`DAMPED_FRAME_RANGES` (seed 2)."""
+    fast_knees(ranges=DAMPED_FRAME_RANGES, seed=2)
 
 
 def main(samples: int = 200) -> None:
@@ -194,4 +208,6 @@ def main(samples: int = 200) -> None:
 
 
 if __name__ == "__main__":
-    {"slow_hips": slow_hips, "fast_knees": fast_knees}.get(sys.argv[1] if len(sys.argv) > 1 else "", main)()
+    {"slow_hips": slow_hips, "fast_knees": fast_knees, "damped_frame": damped_frame}.get(
+        sys.argv[1] if len(sys.argv) > 1 else "", main
+    )()
