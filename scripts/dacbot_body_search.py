@@ -98,6 +98,16 @@ def reflex_cadence(p: dict[str, float]) -> tuple[float, float, float]:
     return hz[0], hz[1], flight
 
 
+def print_flight_bands(cadences: list[tuple[float, float, float]]) -> None:
+    """Per :data:`FLIGHT_BANDS` band of the flight share, how many of ``cadences`` (:func:`reflex_cadence`'s) rise by
+    more than 5 % from the slower belt to the faster, and the band's range of ratios."""
+    for lo, hi in FLIGHT_BANDS:
+        ratios = [fast / slow for slow, fast, flight in cadences if lo <= flight < hi]
+        spread = f" (x{min(ratios):.2f}-{max(ratios):.2f})" if ratios else ""
+        up = sum(r > 1.05 for r in ratios)
+        print(f"  both feet off the 0.21 m/s belt {lo:.0%}-{hi:.0%} of the time: {up} of {len(ratios)} rise{spread}")
+
+
 def belt_change(p: dict[str, float]) -> tuple[float, float, float]:
     """Under the adaptive controller on :data:`BELT_CHANGE`: the smaller CPG rise (ratio), the larger spread, and
     the faster CPG's frequency before the change (Hz; near 2 Hz where the CPGs locked onto a harmonic of the gait)."""
@@ -151,12 +161,7 @@ def fast_knees(samples: int = 200, ranges: Ranges = FAST_KNEE_RANGES, seed: int 
     walking = [(b, c) for b, c in zip(bodies, cadences, strict=True) if not np.isnan(c).any()]
     rising = [(b, c) for b, c in walking if c[1] > 1.05 * c[0]]
     print(f"{samples} random bodies: {len(walking)} alternate on both belts, {len(rising)} of them rise > 5 %")
-    for lo, hi in FLIGHT_BANDS:
-        band = [c for _, c in walking if lo <= c[2] < hi]
-        ratios = [c[1] / c[0] for c in band]
-        spread = f" (x{min(ratios):.2f}-{max(ratios):.2f})" if band else ""
-        up = sum(r > 1.05 for r in ratios)
-        print(f"  both feet off the 0.21 m/s belt {lo:.0%}-{hi:.0%} of the time: {up} of {len(band)} rise{spread}")
+    print_flight_bands([c for _, c in walking])
     speeds = np.array([b["knee_speed"] for b, _ in walking])
     flights = np.array([c[2] for _, c in walking])
     print(
@@ -187,10 +192,7 @@ def main(samples: int = 200) -> None:
             print(f"  frame lift {100 * lo:.1f}-{100 * hi:.1f} cm: {up} of {len(band)} rise")
         # The paper's robot walks with its feet on the belt (flight only "small periods" on the faster belt): how
         # many of the bodies that do so let the cadence rise?
-        for lo, hi in FLIGHT_BANDS:
-            band = [c for b, c in walking if lo <= c[2] < hi]
-            up = sum(c[1] > 1.05 * c[0] for c in band)
-            print(f"  both feet off the 0.21 m/s belt {lo:.0%}-{hi:.0%} of the time: {up} of {len(band)} rise")
+        print_flight_bands([c for _, c in walking])
 
         searched = parameters_of(BELT_ADAPTIVE_DESIGN)
         near = [{k: v * float(rng.uniform(0.9, 1.1)) for k, v in searched.items()} for _ in range(20)]
