@@ -260,8 +260,10 @@ def belt_run(
     design: PneumaticDesign | None = None,
     coupling: str = "weak",
     seconds: float = 30.0,
+    drive: float | None = None,
+    reset_noise_scale: float = 0.0,
 ) -> tuple[Rollout, GaitReport]:
-    """A run with feedback on the pace tests' 0.75 m/s belt (w and k_f None: the preset's)."""
+    """A run with feedback on the pace tests' 0.75 m/s belt (w, k_f and drive None: the preset's)."""
     return pneumatic_run(
         seconds=seconds,
         seed=seed,
@@ -270,7 +272,8 @@ def belt_run(
         coupling=coupling,
         design=design,
         motor_map=motor_map,
-        values=feedback_values(w, k_f),
+        reset_noise_scale=reset_noise_scale,
+        values=feedback_values(w, k_f) + (() if drive is None else (("drive", drive),)),
     )
 
 
@@ -530,25 +533,17 @@ PUSH_TIMES = tuple(15.0 + 0.06 * k for k in range(8))
 
 #: Tonic drives of the ``drive`` scan (the preset: 1.9, the paper's 0.47 s CPG cycle).
 DRIVES = (1.5, 1.6, 1.7, 1.8, 1.9, 2.0, 2.1, 2.2, 2.4)
-#: The bodies of the ``drive`` scan: (label, gym.make keywords).
-DRIVE_BODIES: dict[str, dict[str, object]] = {
-    "shipped body": {},
-    "loaded_stance": {"design": LOADED_STANCE_DESIGN, "motor_map": "paper_touchdown"},
+#: The bodies of the ``drive`` and ``seeds`` scans by label: (motor map, design; None is the shipped body).
+DRIVE_BODIES: dict[str, tuple[str, PneumaticDesign | None]] = {
+    "shipped body": ("fill_in", None),
+    "loaded_stance": ("paper_touchdown", LOADED_STANCE_DESIGN),
 }
 
 
 def drive_run(body: str, coupling: str, drive: float, seed: int) -> tuple[bool, float, float]:
     """One run of the ``drive`` scan: (paces without a fall, footfall cycle s, roll period s)."""
-    run, report = pneumatic_run(
-        seconds=20.0,
-        seed=seed,
-        feedback=True,
-        belt_speed=0.75,
-        coupling=coupling,
-        reset_noise_scale=0.01 if seed else 0.0,
-        values=(("drive", drive),),
-        **DRIVE_BODIES[body],
-    )
+    noise = 0.01 if seed else 0.0
+    run, report = belt_run(seed, None, None, *DRIVE_BODIES[body], coupling, 20.0, drive=drive, reset_noise_scale=noise)
     return bool(is_pace(report) and not run.fallen), float(report.period), roll_period_s(run)
 
 
@@ -571,10 +566,7 @@ def drive_scan() -> None:
 
 def seed_run(body: str, coupling: str, seed: int) -> tuple[bool, float, float]:
     """One run of the ``seeds`` scan: (paces without a fall, cycles off the pace pattern, footfall cycle s)."""
-    seconds = 30.0 if coupling == "weak" else 20.0
-    run, report = pneumatic_run(
-        seconds, seed=seed, feedback=True, belt_speed=0.75, coupling=coupling, **DRIVE_BODIES[body]
-    )
+    run, report = belt_run(seed, None, None, *DRIVE_BODIES[body], coupling, 30.0 if coupling == "weak" else 20.0)
     return bool(is_pace(report) and not run.fallen), PACE.deviation(report.relative_phase), float(report.period)
 
 
