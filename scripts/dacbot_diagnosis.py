@@ -8,8 +8,9 @@ Prints, for the reflex controller alone (the rhythm the CPGs learn):
 2. the cadence at belt 0.21 / 0.29 / 0.37 m/s for body variants the model card lists as tried: a support frame
    that carries more of the weight, faster or slower motors, a frame stiff in z, softer or stiffer frame springs
    in pitch and fore-aft; for the controller's sensor preprocessing (eq. 1) with less lag or none; for a
-   role switch that asks less of the landing knee than the lab's 170 degrees; and for the knees driven by the lab
-   code's three rules (``knee_control="state_machine"``) instead of their motor neurons.
+   role switch that asks less of the landing knee than the lab's 170 degrees; for a foot switch that needs more of
+   the foot's load; and for the knees driven by the lab code's three rules (``knee_control="state_machine"``)
+   instead of their motor neurons.
 
 All runs are seed 0; the env has no random element. Numbers go on the model card (envs_assets/dacbot/README.md).
 """
@@ -151,6 +152,12 @@ def main() -> None:
     # The controller's preprocessing (eq. 1, w_r 0.8 in the paper: a 0.22 s lag at 20 Hz) with less lag or none.
     for w_r in (0.55, 0.3, 0.0):
         print(f"  sensor filter w_r {w_r}: {cadence(None, sensor_filter=w_r)}")
+    # A foot switch that needs more of the foot's load (the lab code's piezo window, controllers.md 3.3): the roles
+    # would change only once the landed foot carries weight, which a faster belt might bring sooner.
+    for threshold in (1.5, 2.0, 2.5, 3.0):
+        print(
+            f"  foot switch on above {threshold} N (1 now): {cadence(None, labels=True, contact_threshold_n=threshold)}"
+        )
     for knee in (150.0, 130.0, 100.0):
         print(f"  roles switch once the landing knee passes {knee:.0f} deg (lab: 170): {switch_knee_cadence(knee)}")
     # The lab code's DACBOT knee rules instead of the knee motor neurons (controllers.md 3.3), with the paper's
