@@ -6,8 +6,8 @@ Prints, for the reflex controller alone (the rhythm the CPGs learn):
    what knee angle, how far the belt carries the planted foot, and how long the knee takes to pass 170 degrees
    (the network's role switch, controllers.md 3.3);
 2. the cadence at belt 0.21 / 0.29 / 0.37 m/s for body variants the model card lists as tried: a support frame
-   that carries more of the weight, faster or slower motors, a frame stiff in z, softer or stiffer frame springs
-   in pitch and fore-aft; for the controller's sensor preprocessing (eq. 1) with less lag or none; for a
+   that carries more of the weight, faster or slower motors, a frame stiff in z, wider hip stops, softer or stiffer
+   frame springs in pitch and fore-aft; for the controller's sensor preprocessing (eq. 1) with less lag or none; for a
    role switch that asks less of the landing knee than the lab's 170 degrees; for a foot switch that needs more of
    the foot's load; and for the knees driven by the lab code's three rules (``knee_control="state_machine"``)
    instead of their motor neurons.
@@ -17,6 +17,7 @@ All runs are seed 0; the env has no random element. Numbers go on the model card
 
 from __future__ import annotations
 
+import math
 import warnings
 from dataclasses import replace
 from typing import Any
@@ -29,7 +30,7 @@ from bioloco_gym.analysis.gait import debounce, leading_touchdowns
 from bioloco_gym.bench.rollout import Rollout, rollout
 from bioloco_gym.claims.runs import preset_run
 from bioloco_gym.envs.dacbot_body import HIP_ZERO_DEG, KNEE_ZERO_DEG
-from bioloco_gym.envs.dacbot_model import BipedTorso, DacbotDesign, VoltageMotor
+from bioloco_gym.envs.dacbot_model import BipedLeg, BipedTorso, DacbotDesign, VoltageMotor
 from bioloco_gym.neural.reflex import ReflexParams
 
 BELTS = (0.21, 0.29, 0.37)
@@ -142,6 +143,11 @@ def main() -> None:
         f"  frame 1000 N/m in z, relaxed 0.7 cm below standing: {cadence(stiff)} (on 0.21 m/s: touchdown at knee "
         f"{g['knee_td']:.0f} deg, {g['reach_td']:+.1f} cm from the hip, roles switched {g['to_switch']:.2f} s later)"
     )
+    # Wider hip stops (the paper: "around 120 and 60 deg"): a rear stop further back would let the planted foot ride
+    # the belt longer while its knee straightens, instead of slipping at the stop.
+    for rear, front in ((35, 30), (40, 30), (45, 30), (35, 35), (40, 40)):
+        wide = DacbotDesign(leg=BipedLeg(hip_range=(-math.radians(rear), math.radians(front))))
+        print(f"  hip stops {rear} deg back, {front} deg forward (30 / 30 now): {cadence(wide, labels=True)}")
     torso = BipedTorso()
     for pitch in (1.0, 3.0, 10.0):
         springy = DacbotDesign(torso=replace(torso, support_pitch_stiffness=pitch))
