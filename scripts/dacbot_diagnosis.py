@@ -6,11 +6,11 @@ Prints, for the reflex controller alone (the rhythm the CPGs learn):
    what knee angle, how far the belt carries the planted foot, and how long the knee takes to pass 170 degrees
    (the network's role switch, controllers.md 3.3);
 2. the cadence at belt 0.21 / 0.29 / 0.37 m/s for body variants the model card lists as tried: a support frame
-   that carries more of the weight, faster or slower motors, a frame stiff in z, wider hip stops, softer or stiffer
-   frame springs in pitch and fore-aft; for the controller's sensor preprocessing (eq. 1) with less lag or none; for a
-   role switch that asks less of the landing knee than the lab's 170 degrees; for a foot switch that needs more of
-   the foot's load; and for the knees driven by the lab code's three rules (``knee_control="state_machine"``)
-   instead of their motor neurons.
+   that carries more of the weight, faster, slower or weaker motors, the AEA threshold, a frame stiff in z, wider
+   hip stops, softer or stiffer frame springs in pitch and fore-aft; for the controller's sensor preprocessing
+   (eq. 1) with less lag or none; for a role switch that asks less of the landing knee than the lab's 170 degrees;
+   for a foot switch that needs more of the foot's load; and for the knees driven by the lab code's three rules
+   (``knee_control="state_machine"``) instead of their motor neurons.
 
 All runs are seed 0; the env has no random element. Numbers go on the model card (envs_assets/dacbot/README.md).
 """
@@ -127,6 +127,13 @@ def main() -> None:
         lifted = DacbotDesign(torso=BipedTorso(support_z_lift=lift))
         print(f"  frame relaxed {100 * lift:.0f} cm above standing: {cadence(lifted)}")
     motor = VoltageMotor()
+    for stall in (0.5, 0.35, 0.25):
+        weak = replace(motor, stall_torque=stall)
+        print(
+            f"  all four motors {stall} N·m stall (0.7 now): {cadence(DacbotDesign(hip_motor=weak, knee_motor=weak))}"
+        )
+    for aea in (88.0, 90.0, 92.0, 98.0, 100.0):
+        print(f"  AEA threshold {aea:.0f} deg (preset 95): {cadence(None, values=(('aea_threshold', aea),))}")
     variants = {
         "knees 9 rad/s": DacbotDesign(knee_motor=replace(motor, no_load_speed=9.0)),
         "knees 12 rad/s": DacbotDesign(knee_motor=replace(motor, no_load_speed=12.0)),
