@@ -1,4 +1,4 @@
-"""Where the pneumatic quadruped's body stands: python scripts/pneumatic_diagnosis.py (about a minute).
+"""Where the pneumatic quadruped's body stands: python scripts/pneumatic_diagnosis.py (about two minutes).
 
 Prints the numbers of the model card's "Diagnosis" (envs_assets/pneumatic_quadruped/README.md, Status): how much of
 the weight the feet carry and how high the torso runs above the height at which the strings alone would hold it, how
@@ -27,7 +27,13 @@ import numpy as np
 from bioloco_gym import hand_tuned
 from bioloco_gym.analysis.criteria import is_pace, is_pronk
 from bioloco_gym.analysis.oscillators import true_runs
-from bioloco_gym.claims.pneumatic import OWN_CYCLE_S, PACE_SEEDS, pneumatic_run
+from bioloco_gym.claims.pneumatic import (
+    OWN_CYCLE_S,
+    PACE_SEEDS,
+    leg_load_correlation,
+    pneumatic_run,
+    stance_share_in_extensor_phase,
+)
 from bioloco_gym.claims.two_level_cpg import extensor_phase_ms, gated_feedback_run, period_ms
 from bioloco_gym.claims.two_level_cpg import network_run as network_alone
 from bioloco_gym.controllers.pneumatic import extensor_phase
@@ -42,6 +48,9 @@ from bioloco_gym.envs.pneumatic_model import (
     standing_torso_height,
 )
 from bioloco_gym.neural.two_level_cpg import IDX, NEURONS
+
+#: The feedback setting and belt (m/s) of the pronk run and of the pace run.
+BELTS = ((False, 1.0), (True, 0.75))
 
 
 def record_ticks(
@@ -304,6 +313,12 @@ def main() -> None:
             f"{name}: on the belt {stance.mean():.2f} of the time, {in_extensor:.2f} of it in the RG-E phase; "
             f"joints (rad) in RG-E {q_extensor}, in RG-F {q_flexor}"
         )
+    # The same share as the claims test measures it: env steps (50 ms) of a 30 s run, its last 10 s.
+    shares = {fb: stance_share_in_extensor_phase(pneumatic_run(30.0, feedback=fb, belt_speed=b)[0]) for fb, b in BELTS}
+    print(
+        f"  over env steps (the claims test's measure): stance in RG-E {np.round(shares[False], 2)} without feedback "
+        f"(1.0 m/s), {np.round(shares[True], 2)} with it (0.75 m/s)"
+    )
     print(
         f"torso centre {1e3 * (run['height'].mean() - PneumaticDesign().hanging_height):+.0f} mm above its hanging "
         f"height (the strings alone; paper: ~50 mm)"
@@ -332,7 +347,8 @@ def main() -> None:
     correlation = [np.corrcoef(fed["load"][:, leg], fed["force"][:, leg])[0, 1] for leg in range(4)]
     print(
         f"with feedback (0.75 m/s): leg-load estimate {fed['load'].min():.0f}-{fed['load'].max():.0f} N, correlation "
-        f"with the foot force per leg {np.round(correlation, 2)}"
+        f"with the foot force per leg {np.round(correlation, 2)} over 2 ms ticks, "
+        f"{np.round(leg_load_correlation(), 2)} over env steps (the claims test's measure)"
     )
     print("with feedback, where the load falls in the neural cycle (the gate of eq. A5 needs the foot on the belt):")
     stance_alignment(fed)
