@@ -62,6 +62,17 @@ def test_dacbot_stepping_and_belt_change():
     _in_readme("(both feet off {:.1f} % of the time at 0.21 m/s,\n{:.1f} % at 0.37 m/s; a test)".format(*shares))
 
 
+def test_dacbot_lever_table_sensor_lag_row():
+    # One row of the README's table of levers tried for the belt change, as scripts/dacbot_diagnosis.py prints it
+    # (reflex alone, 30-50 s on each belt): a stale row (the model or network moved) fails here.
+    def cadences(**kwargs: float) -> str:
+        runs = (dacbot.dacbot_run(50.0, controller="reflex", belt_speed=b, **kwargs) for b in (0.21, 0.29, 0.37))
+        return " / ".join(f"{dacbot.stepping_hz(run.gait_between(30.0, 50.0)):.3f}" for run in runs)
+
+    _in_readme(f"| none: the model card body | — | {cadences()} |")
+    _in_readme("| " + "; ".join(cadences(sensor_filter=w) for w in (0.55, 0.3, 0.0)) + ": steps a fifth shorter")
+
+
 def test_dacbot_speed_slip_and_weighted_shank():
     reflex = dacbot.dacbot_run(60.0, controller="reflex")
     _in_readme(f"{dacbot.speed_over_belt(reflex):.3f} m/s — by construction")
