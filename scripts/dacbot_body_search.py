@@ -19,7 +19,9 @@ than the search's (:data:`SLOW_HIP_SPEEDS` x :data:`SLOW_HIP_TORQUES`, the model
 the ~1 rad/s at which the 0.21 m/s belt would carry a stance leg, does the belt set the stance and so the cadence?
 ``... fast_knees`` (twenty-fourth session, ~3 minutes) searches slow to middling hips with fast knees and the AEA
 threshold (:data:`FAST_KNEE_RANGES`) on the model card's frame, which lifts nothing: does a cadence that follows the
-belt need flight there too? ``... damped_frame`` (~3 minutes) draws the frame's up-down damping as well.
+belt need flight there too? ``... damped_frame`` (~3 minutes) draws the frame's up-down damping as well; ``... soles``
+(twenty-fifth session, ~12 minutes) runs the ``fast_knees`` bodies on damped rubber soles (:data:`SOLES`, the feet's
+contact ``solref``) instead, and the largest riser and its neighbours under the adaptive controller.
 
 Numbers go on the model card (envs_assets/dacbot/README.md, "Belt speed and the body").
 """
@@ -65,13 +67,15 @@ def design_from(p: dict[str, float]) -> DacbotDesign:
     )
     hip = replace(base.hip_motor, no_load_speed=p["hip_speed"], stall_torque=p["hip_torque"])
     knee = replace(base.knee_motor, no_load_speed=p["knee_speed"], stall_torque=p["knee_torque"])
-    return replace(base, torso=torso, hip_motor=hip, knee_motor=knee)
+    sole = (p["foot_time"], p["foot_ratio"]) if "foot_time" in p else None
+    return replace(base, leg=replace(base.leg, foot_contact=sole), torso=torso, hip_motor=hip, knee_motor=knee)
 
 
 def parameters_of(design: DacbotDesign) -> dict[str, float]:
     """The search parameters of a body (inverse of :func:`design_from`)."""
     t, h, k = design.torso, design.hip_motor, design.knee_motor
-    return {
+    sole = design.leg.foot_contact
+    return ({"foot_time": sole[0], "foot_ratio": sole[1]} if sole else {}) | {
         "hip_speed": h.no_load_speed,
         "hip_torque": h.stall_torque,
         "knee_speed": k.no_load_speed,
@@ -83,14 +87,18 @@ def parameters_of(design: DacbotDesign) -> dict[str, float]:
     }
 
 
+def preset_values(p: dict[str, float]) -> tuple[tuple[str, float], ...]:
+    """The preset values a body's parameters replace: Theta_A (deg), where ``p`` draws an ``aea_threshold``."""
+    return (("aea_threshold", p["aea_threshold"]),) if "aea_threshold" in p else ()
+
+
 def reflex_cadence(p: dict[str, float]) -> tuple[float, float, float]:
     """Stride frequency (Hz) of the reflex on the 0.21 and 0.37 m/s belts (NaN where it falls or does not
     alternate), and the share of the time both feet are off the slower belt (30-50 s). An ``aea_threshold`` in ``p``
     replaces the preset's Theta_A (deg)."""
     hz, flight = [], 0.0
-    values = (("aea_threshold", p["aea_threshold"]),) if "aea_threshold" in p else ()
     for belt in (0.21, 0.37):
-        run = reflex_run(50.0, belt, design_from(p), values=values)
+        run = reflex_run(50.0, belt, design_from(p), values=preset_values(p))
         report = run.gait_between(30.0, 50.0)
         walks = all(report.stepping) and not run.fallen and report.label == "alternating"
         hz.append(1.0 / report.period if walks else float("nan"))
@@ -111,8 +119,19 @@ def print_flight_bands(cadences: list[tuple[float, float, float]]) -> None:
 def belt_change(p: dict[str, float]) -> tuple[float, float, float]:
     """Under the adaptive controller on :data:`BELT_CHANGE`: the smaller CPG rise (ratio), the larger spread, and
     the faster CPG's frequency before the change (Hz; near 2 Hz where the CPGs locked onto a harmonic of the gait)."""
-    slow, settled, spread = belt_change_response(dacbot_run(100.0, belt_speed=BELT_CHANGE, design=design_from(p)))
+    run = dacbot_run(100.0, preset_values(p), belt_speed=BELT_CHANGE, design=design_from(p))
+    slow, settled, spread = belt_change_response(run)
     return float(np.min(settled / slow)), float(np.max(spread)), float(np.max(slow))
+
+
+def print_neighbourhood(others: list[tuple[float, float, float]]) -> None:
+    """How :func:`belt_change` went for bodies around a searched one: learned, risen, settled."""
+    learned = [r for r in others if r[2] < 1.0]  # the CPGs learned the stride, not a harmonic of it
+    print(
+        f"  {len(others)} bodies within +-10 %: the CPGs learn the stride in {len(learned)}; of these the CPG rises "
+        f"> 5 % in {sum(r[0] > 1.05 for r in learned)} (median x{np.median([r[0] for r in learned]):.2f}) and also "
+        f"settles within 2 % in {sum(r[0] > 1.05 and r[1] < 0.02 for r in learned)}"
+    )
 
 
 #: Hip free speeds (rad/s at G = 2.2) and stall torques (N·m) of the ``slow_hips`` grid.
@@ -178,6 +197,50 @@ def damped_frame() -> None:
     fast_knees(ranges=DAMPED_FRAME_RANGES, seed=2)
 
 
+#: Damped foot contacts (MuJoCo ``solref``: time constant s, damping ratio; a rubber sole) of the ``soles`` search;
+#: the model card's feet are hard (MuJoCo's default, 0.02 s and ratio 1).
+SOLES = ((0.04, 1.5), (0.06, 2.0))
+
+
+def soles() -> None:
+    """The :func:`fast_knees` bodies (seed 1) on each of :data:`SOLES`: does the rise still need flight?
+
+    Then, for the first sole, the riser whose reflex cadence rises most under the adaptive controller on the paper's
+    belt change, the same with the preset's Theta_A, and 20 bodies within +-10 % of it in the drawn values.
+    """
+    frame = parameters_of(DacbotDesign())
+    drawn = random_bodies(FAST_KNEE_RANGES, 200, np.random.default_rng(1))
+    with ProcessPoolExecutor(2) as pool:
+        risers: list[tuple[dict[str, float], tuple[float, float, float]]] = []
+        for time, ratio in SOLES:
+            bodies = [{**frame, **b, "foot_time": time, "foot_ratio": ratio} for b in drawn]
+            cadences = list(pool.map(reflex_cadence, bodies))
+            walking = [(b, c) for b, c in zip(bodies, cadences, strict=True) if not np.isnan(c).any()]
+            rising = [(b, c) for b, c in walking if c[1] > 1.05 * c[0]]
+            print(
+                f"soles {time} s, ratio {ratio}: {len(walking)} of 200 alternate on both belts, {len(rising)} rise "
+                "> 5 %"
+            )
+            print_flight_bands([c for _, c in walking])
+            for b, c in rising:
+                drawn_values = ", ".join(f"{k} {b[k]:.2f}" for k in FAST_KNEE_RANGES)
+                print(f"    {drawn_values}: {c[0]:.3f} -> {c[1]:.3f} Hz, both feet off {c[2]:.2f}")
+            risers = risers or rising
+        best = max(risers, key=lambda r: r[1][1] / r[1][0])[0]
+        own, at_preset = pool.map(belt_change, [best, {k: v for k, v in best.items() if k != "aea_threshold"}])
+        rng = np.random.default_rng(3)
+        near = [
+            {k: v * float(rng.uniform(0.9, 1.1)) if k in FAST_KNEE_RANGES else v for k, v in best.items()}
+            for _ in range(20)
+        ]
+        others = list(pool.map(belt_change, near))
+    print(
+        f"the largest riser, adaptive controller, belt 0.21 -> 0.37 m/s: CPG x{own[0]:.3f}, spread {100 * own[1]:.1f} %"
+    )
+    print(f"  the same with the preset's Theta_A: CPG x{at_preset[0]:.3f}, spread {100 * at_preset[1]:.1f} %")
+    print_neighbourhood(others)
+
+
 def main(samples: int = 200) -> None:
     rng = np.random.default_rng(0)
     bodies = random_bodies(RANGES, samples, rng)
@@ -201,15 +264,10 @@ def main(samples: int = 200) -> None:
     hz = " / ".join(f"{1.0 / r.period:.3f}" for r in reports)
     print(f"BELT_ADAPTIVE_DESIGN: reflex {hz} Hz on the 0.21 / 0.29 / 0.37 m/s belts ({reports[0].label})")
     print(f"  adaptive controller, belt 0.21 -> 0.37 m/s: CPG x{own[0]:.3f}, spread {100 * own[1]:.1f} %")
-    learned = [r for r in others if r[2] < 1.0]  # the CPGs learned the stride, not a harmonic of it
-    print(
-        f"  20 bodies within +-10 %: the CPGs learn the stride in {len(learned)}; of these the CPG rises > 5 % in "
-        f"{sum(r[0] > 1.05 for r in learned)} (median x{np.median([r[0] for r in learned]):.2f}) and also settles "
-        f"within 2 % in {sum(r[0] > 1.05 and r[1] < 0.02 for r in learned)}"
-    )
+    print_neighbourhood(others)
 
 
 if __name__ == "__main__":
-    {"slow_hips": slow_hips, "fast_knees": fast_knees, "damped_frame": damped_frame}.get(
+    {"slow_hips": slow_hips, "fast_knees": fast_knees, "damped_frame": damped_frame, "soles": soles}.get(
         sys.argv[1] if len(sys.argv) > 1 else "", main
     )()

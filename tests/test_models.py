@@ -315,6 +315,30 @@ def test_a_damped_pneumatic_foot_contact_gets_its_solref_and_softens_the_landing
         replace(HIND_LEG, foot_contact=(0.02, 0.0))
 
 
+def test_damped_dacbot_soles_get_their_solref():
+    # BipedLeg.foot_contact (the soles of the model card's "Belt speed and the body"): the feet's contacts with the
+    # belt take exactly the given solref through the shared MJCF helper; the default feet keep MuJoCo's own.
+    from bioloco_gym.envs.dacbot_body import DACBOTBodyEnv
+    from bioloco_gym.envs.dacbot_model import BipedLeg, DacbotDesign
+    from bioloco_gym.envs.dacbot_model import robot_xml as dacbot_xml
+
+    assert "priority" not in dacbot_xml()
+
+    def solrefs(sole):
+        env = DACBOTBodyEnv(belt_speed=0.0, design=DacbotDesign(leg=BipedLeg(foot_contact=sole)))
+        env.reset(seed=0)
+        for _ in range(4):
+            env.step(np.zeros(env.action_space.shape, dtype=np.float32))
+        found = {tuple(np.round(c.solref, 6)) for c in env.data.contact[: env.data.ncon]}
+        env.close()
+        return found
+
+    assert solrefs(None) == {(0.02, 1.0)}
+    assert solrefs((0.04, 1.5)) == {(0.04, 1.5)}
+    with pytest.raises(ValueError, match="foot_contact"):
+        BipedLeg(foot_contact=(0.04, -1.0))
+
+
 def test_bad_string_ends_raise_naming_the_choices():
     with pytest.raises(ValueError, match="centre.*corners"):
         PneumaticTorso(string_ends="sides")

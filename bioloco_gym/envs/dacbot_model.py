@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from bioloco_gym.envs.mjcf import mjcf_header
+from bioloco_gym.envs.mjcf import check_contact_solref, contact_solref_attributes, mjcf_header
 from bioloco_gym.validation import non_negative_pair
 
 LEG_NAMES: tuple[str, ...] = ("L", "R")
@@ -33,6 +33,9 @@ class BipedLeg:
         knee_range: Knee stops (paper: straight to 90 deg back).
         ankle_stiffness: Ankle spring, N·m/rad (the paper's springy ankles).
         ankle_damping: Ankle damping, N·m·s/rad.
+        foot_contact: MuJoCo ``solref`` of the feet's contact with the belt, (time constant s, damping ratio), or
+            None for MuJoCo's default (0.02, 1), a hard foot. A larger ratio damps a landing foot's bounce: a rubber
+            sole (model card, "Belt speed and the body"; the paper does not describe the soles).
     """
 
     thigh: float = 0.11
@@ -44,6 +47,10 @@ class BipedLeg:
     knee_range: tuple[float, float] = (-1.5708, 0.0)
     ankle_stiffness: float = 0.5
     ankle_damping: float = 0.05
+    foot_contact: tuple[float, float] | None = None
+
+    def __post_init__(self) -> None:
+        check_contact_solref("foot_contact", self.foot_contact)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -193,7 +200,7 @@ def robot_xml(
           <body name="{side}_foot" pos="0 0 {-leg.shank}">
             <joint name="{side}_ankle" axis="0 -1 0" range="-0.5 0.5" stiffness="{leg.ankle_stiffness}" damping="{leg.ankle_damping}"/>
             <geom name="{side}_foot" class="foot" type="box" size="{0.5 * leg.foot_length} 0.012 0.006"
-                  pos="0.008 0 -0.006" mass="{0.3 * leg.shank_mass}"/>
+                  pos="0.008 0 -0.006" mass="{0.3 * leg.shank_mass}"{contact_solref_attributes(leg.foot_contact)}/>
             <site name="{side}_foot_site" type="box" pos="0.008 0 -0.006" size="{0.5 * leg.foot_length + 0.004} 0.016 0.010"
                   rgba="0 0 0 0"/>
           </body>

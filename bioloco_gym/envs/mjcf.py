@@ -30,6 +30,21 @@ class PositionServo:
             raise ValueError("servo gains and limit must be positive, damping and armature >= 0")
 
 
+def check_contact_solref(name: str, solref: tuple[float, float] | None) -> None:
+    """Raise ``ValueError`` unless ``solref`` is None or a ``solref`` (time constant s, damping ratio), both > 0."""
+    if solref is not None and (len(solref) != 2 or min(solref) <= 0):
+        raise ValueError(f"{name} must be (time constant s, damping ratio), both > 0, or None, got {solref}")
+
+
+def contact_solref_attributes(solref: tuple[float, float] | None) -> str:
+    """The attributes that give a geom's contacts exactly ``solref`` ('' for None, MuJoCo's default (0.02, 1)).
+
+    The geom takes contact priority: MuJoCo would otherwise average its ``solref`` with the other geom's; friction and
+    ``condim`` are then the geom's own as well (the robots' feet and their ground agree on both).
+    """
+    return "" if solref is None else f' solref="{solref[0]} {solref[1]}" priority="1"'
+
+
 def mjcf_header(
     model: str,
     generator: str,

@@ -20,7 +20,7 @@ import math
 from dataclasses import dataclass, replace
 from typing import Any
 
-from bioloco_gym.envs.mjcf import mjcf_header
+from bioloco_gym.envs.mjcf import check_contact_solref, contact_solref_attributes, mjcf_header
 from bioloco_gym.envs.pneumatics import MuscleParams
 from bioloco_gym.validation import non_negative, require_choice
 
@@ -98,10 +98,7 @@ class PneumaticLeg:
             )
         if self.foot_width < 0:
             raise ValueError(f"foot_width must be >= 0 m, got {self.foot_width}")
-        if self.foot_contact is not None and (len(self.foot_contact) != 2 or min(self.foot_contact) <= 0):
-            raise ValueError(
-                f"foot_contact must be (time constant s, damping ratio), both > 0, or None, got {self.foot_contact}"
-            )
+        check_contact_solref("foot_contact", self.foot_contact)
         if not 0.0 <= self.biarticular_middle_ratio <= 2.0:
             raise ValueError(f"biarticular_middle_ratio must lie in [0, 2], got {self.biarticular_middle_ratio}")
         if not 0.0 < self.joint_range < math.pi / 2:
@@ -318,8 +315,7 @@ def _leg_xml(name: str, leg: PneumaticLeg, x: float, y: float, z: float) -> str:
     else:
         foot = f'type="sphere" size="{FOOT_RADIUS}" pos="{px:.5f} 0 {pz:.5f}"'
         site = f'type="sphere" pos="{px:.5f} 0 {pz:.5f}" size="0.024"'
-    if leg.foot_contact is not None:
-        foot += f' solref="{leg.foot_contact[0]} {leg.foot_contact[1]}" priority="1"'
+    foot += contact_solref_attributes(leg.foot_contact)
     parts.append(
         f'{indent}<geom name="{name}_foot" class="foot" {foot} mass="0.02"/>\n'
         f'{indent}<site name="{name}_foot_site" {site} rgba="0 0 0 0"/>'
