@@ -36,7 +36,7 @@ import numpy as np
 from body_search import Ranges, random_bodies
 from dacbot_diagnosis import reflex_run
 
-from bioloco_gym.claims.dacbot import BELT_CHANGE, belt_change_response, dacbot_run, flight_share
+from bioloco_gym.claims.dacbot import BELT_CHANGE, belt_change_response, dacbot_run, flight_share, reflex_belt_gait
 from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN, DacbotDesign
 
 #: Search ranges: (low, high, log-uniform) per parameter.
@@ -122,6 +122,16 @@ def belt_change(p: dict[str, float]) -> tuple[float, float, float]:
     run = dacbot_run(100.0, preset_values(p), belt_speed=BELT_CHANGE, design=design_from(p))
     slow, settled, spread = belt_change_response(run)
     return float(np.min(settled / slow)), float(np.max(spread)), float(np.max(slow))
+
+
+def neighbours(
+    body: dict[str, float], rng: np.random.Generator, keys: Ranges | None = None, n: int = 20
+) -> list[dict[str, float]]:
+    """``n`` bodies within +-10 % of ``body`` in each of ``keys`` (default: every parameter), the rest unchanged."""
+    return [
+        {k: v * float(rng.uniform(0.9, 1.1)) if keys is None or k in keys else v for k, v in body.items()}
+        for _ in range(n)
+    ]
 
 
 def print_neighbourhood(others: list[tuple[float, float, float]]) -> None:
@@ -228,12 +238,7 @@ def soles() -> None:
             risers = risers or rising
         best = max(risers, key=lambda r: r[1][1] / r[1][0])[0]
         own, at_preset = pool.map(belt_change, [best, {k: v for k, v in best.items() if k != "aea_threshold"}])
-        rng = np.random.default_rng(3)
-        near = [
-            {k: v * float(rng.uniform(0.9, 1.1)) if k in FAST_KNEE_RANGES else v for k, v in best.items()}
-            for _ in range(20)
-        ]
-        others = list(pool.map(belt_change, near))
+        others = list(pool.map(belt_change, neighbours(best, np.random.default_rng(3), FAST_KNEE_RANGES)))
     print(
         f"the largest riser, adaptive controller, belt 0.21 -> 0.37 m/s: CPG x{own[0]:.3f}, spread {100 * own[1]:.1f} %"
     )
@@ -258,9 +263,9 @@ def main(samples: int = 200) -> None:
         print_flight_bands([c for _, c in walking])
 
         searched = parameters_of(BELT_ADAPTIVE_DESIGN)
-        near = [{k: v * float(rng.uniform(0.9, 1.1)) for k, v in searched.items()} for _ in range(20)]
+        near = neighbours(searched, rng)
         own, *others = pool.map(belt_change, [searched, *near])
-    reports = [reflex_run(50.0, belt, BELT_ADAPTIVE_DESIGN).gait_between(30.0, 50.0) for belt in (0.21, 0.29, 0.37)]
+    reports = [reflex_belt_gait(belt, design=BELT_ADAPTIVE_DESIGN) for belt in (0.21, 0.29, 0.37)]
     hz = " / ".join(f"{1.0 / r.period:.3f}" for r in reports)
     print(f"BELT_ADAPTIVE_DESIGN: reflex {hz} Hz on the 0.21 / 0.29 / 0.37 m/s belts ({reports[0].label})")
     print(f"  adaptive controller, belt 0.21 -> 0.37 m/s: CPG x{own[0]:.3f}, spread {100 * own[1]:.1f} %")

@@ -28,6 +28,7 @@ import numpy as np
 import bioloco_gym
 from bioloco_gym.analysis.gait import debounce, leading_touchdowns
 from bioloco_gym.bench.rollout import Rollout, rollout
+from bioloco_gym.claims.dacbot import reflex_belt_gait
 from bioloco_gym.claims.runs import preset_run
 from bioloco_gym.envs.dacbot_body import HIP_ZERO_DEG, KNEE_ZERO_DEG
 from bioloco_gym.envs.dacbot_model import BipedLeg, BipedTorso, DacbotDesign, VoltageMotor
@@ -102,11 +103,11 @@ def switch_knee_cadence(stance_knee: float) -> str:
     return " / ".join(hz)
 
 
-def cadence(design: DacbotDesign | None, *, labels: bool = False, **kwargs: object) -> str:
+def cadence(design: DacbotDesign | None, *, labels: bool = False, **kwargs: Any) -> str:
     """Stride frequency (Hz) on each belt of :data:`BELTS`, 30-50 s; with ``labels``, each with its gait label."""
     hz = []
     for belt in BELTS:
-        report = reflex_run(50.0, belt, design, **kwargs).gait_between(30.0, 50.0)
+        report = reflex_belt_gait(belt, design=design, **kwargs)
         text = f"{1.0 / report.period:.3f}" if report.stepping else "none"
         hz.append(f"{text} ({report.label})" if labels else text)
     return " / ".join(hz)

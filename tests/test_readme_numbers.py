@@ -66,8 +66,7 @@ def test_dacbot_lever_table_sensor_lag_row():
     # One row of the README's table of levers tried for the belt change, as scripts/dacbot_diagnosis.py prints it
     # (reflex alone, 30-50 s on each belt): a stale row (the model or network moved) fails here.
     def cadences(**kwargs: float) -> str:
-        runs = (dacbot.dacbot_run(50.0, controller="reflex", belt_speed=b, **kwargs) for b in (0.21, 0.29, 0.37))
-        return " / ".join(f"{dacbot.stepping_hz(run.gait_between(30.0, 50.0)):.3f}" for run in runs)
+        return " / ".join(f"{dacbot.stepping_hz(dacbot.reflex_belt_gait(b, **kwargs)):.3f}" for b in (0.21, 0.29, 0.37))
 
     _in_readme(f"| none: the model card body | — | {cadences()} |")
     _in_readme("| " + "; ".join(cadences(sensor_filter=w) for w in (0.55, 0.3, 0.0)) + ": steps a fifth shorter")

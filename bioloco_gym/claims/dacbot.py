@@ -36,6 +36,14 @@ def dacbot_run(seconds: float = 60.0, values: Overrides = (), **kwargs: Any) -> 
     return preset_run(ENV_ID, seconds, values=values, record=RECORD, **kwargs)
 
 
+def reflex_belt_gait(belt: float, values: Overrides = (), **kwargs: Any) -> GaitReport:
+    """The belt studies' measure (model card, "Belt speed and the body"): the reflex's gait on a ``belt`` m/s belt.
+
+    The reflex alone for 50 s, its gait over 30-50 s; ``values`` replace preset values, ``kwargs`` go to ``gym.make``.
+    """
+    return dacbot_run(50.0, values, controller="reflex", belt_speed=belt, **kwargs).gait_between(30.0, 50.0)
+
+
 def start_kwargs(seed: int | None) -> dict[str, Any]:
     """Run keywords of a start: the exact one for None, else :data:`DISTURBANCE` drawn with ``seed``."""
     return {} if seed is None else {"seed": seed, "reset_noise_scale": DISTURBANCE}
