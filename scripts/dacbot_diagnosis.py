@@ -7,7 +7,8 @@ Prints, for the reflex controller alone (the rhythm the CPGs learn):
    (the network's role switch, controllers.md 3.3);
 2. the cadence at belt 0.21 / 0.29 / 0.37 m/s for body variants the model card lists as tried: a support frame
    that carries more of the weight, faster, slower or weaker motors, the AEA threshold, a frame stiff in z, wider
-   hip stops, softer or stiffer frame springs in pitch and fore-aft; for the controller's sensor preprocessing
+   hip stops, softer or stiffer frame springs in pitch and fore-aft, a torso held leaning forward or back, softer or
+   stiffer ankle springs; for the controller's sensor preprocessing
    (eq. 1) with less lag or none; for a role switch that asks less of the landing knee than the lab's 170 degrees;
    for a foot switch that needs more of the foot's load; and for the knees driven by the lab code's three rules
    (``knee_control="state_machine"``) instead of their motor neurons.
@@ -163,6 +164,16 @@ def main() -> None:
     for fore_aft in (20.0, 1000.0):
         soft = DacbotDesign(torso=replace(torso, support_x_stiffness=fore_aft))
         print(f"  frame {fore_aft:.0f} N/m fore-aft: {cadence(soft)}")
+    # The paper's "running posture" on the faster belt: the frame holding the torso leant forward (or back), so that
+    # the hips' stops sit further back (or forward) relative to the belt. 10 deg forward: pitch 8.5 deg in walking.
+    for lean in (-10.0, -5.0, 5.0, 10.0):
+        leaning = DacbotDesign(torso=replace(torso, support_pitch_lean=math.radians(lean)))
+        print(f"  torso leant {lean:+.0f} deg (nose down +; upright now): {cadence(leaning, labels=True)}")
+    # The springy ankles (section 2.1, stiffness not given): a softer one keeps the flat foot on the belt longer as
+    # the leg turns, a stiffer one tips it onto its edge.
+    for ankle in (0.1, 2.0, 5.0):
+        sprung = DacbotDesign(leg=replace(BipedLeg(), ankle_stiffness=ankle))
+        print(f"  ankle springs {ankle} N·m/rad (0.5 now): {cadence(sprung, labels=True)}")
     # The controller's preprocessing (eq. 1, w_r 0.8 in the paper: a 0.22 s lag at 20 Hz) with less lag or none.
     for w_r in (0.55, 0.3, 0.0):
         print(f"  sensor filter w_r {w_r}: {cadence(None, sensor_filter=w_r)}")

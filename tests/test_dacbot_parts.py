@@ -134,6 +134,24 @@ def test_a_design_variant_changes_the_model():
     assert frame.model.qpos_spring[z] == pytest.approx(0.02) and default.model.qpos_spring[z] == 0.0
 
 
+def test_a_leaning_frame_holds_the_torso_pitched_forward():
+    # BipedTorso.support_pitch_lean (the paper's "running posture", a lever of the model card's belt study): the pitch
+    # dampers relax at the lean, so the standing torso tips nose down; the default stays upright.
+    from bioloco_gym.envs.dacbot_model import BipedTorso, DacbotDesign
+
+    def standing_pitch(design):
+        env = gym.make("BioLoco/DACBOTBody-v0", belt_speed=0.0, design=design)
+        env.reset(seed=0)
+        for _ in range(20):  # 1 s, motors off
+            env.step(np.zeros(4, dtype=np.float32))
+        pitch = env.unwrapped.pitch
+        env.close()
+        return pitch
+
+    upright, leaning = standing_pitch(None), standing_pitch(DacbotDesign(torso=BipedTorso(support_pitch_lean=0.2)))
+    assert abs(upright) < 0.05 and leaning > 0.1, (upright, leaning)
+
+
 def test_info_carries_the_foot_reach_and_the_networks_stance_leg():
     env = gym.make("BioLoco/DACBOT-v0", controller="reflex")
     _, info = env.reset(seed=0)

@@ -68,6 +68,8 @@ class BipedTorso:
         support_z_damping: Their damping, N·s/m.
         support_z_lift: Height (m) above the standing height at which the up-down dampers are relaxed; above 0 the
             frame carries part of the weight of a robot standing on straight legs (default 0: the legs carry it).
+        support_pitch_lean: Pitch (rad, nose down positive) at which the pitch dampers are relaxed: a torso held
+            leaning forward, the paper's "running posture" on the faster belt (default 0: upright).
     """
 
     size: tuple[float, float, float] = (0.10, 0.07, 0.06)
@@ -79,6 +81,7 @@ class BipedTorso:
     support_z_stiffness: float = 100.0
     support_z_damping: float = 1.0
     support_z_lift: float = 0.0
+    support_pitch_lean: float = 0.0
 
     def __post_init__(self) -> None:
         springs = (self.support_pitch_stiffness, self.support_x_stiffness, self.support_z_stiffness)
@@ -222,6 +225,8 @@ def robot_xml(
     sensors = "\n".join(f'    <touch name="{side}_contact" site="{side}_foot_site"/>' for side in LEG_NAMES)
     tendon_block = f"\n  <tendon>\n{chr(10).join(tendons)}\n  </tendon>" if tendons else ""
     header = mjcf_header("dacbot", "bioloco_gym.envs.dacbot_model.robot_xml()", foot_friction=0.9)
+    # Written only when set, so that the shipped dacbot.xml (upright) stays as it was.
+    lean = f' springref="{torso.support_pitch_lean}"' if torso.support_pitch_lean else ""
     return f"""{header}
   <worldbody>
     <body name="torso" pos="0 0 {hip_z + 0.5 * h + 0.003:.4f}">
@@ -230,7 +235,7 @@ def robot_xml(
       <joint name="root_z" type="slide" axis="0 0 1" stiffness="{torso.support_z_stiffness}"
              damping="{torso.support_z_damping}" springref="{torso.support_z_lift}"/>
       <joint name="root_pitch" type="hinge" axis="0 -1 0" stiffness="{torso.support_pitch_stiffness}"
-             damping="{torso.support_pitch_damping}"/>
+             damping="{torso.support_pitch_damping}"{lean}/>
       <geom name="torso" type="box" size="{0.5 * d} {0.5 * w} {0.5 * h}" mass="{torso.mass}" contype="2" conaffinity="1"
             rgba="0.2 0.4 0.8 1"/>
       <site name="imu" size="0.005"/>
