@@ -150,6 +150,9 @@ def test_a_leaning_frame_holds_the_torso_pitched_forward():
 
     upright, leaning = standing_pitch(None), standing_pitch(DacbotDesign(torso=BipedTorso(support_pitch_lean=0.2)))
     assert abs(upright) < 0.05 and leaning > 0.1, (upright, leaning)
+    for bad in (float("nan"), 1.2):
+        with pytest.raises(ValueError, match="support_pitch_lean"):
+            BipedTorso(support_pitch_lean=bad)
 
 
 def test_info_carries_the_foot_reach_and_the_networks_stance_leg():

@@ -88,6 +88,9 @@ class BipedTorso:
         dampers = (self.support_pitch_damping, self.support_x_damping, self.support_z_damping)
         if min(springs + dampers) < 0 or self.mass <= 0 or min(self.size) <= 0:
             raise ValueError("the torso needs a positive mass and size and non-negative frame springs and dampers")
+        # A lean past 1 rad (57 deg) would start the torso at the env's fall check (60 deg); NaN fails the test too.
+        if not abs(self.support_pitch_lean) < 1.0:
+            raise ValueError(f"support_pitch_lean must lie within +-1 rad, got {self.support_pitch_lean}")
 
 
 @dataclass(frozen=True, kw_only=True)
