@@ -106,6 +106,18 @@ def reflex_cadence(p: dict[str, float]) -> tuple[float, float, float]:
     return hz[0], hz[1], flight
 
 
+#: A body's parameters and its :func:`reflex_cadence`.
+Walker = tuple[dict[str, float], tuple[float, float, float]]
+
+
+def walkers_and_risers(pool: ProcessPoolExecutor, bodies: list[dict[str, float]]) -> tuple[list[Walker], list[Walker]]:
+    """The ``bodies`` that alternate on both belts, with their :func:`reflex_cadence`, and those of them whose cadence
+    rises by more than 5 % from the slower belt to the faster."""
+    cadences = list(pool.map(reflex_cadence, bodies))
+    walking = [(b, c) for b, c in zip(bodies, cadences, strict=True) if not np.isnan(c).any()]
+    return walking, [(b, c) for b, c in walking if c[1] > 1.05 * c[0]]
+
+
 def print_flight_bands(cadences: list[tuple[float, float, float]]) -> None:
     """Per :data:`FLIGHT_BANDS` band of the flight share, how many of ``cadences`` (:func:`reflex_cadence`'s) rise by
     more than 5 % from the slower belt to the faster, and the band's range of ratios."""
@@ -186,9 +198,7 @@ def fast_knees(samples: int = 200, ranges: Ranges = FAST_KNEE_RANGES, seed: int 
     frame = parameters_of(DacbotDesign())
     bodies = [{**frame, **b} for b in random_bodies(ranges, samples, np.random.default_rng(seed))]
     with ProcessPoolExecutor(2) as pool:
-        cadences = list(pool.map(reflex_cadence, bodies))
-    walking = [(b, c) for b, c in zip(bodies, cadences, strict=True) if not np.isnan(c).any()]
-    rising = [(b, c) for b, c in walking if c[1] > 1.05 * c[0]]
+        walking, rising = walkers_and_risers(pool, bodies)
     print(f"{samples} random bodies: {len(walking)} alternate on both belts, {len(rising)} of them rise > 5 %")
     print_flight_bands([c for _, c in walking])
     speeds = np.array([b["knee_speed"] for b, _ in walking])
@@ -221,12 +231,10 @@ def soles() -> None:
     frame = parameters_of(DacbotDesign())
     drawn = random_bodies(FAST_KNEE_RANGES, 200, np.random.default_rng(1))
     with ProcessPoolExecutor(2) as pool:
-        risers: list[tuple[dict[str, float], tuple[float, float, float]]] = []
+        risers: list[Walker] = []
         for time, ratio in SOLES:
             bodies = [{**frame, **b, "foot_time": time, "foot_ratio": ratio} for b in drawn]
-            cadences = list(pool.map(reflex_cadence, bodies))
-            walking = [(b, c) for b, c in zip(bodies, cadences, strict=True) if not np.isnan(c).any()]
-            rising = [(b, c) for b, c in walking if c[1] > 1.05 * c[0]]
+            walking, rising = walkers_and_risers(pool, bodies)
             print(
                 f"soles {time} s, ratio {ratio}: {len(walking)} of 200 alternate on both belts, {len(rising)} rise "
                 "> 5 %"
@@ -250,9 +258,7 @@ def main(samples: int = 200) -> None:
     rng = np.random.default_rng(0)
     bodies = random_bodies(RANGES, samples, rng)
     with ProcessPoolExecutor(2) as pool:
-        cadences = list(pool.map(reflex_cadence, bodies))
-        walking = [(b, c) for b, c in zip(bodies, cadences, strict=True) if not np.isnan(c).any()]
-        rising = [(b, c) for b, c in walking if c[1] > 1.05 * c[0]]
+        walking, rising = walkers_and_risers(pool, bodies)
         print(f"{samples} random bodies: {len(walking)} alternate on both belts, {len(rising)} of them rise > 5 %")
         for lo, hi in LIFT_BANDS:
             band = [c for b, c in walking if lo <= b["frame_lift"] < hi]

@@ -172,7 +172,7 @@ def main() -> None:
     # The springy ankles (section 2.1, stiffness not given): a softer one keeps the flat foot on the belt longer as
     # the leg turns, a stiffer one tips it onto its edge.
     for ankle in (0.1, 2.0, 5.0):
-        sprung = DacbotDesign(leg=replace(BipedLeg(), ankle_stiffness=ankle))
+        sprung = DacbotDesign(leg=BipedLeg(ankle_stiffness=ankle))
         print(f"  ankle springs {ankle} N·m/rad (0.5 now): {cadence(sprung, labels=True)}")
     # The controller's preprocessing (eq. 1, w_r 0.8 in the paper: a 0.22 s lag at 20 Hz) with less lag or none.
     for w_r in (0.55, 0.3, 0.0):
