@@ -63,22 +63,23 @@ def test_step_is_pure_and_batched():
     assert not np.allclose(new.v[0], new.v[1])
 
 
-def test_given_outputs_give_the_same_step():
-    # A controller passes f(V) it already has; the step must not depend on where f(V) came from.
+def test_the_pure_step_is_the_in_place_networks_step():
+    # two_level_step builds a network for one step; a network kept from step to step must give the same numbers.
     params = TwoLevelParams(drive=1.9, feedback_gain=0.03)
     coupling = np.array(
         [[0.0, -0.02, 0.02, 0.0], [-0.02, 0.0, 0.0, 0.02], [0.02, 0.0, 0.0, -0.02], [0.0, 0.02, -0.02, 0.0]]
     )
     state = two_level_initial_state(4, extensor_first=np.array([False, True, True, False]))
+    network = TwoLevelNetwork(params, (4,), coupling)
+    network.set_state(state)
+    feedback = np.array([0.0, 1.0, 0.5, 0.0])
     for _ in range(300):
-        state = two_level_step(state, params, feedback=np.array([0.0, 1.0, 0.5, 0.0]), coupling=coupling)
-    plain = two_level_step(state, params, feedback=np.ones(4), coupling=coupling)
-    given = two_level_step(
-        state, params, feedback=np.ones(4), coupling=coupling, outputs=population_output(state.v, params.neuron)
-    )
-    np.testing.assert_array_equal(plain.v, given.v)
-    np.testing.assert_array_equal(plain.h, given.h)
-    assert not np.array_equal(plain.v, state.v)
+        state = two_level_step(state, params, feedback=feedback, coupling=coupling)
+        network.step(feedback)
+    np.testing.assert_array_equal(network.state.v, state.v)
+    np.testing.assert_array_equal(network.state.h, state.h)
+    np.testing.assert_array_equal(network.outputs, population_output(state.v, params.neuron))
+    assert not np.array_equal(state.v, two_level_initial_state(4).v)
 
 
 def test_the_in_place_network_batches_over_envs_keeps_its_state_when_reconfigured_and_survives_a_pickle():

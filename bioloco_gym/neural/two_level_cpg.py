@@ -27,6 +27,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import lru_cache
+from typing import Any
 
 import numpy as np
 
@@ -190,6 +191,10 @@ _RG_F = IDX["RG_F"]
 #: RG-F and RG-E, the first two neurons: a slice, so that coupling reads and writes views, not copies.
 _RG = slice(IDX["RG_F"], IDX["RG_E"] + 1)
 assert (IDX["RG_F"], IDX["RG_E"]) == (0, 1)
+#: The gating variables' logistics (controllers.md 1.2) as (offset, scale) of 1 / (1 + exp((V - offset) / scale)):
+#: m_NaP = 1 / (1 + exp(-(V + 47.1) / 3.1)), m_K = 1 / (1 + exp(-(V + 44.5) / 5)),
+#: h_NaP,inf = 1 / (1 + exp((V + 51) / 4)).
+_GATING = ((-47.1, -3.1), (-44.5, -5.0), (-51.0, 4.0))
 
 
 @dataclass(frozen=True)
@@ -257,11 +262,14 @@ def two_level_initial_state(n_legs: int, extensor_first: np.ndarray | None = Non
 class TwoLevelNetwork:
     """A batch of two-level CPGs integrated in place: the form a controller keeps from tick to tick.
 
-    Holds the state (v, h) and its outputs f(V) in buffers of its own and steps them by exponential Euler with the
-    arithmetic of :func:`two_level_step` in the same order, so the two give the same numbers bit for bit; each NumPy
-    call on arrays this small costs more than its arithmetic, so the step writes into those buffers instead of
-    allocating its temporaries (a quarter less time a step than the pure form), and the synaptic constants of a
-    parameter setting (drive input, split coupling) are built once by :meth:`configure`.
+    Holds the state (v, h) and its outputs f(V) in buffers of its own and steps them by exponential Euler. On arrays
+    this small each NumPy call costs more than its arithmetic, so the step writes into its own buffers instead of
+    allocating temporaries, and it computes like terms of all neurons in one call on stacked buffers: the four
+    logistic functions of V (f(V) of eq. A4, m_NaP, m_K, h_NaP,inf) as one (4, ..., 16) array, the five
+    conductances and their reversal potentials as (5, ..., 16) arrays summed in the order of eq. A1. Every
+    operation is the same IEEE operation on the same operands as in a term-by-term step (``-(x) / k`` is
+    ``x / (-k)``, ``v + 47.1`` is ``v - (-47.1)``), so the numbers are those of the term-by-term form bit for bit;
+    the synaptic constants of a parameter setting (drive input, split coupling) are built once by :meth:`configure`.
 
     Args:
         params: Parameters.
@@ -270,13 +278,33 @@ class TwoLevelNetwork:
     """
 
     def __init__(self, params: TwoLevelParams, batch: tuple[int, ...], coupling: np.ndarray | None = None) -> None:
+        self._batch = batch
         shape = batch + (len(NEURONS),)
-        self._v, self._h, self._f = np.zeros(shape), np.zeros(shape), np.zeros(shape)
+        #: Broadcast shape of a per-row, per-neuron constant against a stacked (rows, *batch, 16) buffer.
+        self._row_shape = (-1,) + (1,) * len(batch) + (len(NEURONS),)
+        self._v, self._h = np.zeros(shape), np.zeros(shape)
         self._v_next, self._h_next = np.empty(shape), np.empty(shape)
-        self._exc, self._inh, self._g_na, self._g_k, self._g_total, self._v_inf, self._work, self._h_inf = (
-            np.empty(shape) for _ in range(8)
-        )
-        self._rg_input = np.empty(batch + (2,))
+        # Rows: f(V), m_NaP, m_K, h_NaP,inf, all functions of the present V (1 / (1 + exp((V - offset) / scale))).
+        self._gates = np.zeros((1 + len(_GATING),) + shape)
+        self._f = self._gates[0]
+        self._above_threshold = np.empty(shape, dtype=bool)
+        # Rows: the conductances g_NaP m h, g_K m^4, g_L, g_SynE (excitation), g_SynI (inhibition) of eq. A1-A3.
+        self._conductances = np.empty((5,) + shape)
+        self._currents = np.empty((5,) + shape)  # each conductance times its reversal potential
+        self._g_total, self._v_inf, self._shifted = np.empty(shape), np.empty(shape), np.empty(shape)
+        # Views into those buffers, taken once: each view is a NumPy call of its own.
+        self._m_nap, self._m_k, self._h_inf = self._gates[1], self._gates[2], self._gates[3]
+        self._g_na, self._g_k, self._exc, self._inh = (self._conductances[i] for i in (0, 1, 3, 4))
+        self._synaptic = self._conductances[3:5]
+        self._synaptic_rg = self._conductances[3:5, ..., _RG]
+        self._inh_rg_f = self._inh[..., _RG_F]
+        self._f_rg = self._f[..., _RG]
+        self._feedback_input = np.empty(batch)
+        # Inter-leg input to RG-F and RG-E, (*batch[:-1], 2 legs, 2): the excitatory rows, then the inhibitory ones;
+        # read through a view shaped (2, *batch, 2) like the synaptic rows it is added to.
+        n_legs = batch[-1] if batch else 1
+        self._coupling_input = np.empty(batch[:-1] + (2 * n_legs, 2))
+        self._coupling_rows = np.moveaxis(self._coupling_input.reshape(batch[:-1] + (2, n_legs, 2)), -3, 0)
         self.configure(params, coupling)
         self.set_state(two_level_initial_state(batch[-1]) if batch else TwoLevelState(self._v, self._h))
 
@@ -284,25 +312,45 @@ class TwoLevelNetwork:
         """Set the parameters and the coupling (the state is kept)."""
         self.params = params
         p = params.neuron
-        self._const = _constants(p)
+        self._const = const = _constants(p)
         self._a = _A_BY_MAP[params.motor_map]
         self._drive_input = _C * params.drive
-        self._excitatory_coupling: np.ndarray | None = None if coupling is None else np.maximum(coupling, 0.0).T
-        self._inhibitory_coupling: np.ndarray | None = None if coupling is None else np.maximum(-coupling, 0.0).T
+        # Row 0, f(V) of A4: 1 / (1 + exp((V - V_1/2) / (-k))); then the gating variables (_GATING).
+        rows = self._row_shape
+        self._gate_offset = np.stack([const.v_half, *(np.full(len(NEURONS), o) for o, _ in _GATING)]).reshape(rows)
+        self._gate_scale = np.stack([-const.k, *(np.full(len(NEURONS), s) for _, s in _GATING)]).reshape(rows)
+        self._conductances[2] = p.g_leak
+        e_leak = np.where(_TYPE1, p.e_leak, p.e_leak_inter)
+        full = np.full(len(NEURONS), 1.0)
+        self._reversal = np.stack([full * p.e_na, full * p.e_k, e_leak, full * p.e_syn_e, full * p.e_syn_i]).reshape(
+            rows
+        )
+        self._synaptic_gain = np.array([p.g_syn_e, p.g_syn_i]).reshape((2,) + (1,) * (len(rows) - 1))
+        self._coupling_weights = None if coupling is None else np.array(coupling, dtype=float)
+        if coupling is None:
+            self._coupling: np.ndarray | None = None
+        else:
+            # (2 legs, legs): the excitatory weights, then the inhibitory ones, transposed so that a row is the
+            # receiving leg: one matrix product gives both inputs.
+            self._coupling = np.concatenate([np.maximum(coupling, 0.0).T, np.maximum(-coupling, 0.0).T])
         # 0-d arrays: NumPy converts a Python scalar operand on every call, an array it takes as it is.
-        self._scalars = {
-            name: np.array(float(getattr(p, name)))
-            for name in ("g_syn_e", "g_syn_i", "g_leak", "e_na", "e_k", "e_syn_e", "e_syn_i", "c")
-        }
+        self._scalars = {name: np.array(float(getattr(p, name))) for name in ("c", "v_th")}
+        self._scalars["feedback_gain"] = np.array(float(params.feedback_gain))
 
-    def set_state(self, state: TwoLevelState, outputs: np.ndarray | None = None) -> None:
-        """Copy ``state`` in; ``outputs``, its f(V) if the caller has it (it saves computing it again)."""
+    def set_state(self, state: TwoLevelState) -> None:
+        """Copy ``state`` in; its f(V) and gating variables are computed from it."""
         self._v[...] = state.v
         self._h[...] = state.h
-        if outputs is None:
-            self._update_outputs()
-        else:
-            self._f[...] = outputs
+        self._update_gates()
+
+    def __getstate__(self) -> dict[str, Any]:
+        # The buffers are read through views taken once (__init__); a pickle would copy each view apart from its
+        # buffer, so the network pickles as what builds it and its state.
+        return {"params": self.params, "batch": self._batch, "coupling": self._coupling_weights, "state": self.state}
+
+    def __setstate__(self, saved: dict[str, Any]) -> None:
+        self.__init__(saved["params"], saved["batch"], saved["coupling"])  # type: ignore[misc]
+        self.set_state(saved["state"])
 
     @property
     def state(self) -> TwoLevelState:
@@ -314,75 +362,60 @@ class TwoLevelNetwork:
         """f(V) of the current state, (..., 16): the network's buffer (read it, copy it to keep it)."""
         return self._f
 
-    def _update_outputs(self) -> None:
-        # population_output's operations, into the outputs' buffer.
-        p, c, f, v = self.params.neuron, self._const, self._f, self._v
-        np.subtract(v, c.v_half, out=f)
-        np.negative(f, out=f)
-        f /= c.k
-        np.exp(f, out=f)
-        f += 1.0
-        np.divide(1.0, f, out=f)
-        f *= v >= p.v_th
+    def _update_gates(self) -> None:
+        """f(V), m_NaP, m_K and h_NaP,inf of the present V, one logistic on the stacked buffer."""
+        gates = np.subtract(self._v, self._gate_offset, out=self._gates)
+        gates /= self._gate_scale
+        np.exp(gates, out=gates)
+        gates += 1.0
+        np.divide(1.0, gates, out=gates)
+        # f = 0 below V_th (A4); f >= 0, so the product equals np.where(v >= V_th, f, 0) bit for bit.
+        self._f *= np.greater_equal(self._v, self._scalars["v_th"], out=self._above_threshold)
 
     def step(self, feedback: np.ndarray | float = 0.0) -> None:
         """One exponential-Euler step (``params.dt_ms``) with the leg-load ``feedback`` (legs,) of eq. A5."""
-        params, const, k = self.params, self._const, self._scalars
-        v, h, f = self._v, self._h, self._f
-        exc = np.matmul(f, self._a, out=self._exc)
+        params, const = self.params, self._const
+        v, h, f, g = self._v, self._h, self._f, self._conductances
+        g_na, g_k, exc, inh = self._g_na, self._g_k, self._exc, self._inh
+        # Synaptic inputs: sum_j a_ji f(V_j) + c_i d and sum_j b_ji f(V_j) + w feedback + inter-leg terms (A3).
+        np.matmul(f, self._a, out=exc)
         exc += self._drive_input
-        inh = np.matmul(f, _B, out=self._inh)
-        inh[..., _RG_F] += params.feedback_gain * np.asarray(feedback)
-        if self._excitatory_coupling is not None and self._inhibitory_coupling is not None:
-            f_rg = f[..., _RG]  # RG-F couples to RG-F, RG-E to RG-E
-            exc[..., _RG] += np.matmul(self._excitatory_coupling, f_rg, out=self._rg_input)
-            inh[..., _RG] += np.matmul(self._inhibitory_coupling, f_rg, out=self._rg_input)
-
-        m_nap = _logistic_into(np.add(v, 47.1, out=self._g_na), 3.1)  # 1 / (1 + exp(-(v + 47.1) / 3.1))
-        m_k = _logistic_into(np.add(v, 44.5, out=self._g_k), 5.0)
-        g_na = np.multiply(const.g_nap, m_nap, out=m_nap)
+        np.matmul(f, _B, out=inh)
+        self._inh_rg_f += np.multiply(self._scalars["feedback_gain"], feedback, out=self._feedback_input)
+        if self._coupling is not None:  # RG-F couples to RG-F, RG-E to RG-E
+            np.matmul(self._coupling, self._f_rg, out=self._coupling_input)
+            self._synaptic_rg += self._coupling_rows
+        self._synaptic *= self._synaptic_gain
+        np.multiply(const.g_nap, self._m_nap, out=g_na)
         g_na *= h
-        g_k = np.power(m_k, 4, out=m_k)
-        np.multiply(const.g_k, g_k, out=g_k)
-        g_e = np.multiply(k["g_syn_e"], exc, out=exc)
-        g_i = np.multiply(k["g_syn_i"], inh, out=inh)
-        g_total = np.add(g_na, g_k, out=self._g_total)
-        g_total += k["g_leak"]
-        g_total += g_e
-        g_total += g_i
+        np.power(self._m_k, 4, out=g_k)
+        g_k *= const.g_k
         # V relaxes towards the conductance-weighted mean of the reversal potentials over the step.
-        work = self._work
-        v_inf = np.multiply(g_na, k["e_na"], out=self._v_inf)
-        v_inf += np.multiply(g_k, k["e_k"], out=work)
-        v_inf += const.leak_current_drive
-        v_inf += np.multiply(g_e, k["e_syn_e"], out=work)
-        v_inf += np.multiply(g_i, k["e_syn_i"], out=work)
+        g_total = np.sum(g, axis=0, out=self._g_total)
+        v_inf = np.sum(np.multiply(g, self._reversal, out=self._currents), axis=0, out=self._v_inf)
         v_inf /= g_total
         decay = np.multiply(-params.dt_ms, g_total, out=g_total)
-        decay /= k["c"]
+        decay /= self._scalars["c"]
         np.exp(decay, out=decay)
         v_new = np.subtract(v, v_inf, out=self._v_next)
         v_new *= decay
         v_new += v_inf
 
-        shifted = np.add(v, 51.0, out=work)
-        h_inf = np.divide(shifted, 4.0, out=self._h_inf)  # 1 / (1 + exp((v + 51) / 4))
-        np.exp(h_inf, out=h_inf)
-        h_inf += 1.0
-        np.divide(1.0, h_inf, out=h_inf)
-        tau_h = np.divide(shifted, 8.0, out=shifted)  # tau_h,max / cosh((v + 51) / 8)
+        # h_NaP relaxes towards h_inf with tau_h,max / cosh((v + 51) / 8).
+        tau_h = np.add(v, 51.0, out=self._shifted)
+        tau_h /= 8.0
         np.cosh(tau_h, out=tau_h)
         np.divide(const.tau_h_max, tau_h, out=tau_h)
         h_decay = np.divide(-params.dt_ms, tau_h, out=tau_h)
         np.exp(h_decay, out=h_decay)
-        h_new = np.subtract(h, h_inf, out=self._h_next)
+        h_new = np.subtract(h, self._h_inf, out=self._h_next)
         h_new *= h_decay
-        h_new += h_inf
+        h_new += self._h_inf
         h_new *= _TYPE1  # interneurons have no NaP current: h stays 0 (h_new >= 0, so this is np.where exactly)
 
         self._v, self._v_next = v_new, v
         self._h, self._h_next = h_new, h
-        self._update_outputs()
+        self._update_gates()
 
 
 def two_level_step(
@@ -391,7 +424,6 @@ def two_level_step(
     *,
     feedback: np.ndarray | float = 0.0,
     coupling: np.ndarray | None = None,
-    outputs: np.ndarray | None = None,
 ) -> TwoLevelState:
     """One exponential-Euler step of a batch of legs (the pure form of :class:`TwoLevelNetwork`).
 
@@ -401,18 +433,8 @@ def two_level_step(
         feedback: (legs,) leg-load feedback of eq. A5, inhibiting RG-F with gain w.
         coupling: Optional (legs, legs) inter-leg weights between RG neurons of the same kind (w_kj: from
             leg k to leg j); negative = inhibitory (the paper's alpha), positive = excitatory (beta).
-        outputs: f(V) of ``state`` if the caller has it already (it saves computing it again).
     """
     network = TwoLevelNetwork(params, state.v.shape[:-1], coupling)
-    network.set_state(state, outputs)
+    network.set_state(state)
     network.step(feedback)
     return network.state
-
-
-def _logistic_into(x: np.ndarray, scale: float) -> np.ndarray:
-    """1 / (1 + exp(-x / scale)), computed in ``x``'s buffer."""
-    np.negative(x, out=x)
-    x /= scale
-    np.exp(x, out=x)
-    x += 1.0
-    return np.divide(1.0, x, out=x)
