@@ -238,6 +238,17 @@ def test_the_obstacle_avoidance_neuron_follows_the_seeds_rules():
 
 
 # ------------------------------------------------------------------------------------------------------ body
+def test_the_body_starts_in_the_posture_the_motor_neurons_hold_at_rest():
+    # The body's standing pose and the controller's offsets are both Table I's, kept apart so the body has no neural
+    # code; they must agree, or every episode would start with a jump to the controller's posture.
+    env = UBotBodyEnv()
+    env.reset(seed=0)
+    j00 = env.joint_positions.reshape(4, 3, 2)[:, :, 0]  # legs x (hip, knee, ankle) x (J00, J10)
+    at_rest = joint_targets(np.zeros(4), np.zeros(4), hip_gain=0.4, knee_gain=1.0)  # y = 0: eq. 4's offsets
+    np.testing.assert_allclose(j00, np.stack(at_rest, axis=1), rtol=0, atol=1e-12)
+    assert np.abs(j00[:, :2]).min() > 0.2  # a bent posture, not every joint at zero
+
+
 @pytest.mark.parametrize("scene", ["flat", "step", "slope", "obstacle", "course"])
 def test_the_ubot_quadruped_is_sixteen_modules_and_stands_without_warnings(scene):
     # Section II: 16 modules, two joints each from -90 to 90 degrees; three modules a leg.

@@ -61,8 +61,17 @@ import numpy as np
 
 from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, object_ids, roll_pitch
 from bioloco_gym.envs.push import PushSpec
-from bioloco_gym.envs.ubot_model import DESIGNS, INFRARED, LEG_NAMES, MODULE_JOINTS, MODULES, UBotDesign, robot_xml
-from bioloco_gym.neural.ubot_motor import HIP_OFFSET, KNEE_OFFSET
+from bioloco_gym.envs.ubot_model import (
+    DESIGNS,
+    INFRARED,
+    LEG_NAMES,
+    MODULE_JOINTS,
+    MODULES,
+    STANDING_HIP,
+    STANDING_KNEE,
+    UBotDesign,
+    robot_xml,
+)
 from bioloco_gym.validation import instance_or_default, number_in, require_choice
 
 TERRAINS = ("flat", "step", "slope", "obstacle", "course")
@@ -135,7 +144,8 @@ class UBotBodyEnv(MujocoBodyEnv):
         names = [f"{leg}_{m}_{j}" for leg in LEG_NAMES for m in MODULES for j in MODULE_JOINTS]
         joints = object_ids(model, mujoco.mjtObj.mjOBJ_JOINT, names)
         self._qpos_idx = model.jnt_qposadr[joints]
-        standing = np.stack([HIP_OFFSET, KNEE_OFFSET, -(HIP_OFFSET + KNEE_OFFSET)], axis=1).ravel()
+        hip, knee = np.array(STANDING_HIP), np.array(STANDING_KNEE)
+        standing = np.stack([hip, knee, -(hip + knee)], axis=1).ravel()
         self._init_qpos[self._qpos_idx[0::2]] = standing  # the J00 joints; every J10 stays at 0
         sensor = mujoco.mjtObj.mjOBJ_SENSOR
         # Sampled: the foot switches, then the two halves of each ankle-front switch (one site on either body).

@@ -28,6 +28,12 @@ MODULE_JOINTS: tuple[str, ...] = ("j00", "j10")
 #: The infrared range sensors of the head module (section IV.C, Fig. 12): name and heading (rad, + to the left).
 #: T looks left, B ahead, C right (the seed's rules: T and B blocked means turn right).
 INFRARED: tuple[tuple[str, float], ...] = (("T", math.radians(67.5)), ("B", 0.0), ("C", math.radians(-67.5)))
+#: The pose the robot starts in (rad), the hip and knee J00 of legs LF, RF, LH, RH: the walking gait's equilibrium
+#: offsets of Table I, the posture the motor neurons hold at y = 0 (the controller's own copy is
+#: ``neural.ubot_motor.HIP_OFFSET`` / ``KNEE_OFFSET``, a body knowing nothing of its controller; a test checks that
+#: they agree); each ankle keeps its foot parallel to the torso (eq. 5), every J10 at zero.
+STANDING_HIP: tuple[float, ...] = (0.262, 0.262, -0.262, -0.262)
+STANDING_KNEE: tuple[float, ...] = (-1.047, -1.047, 1.047, 1.047)
 
 
 @dataclass(frozen=True, kw_only=True)
