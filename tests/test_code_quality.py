@@ -1,5 +1,7 @@
-"""Lint, type check and packaging: CI enforces what pyproject.toml configures."""
+"""Lint, type check and packaging: CI enforces what pyproject.toml configures; the README's examples and gap list."""
 
+import ast
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -67,3 +69,32 @@ def test_readme_python_examples_run(index):
     code = _readme_python_blocks()[index]
     proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
+
+
+def _strict_xfail_tests() -> set[str]:
+    """Names of the suite's test functions marked ``pytest.mark.xfail(strict=True)``: its known gaps."""
+    names = set()
+    for path in (ROOT / "tests").glob("test_*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if not isinstance(node, ast.FunctionDef):
+                continue
+            for decorator in node.decorator_list:
+                is_xfail = isinstance(decorator, ast.Call) and getattr(decorator.func, "attr", "") == "xfail"
+                strict = is_xfail and any(
+                    k.arg == "strict" and isinstance(k.value, ast.Constant) and k.value.value is True
+                    for k in decorator.keywords
+                )
+                if strict:
+                    names.add(node.name)
+    return names
+
+
+def test_the_readmes_known_gaps_are_the_suites_strict_xfails():
+    # The README's table of known gaps names one test per row; a gap closed (its xfail removed) or a new one marked
+    # must show there, or a reader is told of a gap that is gone or not told of one that is there.
+    text = (ROOT / "README.md").read_text()
+    section = text.split("## Known gaps\n", 1)[1].split("\n## ", 1)[0]
+    listed = set(re.findall(r"`(test_\w+)`", section))
+    gaps = _strict_xfail_tests()
+    assert len(gaps) >= 10  # the parser finds the decorators at all
+    assert listed == gaps, {"in the README only": listed - gaps, "in the tests only": gaps - listed}
