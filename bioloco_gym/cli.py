@@ -30,6 +30,24 @@ def _bench_gaits(args: argparse.Namespace) -> None:
     print(f"wrote {len(results)} runs to {args.out}/report.md, results.json, results.csv")
 
 
+def _bench_sweep(args: argparse.Namespace) -> None:
+    from bioloco_gym.bench.sweep import bench_sweep, parse_axis
+
+    axes = [parse_axis(spec) for spec in args.param]
+    kwargs = json.loads(args.env_kwargs) if args.env_kwargs else {}
+    results = bench_sweep(
+        args.env,
+        axes,
+        args.out,
+        env_kwargs=kwargs,
+        seeds=args.seeds,
+        seconds=args.seconds,
+        workers=args.workers,
+        backend=args.backend,
+    )
+    print(f"wrote {len(results)} runs to {args.out}/sweep.md, gait_map.png, sweep.json, sweep.csv")
+
+
 def _claims(args: argparse.Namespace) -> None:
     from bioloco_gym.claims.reports import REPORTS
     from bioloco_gym.validation import require_choice
@@ -156,6 +174,29 @@ def build_parser() -> argparse.ArgumentParser:
     gaits.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel runs")
     gaits.add_argument("--backend", choices=["process", "ray"], default="process", help="how runs are spread")
     gaits.set_defaults(func=_bench_gaits)
+
+    sweep = bench.add_parser(
+        "sweep",
+        help="gait map: the gait over a grid of one or two controller parameters",
+        formatter_class=_DefaultsHelp,
+        description="Every other parameter stays at the paper's preset; each grid point runs for every seed and its "
+        "gait is measured as in 'bioloco bench gaits'. Example: bioloco bench sweep --env "
+        "BioLoco/PneumaticQuadruped-v0 --param feedback_gain=0,0.03,0.3 --param drive=1.7:2.1:3",
+    )
+    sweep.add_argument("--env", required=True, help="a controller env id (bioloco list)")
+    sweep.add_argument(
+        "--param",
+        action="append",
+        required=True,
+        help="'name=v1,v2,...' or 'name=start:stop:count', physical units (bioloco info <id>); once or twice",
+    )
+    sweep.add_argument("--env-kwargs", help="JSON gym.make keywords, e.g. '{\"belt_speed\": 0.75}'")
+    sweep.add_argument("--seeds", type=int, nargs="*", default=[0], help="seeds per grid point")
+    sweep.add_argument("--seconds", type=float, default=20.0, help="simulated seconds per run")
+    sweep.add_argument("--out", default="bench_out/sweep", help="folder for sweep.md, gait_map.png, sweep.json/.csv")
+    sweep.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel runs")
+    sweep.add_argument("--backend", choices=["process", "ray"], default="process", help="how runs are spread")
+    sweep.set_defaults(func=_bench_sweep)
 
     speed = bench.add_parser("speed", help="env throughput against raw mj_step", formatter_class=_DefaultsHelp)
     speed.add_argument("--env", action="append", help="env id (repeatable; default: every registered id)")

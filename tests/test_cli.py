@@ -58,6 +58,46 @@ def test_bench_gaits_quick_writes_report_and_separates_feedback(tmp_path):
     assert len(list(tmp_path.glob("*_cpg.png"))) == len(results)
 
 
+def test_bench_sweep_maps_the_gait_over_the_feedback_gain(tmp_path):
+    # Lilibot's claim as a gait map: with gamma 0 the decoupled CPGs do not step, at the paper's 0.25 they trot; and
+    # the preset's other values stay (mi 0.065: at 0.05 the same gain does not step within 15 s).
+    bioloco(
+        "bench", "sweep", "--env", "BioLoco/Lilibot-v0", "--param", "feedback_gain=0,0.25", "--param", "mi=0.05,0.065",
+        "--seconds", "15", "--workers", "2", "--out", str(tmp_path),
+    )  # fmt: skip
+    results = json.loads((tmp_path / "sweep.json").read_text())
+    gait = {(r["values"]["feedback_gain"], r["values"]["mi"]): r["label"] for r in results}
+    assert gait == {(0.0, 0.05): "no_stepping", (0.0, 0.065): "no_stepping", (0.25, 0.05): "no_stepping",
+                    (0.25, 0.065): "trot"}, gait  # fmt: skip
+    trot = next(r for r in results if r["label"] == "trot")
+    assert trot["criteria"]["trot"] and abs(trot["period"] - 1.2) < 0.1, trot
+    report = (tmp_path / "sweep.md").read_text()
+    assert "| 0.25 | 0.065 | trot 1/1 | trot 1/1 |" in report, report
+    assert (tmp_path / "gait_map.png").stat().st_size > 5000
+    assert (tmp_path / "sweep.csv").read_text().count("\n") == len(results) + 1
+
+
+def test_sweep_axes_parse_and_bad_ones_are_clear_errors(tmp_path):
+    from bioloco_gym.bench.sweep import bench_sweep, parse_axis
+
+    assert parse_axis("drive=1.7:2.1:3") == ("drive", (1.7, 1.9, 2.1))  # 1.9 exactly, the preset's value
+    assert parse_axis(" feedback_gain = 0,0.03 ") == ("feedback_gain", (0.0, 0.03))
+    for bad in ("drive", "drive=", "drive=a,b", "drive=1:2", "drive=1:2:1", "drive=nan"):
+        with pytest.raises(ValueError, match="drive|swept parameter"):
+            parse_axis(bad)
+    env_id = "BioLoco/PneumaticQuadruped-v0"
+    cases = [
+        ([("tonic", (1.0,))], "feedback_gain"),  # an unknown name: the message lists the env's parameters
+        ([("drive", (9.0,))], "drive"),  # outside its range
+        ([("drive", (1.9,)), ("drive", (2.0,))], "once"),
+        ([("drive", (1.9,)), ("alpha", (-0.02,)), ("beta", (0.02,))], "one or two"),
+    ]
+    for axes, message in cases:
+        with pytest.raises(ValueError, match=message):
+            bench_sweep(env_id, axes, tmp_path, workers=1, progress=False)
+    assert not list(tmp_path.iterdir())  # nothing ran, nothing written
+
+
 def test_bench_summary_says_when_the_seeds_gave_one_run():
     from bioloco_gym.bench.gaits import _summary
 

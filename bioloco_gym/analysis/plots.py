@@ -1,4 +1,4 @@
-"""Figures as in the seed papers: gait diagram, phase convergence, oscillator outputs, cycle-averaged signals.
+"""Figures as in the seed papers: gait diagram, phase convergence, oscillator outputs, cycle-averaged signals, gait map.
 
 Output files are deterministic (fixed DPI and metadata) so that reports can be diffed.
 """
@@ -157,5 +157,48 @@ def time_series_panels(
     axes[-1, 0].set_xlabel("time (s)")
     if title:
         fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def gait_map(
+    labels: Sequence[Sequence[str]],
+    notes: Sequence[Sequence[str]],
+    x: tuple[str, Sequence[float]],
+    y: tuple[str, Sequence[float]] | None,
+    path: str | Path,
+    *,
+    title: str = "",
+) -> Path:
+    """A gait map: one cell per grid point coloured by its gait, with a note under the gait's name.
+
+    ``labels[i][j]`` and ``notes[i][j]`` belong to ``x``'s j-th and ``y``'s i-th value (``y`` None: one row over
+    ``x``). Colours are categorical, one per gait name in sorted order.
+    """
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch
+
+    x_name, x_values = x
+    y_name, y_values = y if y is not None else ("", [0.0])
+    gaits = sorted({g for row in labels for g in row})
+    colours = [plt.get_cmap("tab10")(k % 10) for k in range(len(gaits))]
+    grid = np.array([[gaits.index(g) for g in row] for row in labels], dtype=float)
+    fig, ax = plt.subplots(figsize=(2.2 + 1.1 * len(x_values), 1.3 + 0.9 * len(y_values)))
+    ax.imshow(
+        grid, cmap=ListedColormap(colours), vmin=-0.5, vmax=len(gaits) - 0.5, origin="lower", aspect="auto", alpha=0.55
+    )
+    for i, row in enumerate(labels):
+        for j, gait in enumerate(row):
+            ax.text(j, i, f"{gait}\n{notes[i][j]}", ha="center", va="center", fontsize=7)
+    ax.set_xticks(range(len(x_values)), [f"{v:g}" for v in x_values])
+    ax.set_xlabel(x_name)
+    if y is not None:
+        ax.set_yticks(range(len(y_values)), [f"{v:g}" for v in y_values])
+        ax.set_ylabel(y_name)
+    else:
+        ax.set_yticks([])
+    handles = [Patch(color=c, alpha=0.55, label=g) for c, g in zip(colours, gaits, strict=True)]
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    ax.set_title(title, fontsize=9)
     fig.tight_layout()
     return _save(fig, path)

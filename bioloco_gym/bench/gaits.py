@@ -24,7 +24,11 @@ BACKENDS = ("process", "ray")
 
 @dataclass(frozen=True)
 class Task:
-    """One rollout of the benchmark."""
+    """One rollout of the benchmark.
+
+    ``overrides``: (parameter, physical value) pairs that replace the preset's (``hand_tuned(env, overrides)``; the
+    gait map of :mod:`bioloco_gym.bench.sweep`); empty, the preset as published.
+    """
 
     env_id: str
     condition: str
@@ -32,6 +36,7 @@ class Task:
     seed: int
     seconds: float
     plot_dir: str | None
+    overrides: tuple[tuple[str, float], ...] = ()
 
 
 def figure_stem(env_id: str, condition: str) -> str:
@@ -51,9 +56,8 @@ def run_task(task: Task) -> dict[str, Any]:
 
     env = gym.make(task.env_id, **task.kwargs)
     try:
-        run = rollout(
-            env, bioloco_gym.hand_tuned(env), task.seconds, seed=task.seed, record=("reward_forward_velocity",)
-        )
+        policy = bioloco_gym.hand_tuned(env, dict(task.overrides))
+        run = rollout(env, policy, task.seconds, seed=task.seed, record=("reward_forward_velocity",))
         stance = env.get_wrapper_attr("neural_stance")(run.cpg) if run.cpg.size else None
     finally:
         env.close()
@@ -106,7 +110,10 @@ def run_task(task: Task) -> dict[str, Any]:
     }
 
 
-def _run_all(tasks: list[Task], workers: int, backend: str, progress: bool) -> list[dict[str, Any]]:
+def run_tasks(
+    tasks: list[Task], workers: int, backend: str, progress: bool, desc: str = "bench gaits"
+) -> list[dict[str, Any]]:
+    """:func:`run_task` of every task, in order: in this process, a process pool of ``workers``, or Ray."""
     from tqdm import tqdm
 
     if backend == "ray":
@@ -119,14 +126,14 @@ def _run_all(tasks: list[Task], workers: int, backend: str, progress: bool) -> l
             ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
         remote = ray.remote(run_task)
         refs = [remote.remote(t) for t in tasks]
-        results = [ray.get(r) for r in tqdm(refs, desc="bench gaits (ray)", disable=not progress)]
+        results = [ray.get(r) for r in tqdm(refs, desc=f"{desc} (ray)", disable=not progress)]
         if started:
             ray.shutdown()
         return results
     if workers <= 1:
-        return [run_task(t) for t in tqdm(tasks, desc="bench gaits", disable=not progress)]
+        return [run_task(t) for t in tqdm(tasks, desc=desc, disable=not progress)]
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        return list(tqdm(pool.map(run_task, tasks), total=len(tasks), desc="bench gaits", disable=not progress))
+        return list(tqdm(pool.map(run_task, tasks), total=len(tasks), desc=desc, disable=not progress))
 
 
 def bench_gaits(
@@ -165,7 +172,7 @@ def bench_gaits(
         for c in conditions_for(env_id)
         for seed in seeds
     ]
-    results = _run_all(tasks, workers, backend, progress)
+    results = run_tasks(tasks, workers, backend, progress)
     papers = {(e, c.name): c.paper for e in env_ids for c in conditions_for(e)}
     for r in results:
         r["paper"] = papers[(r["env_id"], r["condition"])]
