@@ -63,7 +63,7 @@ def test_bench_sweep_maps_the_gait_over_the_feedback_gain(tmp_path):
     # the preset's other values stay (mi 0.065: at 0.05 the same gain does not step within 15 s).
     bioloco(
         "bench", "sweep", "--env", "BioLoco/Lilibot-v0", "--param", "feedback_gain=0,0.25", "--param", "mi=0.05,0.065",
-        "--seconds", "15", "--workers", "2", "--out", str(tmp_path),
+        "--seconds", "15", "--workers", "2", "--out", str(tmp_path), "--env-kwargs", '{"leg_config": "all_elbow"}',
     )  # fmt: skip
     results = json.loads((tmp_path / "sweep.json").read_text())
     gait = {(r["values"]["feedback_gain"], r["values"]["mi"]): r["label"] for r in results}

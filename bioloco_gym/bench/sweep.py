@@ -124,7 +124,8 @@ def bench_sweep(
     _write_csv(out / "sweep.csv", results, [n for n, _ in axes])
     summary = summarise(results, points)
     (out / "sweep.md").write_text(_report(env_id, axes, kwargs, seeds, seconds, summary))
-    _map(summary, axes, out / "gait_map.png", f"{env_id} {point_name(kwargs) if kwargs else ''}".strip())
+    title = " ".join([env_id, *(f"{key}={value}" for key, value in kwargs.items())])
+    _map(summary, axes, out / "gait_map.png", title)
     return results
 
 
