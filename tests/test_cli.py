@@ -77,6 +77,25 @@ def test_bench_sweep_maps_the_gait_over_the_feedback_gain(tmp_path):
     assert (tmp_path / "sweep.csv").read_text().count("\n") == len(results) + 1
 
 
+def test_bench_sweep_takes_a_gym_make_keyword_as_an_axis(tmp_path):
+    # A belt-speed axis reaches the treadmill: the frame-held walker's speed over the belt is each belt's (within the
+    # issue's 20 %), and the controller parameter beside it stays a preset override.
+    from bioloco_gym.bench.sweep import bench_sweep, parse_axis
+
+    axes = [parse_axis("belt_speed=0.21,0.37"), parse_axis("motor_gain=2.2")]
+    results = bench_sweep(
+        "BioLoco/DACBOT-v0", axes, tmp_path, env_kwargs={"controller": "reflex"}, seconds=40.0, workers=2,
+        progress=False,
+    )  # fmt: skip
+    assert [r["values"] for r in results] == [
+        {"belt_speed": 0.21, "motor_gain": 2.2},
+        {"belt_speed": 0.37, "motor_gain": 2.2},
+    ]
+    for r in results:
+        assert r["label"] == "alternating" and abs(r["speed"] / r["values"]["belt_speed"] - 1.0) < 0.2, r
+    assert "| 0.37 | 2.2 | alternating 1/1 |" in (tmp_path / "sweep.md").read_text()
+
+
 def test_sweep_axes_parse_and_bad_ones_are_clear_errors(tmp_path):
     from bioloco_gym.bench.sweep import bench_sweep, parse_axis
 
@@ -87,7 +106,9 @@ def test_sweep_axes_parse_and_bad_ones_are_clear_errors(tmp_path):
             parse_axis(bad)
     env_id = "BioLoco/PneumaticQuadruped-v0"
     cases = [
-        ([("tonic", (1.0,))], "feedback_gain"),  # an unknown name: the message lists the env's parameters
+        ([("tonic", (1.0,))], "feedback_gain.*belt_speed"),  # neither: the message lists parameters and keywords
+        ([("belt_speed", (-5.0,))], "belt_speed"),  # a keyword's value the env refuses
+        ([("coupling", (1.0,))], "coupling"),  # a keyword that is not a number
         ([("drive", (9.0,))], "drive"),  # outside its range
         ([("drive", (1.9,)), ("drive", (2.0,))], "once"),
         ([("drive", (1.9,)), ("alpha", (-0.02,)), ("beta", (0.02,))], "one or two"),

@@ -7,8 +7,9 @@ gait of each run is measured as the gait-emergence benchmark measures it (:func:
 the same rollout, gait label, criteria, cycle and speed). Writes ``sweep.md`` (one row per grid point), ``sweep.json``
 and ``sweep.csv`` (one row per run) and ``gait_map.png`` into the output folder.
 
-An axis is ``name=v1,v2,...`` or ``name=start:stop:count`` (``count`` values evenly spaced, both ends included), with
-the parameter's name as ``bioloco info <id>`` lists it, in its physical units.
+An axis is ``name=v1,v2,...`` or ``name=start:stop:count`` (``count`` values evenly spaced, both ends included): a
+controller parameter in its physical units, or a numeric ``gym.make`` keyword (``belt_speed``, ``payload_kg``, ...),
+with the names ``bioloco info <id>`` lists.
 """
 
 from __future__ import annotations
@@ -65,24 +66,45 @@ def point_name(values: Mapping[str, float]) -> str:
     return ",".join(f"{name}={value:g}" for name, value in values.items())
 
 
-def _check_axes(env_id: str, axes: Sequence[Axis], env_kwargs: Mapping[str, Any]) -> None:
-    """Raise ``ValueError`` for a sweep the env cannot run: names it lacks, values out of range, a name twice."""
+def _keyword_axes(env_id: str, axes: Sequence[Axis], env_kwargs: Mapping[str, Any]) -> set[str]:
+    """The names of ``axes`` that are ``gym.make`` keywords (the others are controller parameters).
+
+    Raises:
+        ValueError: for a sweep the env cannot run: more than two axes, a name twice or also in ``env_kwargs``, a
+            name that is neither a parameter nor a keyword (the message lists both), a value out of its range.
+    """
     import gymnasium as gym
 
     import bioloco_gym
+    from bioloco_gym.controllers.base import controller_of
+    from bioloco_gym.envs.base import body_of, keyword_names
 
     names = [name for name, _ in axes]
     if not 1 <= len(axes) <= 2:
         raise ValueError(f"a gait map sweeps one or two parameters, got {len(axes)}")
-    if len(set(names)) != len(names):
-        raise ValueError(f"each parameter is swept once, got {names}")
+    if len(set(names)) != len(names) or set(names) & set(env_kwargs):
+        raise ValueError(f"each name is swept once and not also given as a keyword, got {names} and {dict(env_kwargs)}")
     env = gym.make(env_id, **env_kwargs)
     try:
+        controller = controller_of(env)
+        if controller is None:
+            raise ValueError(f"{env_id} is a body env: a gait map runs a controller env's preset")
+        params = controller.param_names
+        keywords = keyword_names(type(body_of(env))) | keyword_names(type(controller), "env")
         for name, values in axes:
+            if name not in params and name not in keywords:
+                raise ValueError(
+                    f"{name!r} is neither a parameter of {env_id} ({', '.join(params)}) nor a gym.make keyword "
+                    f"({', '.join(sorted(keywords))})"
+                )
             for value in values:
-                bioloco_gym.hand_tuned(env, {name: value})  # raises, naming the env's parameters or the range
+                if name in params:
+                    bioloco_gym.hand_tuned(env, {name: value})  # raises for a value outside the range
+                else:
+                    gym.make(env_id, **{**env_kwargs, name: value}).close()  # raises for a value it refuses
     finally:
         env.close()
+    return {name for name in names if name not in params}
 
 
 def bench_sweep(
@@ -102,24 +124,32 @@ def bench_sweep(
     Returns the runs' results (:func:`bioloco_gym.bench.gaits.run_task`'s dicts, with ``"values"``: the grid point).
 
     Raises:
-        ValueError: for an unknown backend, more than two axes, a parameter the env lacks (the message lists its
-            parameters) or a value outside its range.
+        ValueError: for an unknown backend, more than two axes, a name that is neither a parameter nor a keyword of
+            the env (the message lists both) or a value outside its range.
     """
     require_choice("backend", backend, BACKENDS)
     kwargs = dict(env_kwargs or {})
-    _check_axes(env_id, axes, kwargs)
+    keyword_axes = _keyword_axes(env_id, axes, kwargs)
     seeds = list(seeds)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     points = [dict(zip([n for n, _ in axes], combo, strict=True)) for combo in product(*(v for _, v in axes))]
     tasks = [
-        Task(env_id, point_name(p), kwargs, seed, seconds, None, overrides=tuple(p.items()))
+        Task(
+            env_id,
+            point_name(p),
+            {**kwargs, **{k: v for k, v in p.items() if k in keyword_axes}},
+            seed,
+            seconds,
+            None,
+            overrides=tuple((k, v) for k, v in p.items() if k not in keyword_axes),
+        )
         for p in points
         for seed in seeds
     ]
     results = run_tasks(tasks, workers, backend, progress, desc="bench sweep")
-    for task, result in zip(tasks, results, strict=True):
-        result["values"] = dict(task.overrides)
+    for point, result in zip([p for p in points for _ in seeds], results, strict=True):
+        result["values"] = point
     (out / "sweep.json").write_text(json.dumps(results, indent=1, sort_keys=True))
     _write_csv(out / "sweep.csv", results, [n for n, _ in axes])
     summary = summarise(results, points)
@@ -187,7 +217,7 @@ def _report(
     lines = [
         f"# Gait map: {env_id}",
         "",
-        f"Swept {', '.join(names)}; every other parameter at the paper's preset (`bioloco info {env_id}`). "
+        f"Swept {', '.join(names)}; every other controller parameter at the paper's preset (`bioloco info {env_id}`). "
         f"`gym.make` keywords: {json.dumps(dict(env_kwargs)) if env_kwargs else 'none'}. {seconds:g} s per run, "
         f"seeds {list(seeds)}; the gait of each run over the body's analysis window at the end, as in "
         "`bioloco bench gaits` (a gait is named only if its strides hold it; otherwise it reads irregular; the "
