@@ -177,7 +177,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     sweep = bench.add_parser(
         "sweep",
-        help="gait map: the gait over a grid of one or two controller parameters",
+        help="gait map: the gait over a grid of one or two controller parameters or env keywords",
         formatter_class=_DefaultsHelp,
         description="Every other parameter stays at the paper's preset; each grid point runs for every seed and its "
         "gait is measured as in 'bioloco bench gaits'. Example: bioloco bench sweep --env "
@@ -188,7 +188,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--param",
         action="append",
         required=True,
-        help="'name=v1,v2,...' or 'name=start:stop:count', physical units (bioloco info <id>); once or twice",
+        help="'name=v1,v2,...' or 'name=start:stop:count': a controller parameter (physical units) or a numeric "
+        "gym.make keyword such as belt_speed (bioloco info <id>); once or twice",
     )
     sweep.add_argument("--env-kwargs", help="JSON gym.make keywords, e.g. '{\"belt_speed\": 0.75}'")
     sweep.add_argument("--seeds", type=int, nargs="*", default=[0], help="seeds per grid point")

@@ -1,7 +1,7 @@
-"""``bioloco bench sweep``: a gait map, the emerging gait over a grid of one or two controller parameters.
+"""``bioloco bench sweep``: a gait map, the emerging gait over a grid of one or two parameters.
 
 The figure the CPG literature draws to show where a gait lives in parameter space (which gait appears as the tonic
-drive, a feedback gain or a coupling weight changes): every other parameter stays at the paper's preset
+drive, a feedback gain, a coupling weight or the belt speed changes): every other parameter stays at the paper's preset
 (:func:`bioloco_gym.hand_tuned` with the swept values as overrides), every grid point runs for each seed, and the
 gait of each run is measured as the gait-emergence benchmark measures it (:func:`bioloco_gym.bench.gaits.run_task`:
 the same rollout, gait label, criteria, cycle and speed). Writes ``sweep.md`` (one row per grid point), ``sweep.json``
@@ -28,7 +28,7 @@ import numpy as np
 from bioloco_gym.bench.gaits import BACKENDS, Task, run_tasks
 from bioloco_gym.validation import require_choice
 
-#: A swept parameter and its values (physical units).
+#: A swept controller parameter or ``gym.make`` keyword and its values (physical units).
 Axis = tuple[str, tuple[float, ...]]
 
 
