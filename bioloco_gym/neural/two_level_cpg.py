@@ -267,9 +267,10 @@ class TwoLevelNetwork:
     allocating temporaries, and it computes like terms of all neurons in one call on stacked buffers: the four
     logistic functions of V (f(V) of eq. A4, m_NaP, m_K, h_NaP,inf) as one (4, ..., 16) array, the five
     conductances and their reversal potentials as (5, ..., 16) arrays summed in the order of eq. A1. Every
-    operation is the same IEEE operation on the same operands as in a term-by-term step (``-(x) / k`` is
-    ``x / (-k)``, ``v + 47.1`` is ``v - (-47.1)``), so the numbers are those of the term-by-term form bit for bit;
-    the synaptic constants of a parameter setting (drive input, split coupling) are built once by :meth:`configure`.
+    operation is the same IEEE operation on the same operands as in a step written term by term (``-(x) / k`` is
+    ``x / (-k)``, ``v + 47.1`` is ``v - (-47.1)``), so the numbers are those of that form bit for bit (the earlier
+    version of this class; ``scripts/trajectory_fingerprint.py`` checks it); the synaptic constants of a parameter
+    setting (drive input, split coupling) are built once by :meth:`configure`.
 
     Args:
         params: Parameters.
