@@ -98,3 +98,16 @@ def test_the_readmes_known_gaps_are_the_suites_strict_xfails():
     gaps = _strict_xfail_tests()
     assert len(gaps) >= 10  # the parser finds the decorators at all
     assert listed == gaps, {"in the README only": listed - gaps, "in the tests only": gaps - listed}
+
+
+def _github_slug(heading: str) -> str:
+    """The anchor GitHub gives a heading: lower case, punctuation but hyphens dropped, spaces to hyphens."""
+    return re.sub(r"[^\w\- ]", "", heading.strip().lower()).replace(" ", "-")
+
+
+def test_the_readmes_section_links_point_at_its_headings():
+    text = (ROOT / "README.md").read_text()
+    slugs = {_github_slug(line.lstrip("#")) for line in text.splitlines() if line.startswith("#")}
+    links = set(re.findall(r"\]\(#([^)]+)\)", text))
+    assert len(links) >= 10  # the contents line is there
+    assert links <= slugs, links - slugs
