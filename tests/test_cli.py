@@ -116,6 +116,8 @@ def test_sweep_axes_parse_and_bad_ones_are_clear_errors(tmp_path):
     for axes, message in cases:
         with pytest.raises(ValueError, match=message):
             bench_sweep(env_id, axes, tmp_path, workers=1, progress=False)
+    with pytest.raises(ValueError, match="seed"):
+        bench_sweep(env_id, [("drive", (1.9,))], tmp_path, seeds=[], workers=1, progress=False)
     assert not list(tmp_path.iterdir())  # nothing ran, nothing written
 
 

@@ -124,13 +124,15 @@ def bench_sweep(
     Returns the runs' results (:func:`bioloco_gym.bench.gaits.run_task`'s dicts, with ``"values"``: the grid point).
 
     Raises:
-        ValueError: for an unknown backend, more than two axes, a name that is neither a parameter nor a keyword of
-            the env (the message lists both) or a value outside its range.
+        ValueError: for an unknown backend, no seed, more than two axes, a name that is neither a parameter nor a
+            keyword of the env (the message lists both) or a value outside its range.
     """
     require_choice("backend", backend, BACKENDS)
+    seeds = list(seeds)
+    if not seeds:
+        raise ValueError("a gait map needs at least one seed")
     kwargs = dict(env_kwargs or {})
     keyword_axes = _keyword_axes(env_id, axes, kwargs)
-    seeds = list(seeds)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     points = [dict(zip([n for n, _ in axes], combo, strict=True)) for combo in product(*(v for _, v in axes))]
