@@ -209,7 +209,8 @@ def _write_csv(path: Path, results: list[dict[str, Any]]) -> None:
             writer.writerow([json.dumps(r[c]) if isinstance(r[c], list | dict) else r[c] for c in columns])
 
 
-def _fmt(x: Any, digits: int = 2) -> str:
+def format_number(x: Any, digits: int = 2) -> str:
+    """A report cell: a float to ``digits`` decimals, None as "-", anything else as it prints."""
     if x is None:
         return "-"
     if isinstance(x, float):
@@ -270,11 +271,11 @@ def _summary(results: list[dict[str, Any]]) -> list[str]:
         if _same_run(runs):
             counts += " (every seed the same run)"
         periods = sorted(r["period"] for r in runs if r["period"] is not None)
-        cycle = _fmt(statistics.median(periods)) if periods else "-"
+        cycle = format_number(statistics.median(periods)) if periods else "-"
         paper = runs[0]["paper"]
         paper_label = f" [{paper['label']}]" if "label" in paper else ""
         paper_cpg = f" [{paper['cpg_label']}]" if "cpg_label" in paper else ""
-        paper_cycle = f" [{_fmt(paper['period'])}]" if "period" in paper else ""
+        paper_cycle = f" [{format_number(paper['period'])}]" if "period" in paper else ""
         falls = sum(bool(r["fallen"]) for r in runs)
         lines.append(
             f"| {env_id} | {condition} | {counts}{paper_label} | {_criterion_count(runs)} | {cpg_counts}{paper_cpg} "
@@ -309,18 +310,18 @@ def _report(results: list[dict[str, Any]], seconds: float, seeds: list[int]) -> 
     for r in sorted(results, key=_run_order):
 
         def paper(key: str, p: dict[str, Any] = r["paper"]) -> str:
-            return f" [{_fmt(p[key])}]" if key in p else ""
+            return f" [{format_number(p[key])}]" if key in p else ""
 
-        duty = " ".join(_fmt(x) for x in r["duty_factor"])
-        phases = " ".join(_fmt(x) for x in r["relative_phase"][1:])
+        duty = " ".join(format_number(x) for x in r["duty_factor"])
+        phases = " ".join(format_number(x) for x in r["relative_phase"][1:])
         spreads = [x for x in r["phase_spread"][1:] if x is not None]
-        spread = f" ({_fmt(abs(max(spreads)))})" if spreads else ""  # abs: a spread of -0.0 from rounding
+        spread = f" ({format_number(abs(max(spreads)))})" if spreads else ""  # abs: a spread of -0.0 from rounding
         lines.append(
             f"| {r['env_id']} | {r['condition']} | {r['seed']} | {r['label']}{paper('label')} | {phases}{spread} "
-            f"| {_fmt(r['period'])} | {duty} | {_fmt(r['converged_at'], 1)}{paper('converged_at')} "
-            f"| {_fmt(r['speed'], 3)} | {_fmt(r['walking_speed'], 3)} "
-            f"| {_fmt(r['specific_resistance'])}{paper('specific_resistance')} "
-            f"| {_fmt(r.get('cpg_label'))}{paper('cpg_label')} | {'yes' if r['fallen'] else 'no'} |"
+            f"| {format_number(r['period'])} | {duty} | {format_number(r['converged_at'], 1)}{paper('converged_at')} "
+            f"| {format_number(r['speed'], 3)} | {format_number(r['walking_speed'], 3)} "
+            f"| {format_number(r['specific_resistance'])}{paper('specific_resistance')} "
+            f"| {format_number(r.get('cpg_label'))}{paper('cpg_label')} | {'yes' if r['fallen'] else 'no'} |"
         )
     lines += [
         "",

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from bioloco_gym.bench.gaits import BACKENDS, Task, run_tasks
+from bioloco_gym.bench.gaits import BACKENDS, Task, format_number, run_tasks
 from bioloco_gym.validation import require_choice
 
 #: A swept controller parameter or ``gym.make`` keyword and its values (physical units).
@@ -136,6 +136,7 @@ def bench_sweep(
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     points = [dict(zip([n for n, _ in axes], combo, strict=True)) for combo in product(*(v for _, v in axes))]
+    runs = [(p, seed) for p in points for seed in seeds]
     tasks = [
         Task(
             env_id,
@@ -146,11 +147,10 @@ def bench_sweep(
             None,
             overrides=tuple((k, v) for k, v in p.items() if k not in keyword_axes),
         )
-        for p in points
-        for seed in seeds
+        for p, seed in runs
     ]
     results = run_tasks(tasks, workers, backend, progress, desc="bench sweep")
-    for point, result in zip([p for p in points for _ in seeds], results, strict=True):
+    for (point, _), result in zip(runs, results, strict=True):
         result["values"] = point
     (out / "sweep.json").write_text(json.dumps(results, indent=1, sort_keys=True))
     _write_csv(out / "sweep.csv", results, [n for n, _ in axes])
@@ -203,10 +203,6 @@ def _counts(labels: Mapping[str, int], runs: int) -> str:
     return ", ".join(f"{label} {labels[label]}/{runs}" for label in sorted(labels)) or "-"
 
 
-def _fmt(x: float | None, digits: int) -> str:
-    return "-" if x is None else f"{x:.{digits}f}"
-
-
 def _report(
     env_id: str,
     axes: Sequence[Axis],
@@ -237,7 +233,7 @@ def _report(
         lines.append(
             f"| {values} | {_counts(row['labels'], row['runs'])} | {_counts(row['criteria'], row['runs'])} "
             f"| {_counts(row['cpg_labels'], row['runs'])} "
-            f"| {_fmt(row['period'], 3)} | {_fmt(row['speed'], 3)} | {row['falls']}/{row['runs']} |"
+            f"| {format_number(row['period'], 3)} | {format_number(row['speed'], 3)} | {row['falls']}/{row['runs']} |"
         )
     return "\n".join(lines) + "\n"
 

@@ -206,19 +206,31 @@ class _Constants:
     g_nap: np.ndarray
     g_k: np.ndarray
     tau_h_max: np.ndarray
-    leak_current_drive: np.ndarray  # g_L E_L (E_L per neuron type), the leak's share of the numerator of V_inf
+    #: (4, 16) offset and scale of the stacked logistics, 1 / (1 + exp((V - offset) / scale)): f(V) of A4
+    #: (V_1/2, -k), then :data:`_GATING`.
+    gate_offset: np.ndarray
+    gate_scale: np.ndarray
+    #: (5, 16) reversal potentials of the stacked conductances g_NaP, g_K, g_L, g_SynE, g_SynI.
+    reversal: np.ndarray
 
 
 @lru_cache(maxsize=8)
 def _constants(p: NeuronParams) -> _Constants:
     g_nap = np.select([_IS_RG, _IS_MN, _IS_TRANSITION], [p.g_nap[0], p.g_nap[2], TRANSITION_G_NAP], p.g_nap[1])
+    v_half, k = np.where(_IS_MN, p.v_half_mn, p.v_half), np.where(_IS_MN, p.k_mn, p.k)
+    n = len(NEURONS)
     return _Constants(
-        v_half=np.where(_IS_MN, p.v_half_mn, p.v_half),
-        k=np.where(_IS_MN, p.k_mn, p.k),
+        v_half=v_half,
+        k=k,
         g_nap=g_nap * _TYPE1,
         g_k=p.g_k * _TYPE1,
         tau_h_max=np.select([_IS_RG, _IS_TRANSITION], [p.tau_h_rg, TRANSITION_TAU_H], p.tau_h_other),
-        leak_current_drive=p.g_leak * np.where(_TYPE1, p.e_leak, p.e_leak_inter),
+        gate_offset=np.stack([v_half, *(np.full(n, offset) for offset, _ in _GATING)]),
+        gate_scale=np.stack([-k, *(np.full(n, scale) for _, scale in _GATING)]),
+        reversal=np.stack(
+            [np.full(n, p.e_na), np.full(n, p.e_k), np.where(_TYPE1, p.e_leak, p.e_leak_inter)]
+            + [np.full(n, p.e_syn_e), np.full(n, p.e_syn_i)]
+        ),
     )
 
 
@@ -316,16 +328,12 @@ class TwoLevelNetwork:
         self._const = const = _constants(p)
         self._a = _A_BY_MAP[params.motor_map]
         self._drive_input = _C * params.drive
-        # Row 0, f(V) of A4: 1 / (1 + exp((V - V_1/2) / (-k))); then the gating variables (_GATING).
+        # The stacked constants, shaped to broadcast against the (rows, *batch, 16) buffers (views, no copies).
         rows = self._row_shape
-        self._gate_offset = np.stack([const.v_half, *(np.full(len(NEURONS), o) for o, _ in _GATING)]).reshape(rows)
-        self._gate_scale = np.stack([-const.k, *(np.full(len(NEURONS), s) for _, s in _GATING)]).reshape(rows)
+        self._gate_offset = const.gate_offset.reshape(rows)
+        self._gate_scale = const.gate_scale.reshape(rows)
+        self._reversal = const.reversal.reshape(rows)
         self._conductances[2] = p.g_leak
-        e_leak = np.where(_TYPE1, p.e_leak, p.e_leak_inter)
-        full = np.full(len(NEURONS), 1.0)
-        self._reversal = np.stack([full * p.e_na, full * p.e_k, e_leak, full * p.e_syn_e, full * p.e_syn_i]).reshape(
-            rows
-        )
         self._synaptic_gain = np.array([p.g_syn_e, p.g_syn_i]).reshape((2,) + (1,) * (len(rows) - 1))
         self._coupling_weights = None if coupling is None else np.array(coupling, dtype=float)
         if coupling is None:
