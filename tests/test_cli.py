@@ -101,7 +101,7 @@ def test_sweep_axes_parse_and_bad_ones_are_clear_errors(tmp_path):
 
     assert parse_axis("drive=1.7:2.1:3") == ("drive", (1.7, 1.9, 2.1))  # 1.9 exactly, the preset's value
     assert parse_axis(" feedback_gain = 0,0.03 ") == ("feedback_gain", (0.0, 0.03))
-    for bad in ("drive", "drive=", "drive=a,b", "drive=1:2", "drive=1:2:1", "drive=nan"):
+    for bad in ("drive", "drive=", "drive=a,b", "drive=1:2", "drive=1:2:1", "drive=nan", "drive=1.9,1.9"):
         with pytest.raises(ValueError, match="drive|swept parameter"):
             parse_axis(bad)
     env_id = "BioLoco/PneumaticQuadruped-v0"

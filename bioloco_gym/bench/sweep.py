@@ -36,8 +36,8 @@ def parse_axis(spec: str) -> Axis:
     """``"name=0,0.1,0.2"`` or ``"name=0:0.2:3"`` as (name, values).
 
     Raises:
-        ValueError: for a spec without ``=``, values that are not finite numbers, or a range without three parts or
-            with fewer than two values.
+        ValueError: for a spec without ``=``, values that are not finite numbers or not distinct (a grid point
+            twice would be two cells of one map square), or a range without three parts or with fewer than two values.
     """
     name, sep, values = spec.partition("=")
     name = name.strip()
@@ -58,6 +58,8 @@ def parse_axis(spec: str) -> Axis:
         ) from None
     if not all(np.isfinite(grid)):
         raise ValueError(f"{spec!r}: values must be finite")
+    if len(set(grid)) != len(grid):
+        raise ValueError(f"{spec!r}: each value once")
     return name, grid
 
 
