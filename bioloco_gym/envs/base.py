@@ -523,6 +523,33 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             self._viewer = None
 
 
+class ForceSensingBodyEnv(MujocoBodyEnv):
+    """A body whose foot switches are force sensors: the sensors :meth:`configure_sampling` samples, one per leg.
+
+    Lilibot, DACBOT and the ML-CPG and pneumatic quadrupeds sense ground contact this way (UBot's feet are
+    micro-switches). The subclass's ``__init__`` allocates :attr:`foot_force` and sets :attr:`contact_threshold_n`.
+    """
+
+    #: (legs,) the last tick's force readings (N), clipped at 0: a noisy sample of an unloaded foot reads below it.
+    foot_force: np.ndarray
+    #: The foot switch's threshold (N).
+    contact_threshold_n: float
+    #: Whether a force equal to the threshold counts as contact (the pneumatic seed's stance "at >= 5 N");
+    #: otherwise only a force above it does.
+    contact_at_threshold: bool = False
+
+    def _on_tick(self, latest_sample: np.ndarray) -> None:
+        np.maximum(latest_sample, 0.0, out=self.foot_force)
+
+    def foot_contact(self) -> np.ndarray:
+        return self._contacts_from_samples(self.foot_force)
+
+    def _contacts_from_samples(self, samples: np.ndarray) -> np.ndarray:
+        if self.contact_at_threshold:
+            return samples >= self.contact_threshold_n
+        return samples > self.contact_threshold_n
+
+
 def roll_pitch(quat: np.ndarray) -> tuple[float, float]:
     """Roll (right side down positive) and pitch (nose down positive) of a body quaternion (w, x, y, z), rad."""
     w, x, y, z = quat.tolist()  # scalar maths: numpy is slower on four numbers

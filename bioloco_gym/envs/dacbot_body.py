@@ -51,7 +51,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body
+from bioloco_gym.envs.base import Clock, ForceSensingBodyEnv, load_scene, make_body
 from bioloco_gym.envs.dacbot_model import DESIGNS, LEG_NAMES, DacbotDesign, robot_xml
 from bioloco_gym.envs.push import PushSpec
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
@@ -66,7 +66,7 @@ KNEE_ZERO_DEG = 180.0
 TERRAINS = ("treadmill",)
 
 
-class DACBOTBodyEnv(MujocoBodyEnv):
+class DACBOTBodyEnv(ForceSensingBodyEnv):
     """DACBOT body env; see the module docstring (env card)."""
 
     leg_names: tuple[str, ...] = LEG_NAMES
@@ -124,7 +124,7 @@ class DACBOTBodyEnv(MujocoBodyEnv):
         touch = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, f"{s}_contact") for s in LEG_NAMES]
         self.contact_threshold_n = number_in("contact_threshold_n", contact_threshold_n, 0.0, low_open=True)
         self.configure_sampling(model.sensor_adr[touch], 0.0)
-        self._contact_force = np.zeros(len(LEG_NAMES))
+        self.foot_force = np.zeros(len(LEG_NAMES))
         self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
         # Index arrays, not lists: the per-step foot_reach indexes with them, and a list is converted every call.
         self._feet = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{s}_foot") for s in LEG_NAMES])
@@ -156,15 +156,6 @@ class DACBOTBodyEnv(MujocoBodyEnv):
     def pitch(self) -> float:
         """Torso pitch (rad, nose down positive)."""
         return float(self.data.qpos[self._pitch[0]])
-
-    def _on_tick(self, latest_sample: np.ndarray) -> None:
-        self._contact_force[:] = latest_sample
-
-    def foot_contact(self) -> np.ndarray:
-        return self._contact_force > self.contact_threshold_n
-
-    def _contacts_from_samples(self, samples: np.ndarray) -> np.ndarray:
-        return samples > self.contact_threshold_n
 
     def _power_from_samples(self, forces: np.ndarray, velocities: np.ndarray) -> np.ndarray:
         current = forces / self._motor_k

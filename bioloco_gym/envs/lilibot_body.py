@@ -67,7 +67,7 @@ import numpy as np
 
 from bioloco_gym.envs.base import (
     Clock,
-    MujocoBodyEnv,
+    ForceSensingBodyEnv,
     load_scene,
     make_body,
     object_ids,
@@ -112,7 +112,7 @@ _GRF_SLOPE = np.array([-1.1, 1.1, -1.1, 1.1])
 _GRF_INTERCEPT = np.array([-0.25, -0.3, -0.3, -0.25])
 
 
-class LilibotBodyEnv(MujocoBodyEnv):
+class LilibotBodyEnv(ForceSensingBodyEnv):
     """Lilibot body env; see the module docstring (env card)."""
 
     leg_names: tuple[str, ...] = LEG_NAMES
@@ -206,15 +206,6 @@ class LilibotBodyEnv(MujocoBodyEnv):
         self.observation_space = self.observation_box(45)
 
     # ---------------------------------------------------------------------------------- sensing
-    def _on_tick(self, latest_sample: np.ndarray) -> None:
-        np.maximum(latest_sample, 0.0, out=self.foot_force)
-
-    def foot_contact(self) -> np.ndarray:
-        return self.foot_force > self.contact_threshold_n
-
-    def _contacts_from_samples(self, samples: np.ndarray) -> np.ndarray:
-        return samples > self.contact_threshold_n
-
     @property
     def joint_positions(self) -> np.ndarray:
         """Encoder angles (rad), leg-major ``(LF, RF, LH, RH) x (hip1, hip2, knee)``."""

@@ -55,7 +55,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, object_ids, roll_pitch
+from bioloco_gym.envs.base import Clock, ForceSensingBodyEnv, load_scene, make_body, object_ids, roll_pitch
 from bioloco_gym.envs.mlcpg_model import DESIGNS, JOINTS, LEG_NAMES, MLCPGDesign, robot_xml
 from bioloco_gym.envs.push import PushSpec
 from bioloco_gym.validation import instance_or_default, non_negative, require_choice
@@ -72,7 +72,7 @@ START_HIPS = (-0.15, 0.3, 0.3, -0.15)
 CONTACT_THRESHOLD_N = 3.0
 
 
-class MLCPGQuadrupedBodyEnv(MujocoBodyEnv):
+class MLCPGQuadrupedBodyEnv(ForceSensingBodyEnv):
     """The ML-CPG quadruped's body env; see the module docstring (env card)."""
 
     leg_names: tuple[str, ...] = LEG_NAMES
@@ -118,19 +118,11 @@ class MLCPGQuadrupedBodyEnv(MujocoBodyEnv):
         self._feet = object_ids(model, mujoco.mjtObj.mjOBJ_GEOM, [f"{leg}_foot" for leg in LEG_NAMES])
         self.weight = float(model.body_subtreemass[self._torso]) * 9.81
         self.foot_force = np.zeros(len(LEG_NAMES))
+        self.contact_threshold_n = CONTACT_THRESHOLD_N
         self.configure_sampling(model.sensor_adr[touch], self.grf_noise_n)
         self.observation_space = self.observation_box(25)
 
     # ---------------------------------------------------------------------------------- sensing
-    def _on_tick(self, latest_sample: np.ndarray) -> None:
-        np.maximum(latest_sample, 0.0, out=self.foot_force)
-
-    def foot_contact(self) -> np.ndarray:
-        return self.foot_force > CONTACT_THRESHOLD_N
-
-    def _contacts_from_samples(self, samples: np.ndarray) -> np.ndarray:
-        return samples > CONTACT_THRESHOLD_N
-
     @property
     def joint_positions(self) -> np.ndarray:
         """Position sensor angles (rad), leg-major ``(LF, RF, LH, RH) x (hip, knee)``."""

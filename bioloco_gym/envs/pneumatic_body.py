@@ -58,7 +58,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from bioloco_gym.envs.base import Clock, MujocoBodyEnv, load_scene, make_body, roll_pitch
+from bioloco_gym.envs.base import Clock, ForceSensingBodyEnv, load_scene, make_body, roll_pitch
 from bioloco_gym.envs.pneumatic_model import (
     DESIGNS,
     LEG_NAMES,
@@ -83,7 +83,7 @@ STANCE_FORCE_N = 5.0
 TERRAINS = ("treadmill",)
 
 
-class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
+class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
     """Pneumatic quadruped body env; see the module docstring (env card)."""
 
     leg_names: tuple[str, ...] = LEG_NAMES
@@ -155,6 +155,7 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
         self.foot_force = np.zeros(len(LEG_NAMES))
         self._fill_power = np.zeros(self._force_buf.shape[0])
         self.contact_threshold_n = STANCE_FORCE_N
+        self.contact_at_threshold = True  # the seed: stance at >= 5 N
         self.observation_space = self.observation_box(57)
 
     # ----------------------------------------------------------------------------- valves, muscles
@@ -187,15 +188,6 @@ class PneumaticQuadrupedBodyEnv(MujocoBodyEnv):
         return self.tension[self._load_muscle]
 
     # ---------------------------------------------------------------------------------- sensing
-    def _on_tick(self, latest_sample: np.ndarray) -> None:
-        np.maximum(latest_sample, 0.0, out=self.foot_force)
-
-    def foot_contact(self) -> np.ndarray:
-        return self.foot_force >= self.contact_threshold_n
-
-    def _contacts_from_samples(self, samples: np.ndarray) -> np.ndarray:
-        return samples >= self.contact_threshold_n
-
     @property
     def inclination(self) -> tuple[float, float]:
         """IMU roll and pitch (rad)."""
