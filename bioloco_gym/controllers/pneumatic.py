@@ -73,9 +73,12 @@ CPG_INITS = ("in_phase", "perturbed")
 PERTURBED_START_MV = 1.0
 #: Centre of the load sigmoid of eq. A5 (N): feedback = 1 / (1 + exp(-(load_leg - 5) k_f)).
 LOAD_CENTRE_N = 5.0
-#: Motoneuron columns of :data:`~bioloco_gym.neural.two_level_cpg.NEURONS`, in muscle order Mn1..Mn6.
-_MN = [IDX[f"Mn{i}"] for i in range(1, 7)]
-_RG = [IDX["RG_F"], IDX["RG_E"]]
+#: Motoneuron columns of :data:`~bioloco_gym.neural.two_level_cpg.NEURONS`, in muscle order Mn1..Mn6, and the RG-F,
+#: RG-E columns: slices, so that the per-tick reads are views (a list index copies, at several times the cost).
+_MN = slice(IDX["Mn1"], IDX["Mn6"] + 1)
+_RG = slice(IDX["RG_F"], IDX["RG_E"] + 1)
+assert [IDX[f"Mn{i}"] for i in range(1, 7)] == list(range(IDX["Mn1"], IDX["Mn6"] + 1))
+assert IDX["RG_E"] == IDX["RG_F"] + 1
 
 
 def coupling_matrix(leg_names: tuple[str, ...], alpha: float, beta: float) -> np.ndarray:

@@ -400,8 +400,9 @@ class TwoLevelNetwork:
         np.power(self._m_k, 4, out=g_k)
         g_k *= const.g_k
         # V relaxes towards the conductance-weighted mean of the reversal potentials over the step.
-        g_total = np.sum(g, axis=0, out=self._g_total)
-        v_inf = np.sum(np.multiply(g, self._reversal, out=self._currents), axis=0, out=self._v_inf)
+        # np.add.reduce is np.sum without its Python wrapper, which costs as much again on arrays this small.
+        g_total = np.add.reduce(g, axis=0, out=self._g_total)
+        v_inf = np.add.reduce(np.multiply(g, self._reversal, out=self._currents), axis=0, out=self._v_inf)
         v_inf /= g_total
         decay = np.multiply(-params.dt_ms, g_total, out=g_total)
         decay /= self._scalars["c"]
