@@ -381,3 +381,33 @@ def test_unstable_physics_ends_episode_with_finite_observation(env_id, steps_bef
     obs, _, terminated, _, info = env.step(zero)
     assert terminated and info["physics_unstable"]
     assert np.all(np.isfinite(obs))
+
+
+@pytest.mark.parametrize(
+    "env_id, at_threshold",
+    [
+        ("BioLoco/LilibotBody-v0", False),
+        ("BioLoco/DACBOTBody-v0", False),
+        ("BioLoco/MLCPGQuadrupedBody-v0", False),
+        ("BioLoco/PneumaticQuadrupedBody-v0", True),  # the seed: stance at >= 5 N
+    ],
+)
+def test_force_sensing_feet_switch_at_their_threshold(env_id, at_threshold):
+    from bioloco_gym.envs.base import ForceSensingBodyEnv
+
+    env = gym.make(env_id)
+    env.reset(seed=0)
+    body = env.unwrapped
+    assert isinstance(body, ForceSensingBodyEnv)
+    threshold, legs = body.contact_threshold_n, len(body.leg_names)
+    # One row per reading, the same on every leg: just below, at, just above the threshold, and a negative (noisy) one.
+    readings = np.array([threshold - 1e-9, threshold, threshold + 1e-9, -1.0])
+    contacts = body._contacts_from_samples(np.repeat(readings[:, None], legs, axis=1))
+    assert contacts.tolist() == [[flag] * legs for flag in (False, at_threshold, True, False)]
+    for _ in range(5):
+        _, _, _, _, info = env.step(np.zeros(env.action_space.shape))
+        # The tick's reading, clipped at 0, is what the switch compares; info reports the same flags.
+        assert np.all(body.foot_force >= 0.0)
+        expected = body.foot_force >= threshold if at_threshold else body.foot_force > threshold
+        assert np.array_equal(info["foot_contact"], expected)
+    env.close()
