@@ -10,8 +10,9 @@ Prints, for the reflex controller alone (the rhythm the CPGs learn):
    hip stops, softer or stiffer frame springs in pitch and fore-aft, a torso held leaning forward or back, softer or
    stiffer ankle springs; for the controller's sensor preprocessing
    (eq. 1) with less lag or none; for a role switch that asks less of the landing knee than the lab's 170 degrees;
-   for a foot switch that needs more of the foot's load; and for the knees driven by the lab code's three rules
-   (``knee_control="state_machine"``) instead of their motor neurons.
+   for a foot switch that needs more of the foot's load; for the knees driven by the lab code's three rules
+   (``knee_control="state_machine"``) instead of their motor neurons; and for the lab code's two other DACBOT gait
+   profiles (stretch-receptor ranges and gains).
 
 All runs are seed 0; the env has no random element. Numbers go on the model card (envs_assets/dacbot/README.md).
 """
@@ -30,7 +31,7 @@ import bioloco_gym
 from bioloco_gym.analysis.gait import debounce, leading_touchdowns
 from bioloco_gym.bench.rollout import Rollout, rollout
 from bioloco_gym.claims.dacbot import reflex_belt_gait
-from bioloco_gym.claims.runs import preset_run
+from bioloco_gym.claims.runs import Overrides, preset_run
 from bioloco_gym.envs.dacbot_body import HIP_ZERO_DEG, KNEE_ZERO_DEG
 from bioloco_gym.envs.dacbot_model import BipedLeg, BipedTorso, DacbotDesign, VoltageMotor
 from bioloco_gym.neural.reflex import ReflexParams
@@ -92,15 +93,19 @@ def stride_geometry(run: Rollout, t0: float = 20.0) -> dict[str, float]:
     }
 
 
-def switch_knee_cadence(stance_knee: float) -> str:
-    """Cadence with the network's role switch at another knee angle (a variant of the network, not a keyword)."""
+def network_cadence(reflex: ReflexParams, values: Overrides = (), *, labels: bool = False) -> str:
+    """:func:`cadence` of the model card body under another reflex network (its constants, not a keyword of the env).
+
+    ``values`` replace preset values (G and Theta_A are the action's), as in :func:`cadence`.
+    """
     hz = []
     for belt in BELTS:
         env = gym.make("BioLoco/DACBOT-v0", controller="reflex", belt_speed=belt, max_episode_steps=10**6)
-        env.set_wrapper_attr("reflex", ReflexParams(stance_knee=stance_knee))
-        report = rollout(env, bioloco_gym.hand_tuned(env), 50.0, seed=0).gait_between(30.0, 50.0)
+        env.set_wrapper_attr("reflex", reflex)
+        report = rollout(env, bioloco_gym.hand_tuned(env, dict(values)), 50.0, seed=0).gait_between(30.0, 50.0)
         env.close()
-        hz.append(f"{1.0 / report.period:.3f}" if report.stepping else "none")
+        text = f"{1.0 / report.period:.3f}" if report.stepping else "none"
+        hz.append(f"{text} ({report.label})" if labels else text)
     return " / ".join(hz)
 
 
@@ -184,12 +189,24 @@ def main() -> None:
             f"  foot switch on above {threshold} N (1 now): {cadence(None, labels=True, contact_threshold_n=threshold)}"
         )
     for knee in (150.0, 130.0, 100.0):
-        print(f"  roles switch once the landing knee passes {knee:.0f} deg (lab: 170): {switch_knee_cadence(knee)}")
+        stance = ReflexParams(stance_knee=knee)
+        print(f"  roles switch once the landing knee passes {knee:.0f} deg (lab: 170): {network_cadence(stance)}")
     # The lab code's DACBOT knee rules instead of the knee motor neurons (controllers.md 3.3), with the paper's
     # filter and with less lag (the lab code filters its angles with 0.55 on top of its input).
     for w_r in (0.8, 0.55, 0.3):
         rules = cadence(None, labels=True, knee_control="state_machine", sensor_filter=w_r)
         print(f"  knee state machine, sensor filter w_r {w_r}: {rules}")
+    # The lab code's two other DACBOT gait profiles (controllers.md 3.3, cGaitProfile: hip and knee stretch-receptor
+    # ranges, hip and knee gains; Theta_A = the hip's theta_max as in the default profile).
+    profiles: tuple[tuple[tuple[float, float], tuple[float, float], float, float], ...] = (
+        ((78.0, 97.0), (115.0, 175.0), 2.0, 1.5),
+        ((78.0, 115.0), (115.0, 175.0), 2.0, 2.7),
+    )
+    for hip_range, knee_range, hip_gain, knee_gain in profiles:
+        profile = ReflexParams(hip_range=hip_range, knee_range=knee_range, hip_gain=hip_gain, knee_gain=knee_gain)
+        text = network_cadence(profile, (("motor_gain", hip_gain), ("aea_threshold", hip_range[1])), labels=True)
+        shown = (*hip_range, *knee_range, hip_gain, knee_gain)
+        print(f"  lab gait profile {shown} (default (75, 95, 115, 175, 2.2, 1.8)): {text}")
 
 
 if __name__ == "__main__":
