@@ -201,8 +201,6 @@ _GATING = ((-47.1, -3.1), (-44.5, -5.0), (-51.0, 4.0))
 class _Constants:
     """Per-neuron constant vectors of one :class:`NeuronParams` (built once, not every step)."""
 
-    v_half: np.ndarray
-    k: np.ndarray
     g_nap: np.ndarray
     g_k: np.ndarray
     tau_h_max: np.ndarray
@@ -220,8 +218,6 @@ def _constants(p: NeuronParams) -> _Constants:
     v_half, k = np.where(_IS_MN, p.v_half_mn, p.v_half), np.where(_IS_MN, p.k_mn, p.k)
     n = len(NEURONS)
     return _Constants(
-        v_half=v_half,
-        k=k,
         g_nap=g_nap * _TYPE1,
         g_k=p.g_k * _TYPE1,
         tau_h_max=np.select([_IS_RG, _IS_TRANSITION], [p.tau_h_rg, TRANSITION_TAU_H], p.tau_h_other),
@@ -234,17 +230,23 @@ def _constants(p: NeuronParams) -> _Constants:
     )
 
 
+def _logistic(v: np.ndarray, offset: np.ndarray, scale: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """1 / (1 + exp((v - offset) / scale)) into ``out``: f(V) of eq. A4 (offset V_1/2, scale -k) or a gating logistic.
+
+    In one buffer: on arrays this small NumPy's per-call cost, not the arithmetic, is the price, and each temporary
+    is a call.
+    """
+    np.subtract(v, offset, out=out)
+    out /= scale
+    np.exp(out, out=out)
+    out += 1.0
+    return np.divide(1.0, out, out=out)
+
+
 def population_output(v: np.ndarray, p: NeuronParams) -> np.ndarray:
     """f(V) of eq. A4 for every neuron (motoneurons with their own V_1/2 and k)."""
     c = _constants(p)
-    # 1 / (1 + exp(-(v - V_1/2) / k)), zero below V_th, evaluated in one buffer: on arrays this small NumPy's
-    # per-call cost, not the arithmetic, is the price, and each temporary is a call.
-    f = np.subtract(v, c.v_half)
-    np.negative(f, out=f)
-    f /= c.k
-    np.exp(f, out=f)
-    f += 1.0
-    np.divide(1.0, f, out=f)
+    f = _logistic(v, c.gate_offset[0], c.gate_scale[0], np.empty(np.shape(v)))
     f *= v >= p.v_th  # f >= 0, so this equals np.where(v >= V_th, f, 0) bit for bit
     return f
 
@@ -373,11 +375,7 @@ class TwoLevelNetwork:
 
     def _update_gates(self) -> None:
         """f(V), m_NaP, m_K and h_NaP,inf of the present V, one logistic on the stacked buffer."""
-        gates = np.subtract(self._v, self._gate_offset, out=self._gates)
-        gates /= self._gate_scale
-        np.exp(gates, out=gates)
-        gates += 1.0
-        np.divide(1.0, gates, out=gates)
+        _logistic(self._v, self._gate_offset, self._gate_scale, self._gates)
         # f = 0 below V_th (A4); f >= 0, so the product equals np.where(v >= V_th, f, 0) bit for bit.
         self._f *= np.greater_equal(self._v, self._scalars["v_th"], out=self._above_threshold)
 
