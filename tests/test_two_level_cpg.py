@@ -3,12 +3,14 @@
 Runs and measures: :mod:`bioloco_gym.claims.two_level_cpg`.
 """
 
+import math
 import pickle
 
 import numpy as np
 import pytest
 
 from bioloco_gym.claims.two_level_cpg import extensor_phase_ms, gated_feedback_run, network_run, period_ms
+from bioloco_gym.neural import two_level_kernel
 from bioloco_gym.neural.two_level_cpg import (
     DRIVE,
     EXCITATORY,
@@ -161,16 +163,23 @@ def _reference_step(v, h, params, feedback, coupling):
     return v_new, h_new
 
 
+#: The backends this installation can step: NumPy's always, the compiled one with the "fast" extra (CI has it).
+INSTALLED_BACKENDS = ["numpy"] + (["numba"] if two_level_kernel.AVAILABLE else [])
+#: Not symmetric (the paper's coupling is), so that a transposed matrix would show.
+ASYMMETRIC_COUPLING = np.array(
+    [[0.0, -0.1, 0.05, 0.0], [-0.02, 0.0, 0.0, 0.1], [0.1, 0.0, 0.0, -0.05], [0.0, 0.02, -0.1, 0.0]]
+)
+
+
+@pytest.mark.parametrize("backend", INSTALLED_BACKENDS)
 @pytest.mark.parametrize("motor_map", sorted(MOTOR_MAPS))
-def test_the_network_step_is_eqs_a1_to_a4_neuron_by_neuron(motor_map):
-    # The network folds the equations into a few array operations on buffers; the reference writes them out. The
-    # coupling is not symmetric (the paper's is), so that a transposed one would show.
-    coupling = np.array(
-        [[0.0, -0.1, 0.05, 0.0], [-0.02, 0.0, 0.0, 0.1], [0.1, 0.0, 0.0, -0.05], [0.0, 0.02, -0.1, 0.0]]
-    )
+def test_the_network_step_is_eqs_a1_to_a4_neuron_by_neuron(motor_map, backend):
+    # The network folds the equations into a few array operations on buffers (or one compiled loop); the reference
+    # writes them out.
+    coupling = ASYMMETRIC_COUPLING
     params = TwoLevelParams(drive=1.9, feedback_gain=0.3, motor_map=motor_map)
     rng = np.random.default_rng(5)
-    network = TwoLevelNetwork(params, (4,), coupling)
+    network = TwoLevelNetwork(params, (4,), coupling, backend=backend)
     network.set_state(two_level_initial_state(4, extensor_first=np.array([False, True, True, False])))
     for _ in range(150):  # into the rhythm, so that every current and gate is away from its start
         network.step(rng.uniform(0.0, 1.0, 4))
@@ -182,6 +191,78 @@ def test_the_network_step_is_eqs_a1_to_a4_neuron_by_neuron(motor_map):
         v, h = _reference_step(v, h, params, feedback, coupling)
         np.testing.assert_allclose(network.state.v, v, rtol=0, atol=1e-9)
         np.testing.assert_allclose(network.state.h, h, rtol=0, atol=1e-12)
+
+
+def _stepped_pair(batch, motor_map, coupling, steps, seed=2):
+    """NumPy's and the compiled network from one disturbed start, stepped ``steps`` times with random feedback (2 ms
+    ticks of two 1 ms steps under one feedback, as the controller steps them)."""
+    params = TwoLevelParams(drive=1.9, feedback_gain=0.3, motor_map=motor_map)
+    rng = np.random.default_rng(seed)
+    v = two_level_initial_state(batch[-1]).v + rng.uniform(-2.0, 2.0, batch + (len(NEURONS),))
+    start = TwoLevelState(v=v, h=np.zeros_like(v))
+    networks = [TwoLevelNetwork(params, batch, coupling, backend=backend) for backend in ("numpy", "numba")]
+    for network in networks:
+        network.set_state(start)
+    for _ in range(steps // 2):
+        feedback = rng.uniform(0.0, 1.0, batch) * (rng.random(batch) < 0.5)
+        for network in networks:
+            network.step(feedback, 2)
+    assert np.ptp(networks[0].state.v) > 30.0 and not np.allclose(networks[0].state.v, v)  # in the rhythm
+    return networks
+
+
+@pytest.mark.skipif(not two_level_kernel.AVAILABLE, reason="numba is not installed (the 'fast' extra)")
+@pytest.mark.parametrize(
+    "batch, motor_map, coupled", [((4,), "fill_in", True), ((2, 4), "paper_touchdown", True), ((1,), "fill_in", False)]
+)
+def test_the_compiled_step_follows_the_numpy_step(batch, motor_map, coupled):
+    # Over 3 s of rhythm from a disturbed start the two agree to rounding, whatever the platform's exp and BLAS.
+    coupling = ASYMMETRIC_COUPLING if coupled else None
+    numpy_network, compiled = _stepped_pair(batch, motor_map, coupling, 3000)
+    np.testing.assert_allclose(compiled.state.v, numpy_network.state.v, rtol=0, atol=1e-8)
+    np.testing.assert_allclose(compiled.state.h, numpy_network.state.h, rtol=0, atol=1e-10)
+    np.testing.assert_allclose(compiled.outputs, numpy_network.outputs, rtol=0, atol=1e-10)
+
+
+def _numpy_elementwise_is_the_c_librarys() -> bool:
+    """Whether NumPy's exp and cosh give the C library's numbers here (they do not where NumPy uses its AVX-512
+    loops), and numba calls the C library too (not Intel's SVML), so that the compiled step can match bit for bit."""
+    x = np.random.default_rng(0).uniform(-40.0, 40.0, 20_000)
+    libm = np.array([[math.exp(a), math.cosh(a)] for a in x])
+    import numba
+
+    return np.array_equal(np.stack([np.exp(x), np.cosh(x)], axis=1), libm) and not numba.config.USING_SVML
+
+
+@pytest.mark.skipif(not two_level_kernel.AVAILABLE, reason="numba is not installed (the 'fast' extra)")
+def test_the_compiled_step_gives_the_numpy_steps_numbers_bit_for_bit_for_the_controllers_four_legs():
+    # The claim behind "the same trajectories bit for bit" (scripts/trajectory_fingerprint.py): the compiled step
+    # repeats NumPy's operations, its matmul as BLAS's FMA chain. Only where NumPy's exp is the C library's.
+    if not _numpy_elementwise_is_the_c_librarys():
+        pytest.skip("NumPy's exp/cosh differ from the C library's on this CPU: the backends agree to rounding only")
+    numpy_network, compiled = _stepped_pair((4,), "fill_in", ASYMMETRIC_COUPLING, 3000)
+    np.testing.assert_array_equal(compiled.state.v, numpy_network.state.v)
+    np.testing.assert_array_equal(compiled.state.h, numpy_network.state.h)
+    np.testing.assert_array_equal(compiled.outputs, numpy_network.outputs)
+
+
+def test_a_network_steps_n_times_as_n_single_steps_and_names_its_backends(monkeypatch):
+    params = TwoLevelParams(drive=1.9, feedback_gain=0.3)
+    for backend in INSTALLED_BACKENDS:
+        once, twice = (TwoLevelNetwork(params, (4,), ASYMMETRIC_COUPLING, backend=backend) for _ in range(2))
+        for _ in range(100):
+            once.step(np.full(4, 0.5), 2)
+            twice.step(np.full(4, 0.5))
+            twice.step(np.full(4, 0.5))
+        np.testing.assert_array_equal(once.state.v, twice.state.v)
+        copy = pickle.loads(pickle.dumps(once))
+        assert copy.backend == backend
+    with pytest.raises(ValueError, match="auto.*numpy.*numba"):
+        TwoLevelNetwork(params, (4,), backend="cython")
+    monkeypatch.setattr(two_level_kernel, "AVAILABLE", False)
+    with pytest.raises(ValueError, match="fast"):
+        TwoLevelNetwork(params, (4,), backend="numba")
+    assert not TwoLevelNetwork(params, (4,))._compiled  # "auto" falls back to NumPy's step
 
 
 def test_leg_load_feedback_lengthens_stance_and_cycle_and_too_much_stops_it():

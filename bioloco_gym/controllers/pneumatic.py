@@ -13,7 +13,8 @@ legs excite each other with beta (Fig. 6: a pace network); the leg load inhibits
 with load_leg the tension of the leg's two-joint extensor (:attr:`PneumaticQuadrupedBodyEnv.leg_load`). Every
 50 ms each motoneuron's f(V) sets its muscle's valve duty, f / 0.6 of the window (section 2.3.2). The CPGs are
 integrated by exponential Euler at 1 ms, two steps per 2 ms control tick (the robot's sampling time); an env step
-is one 50 ms valve window.
+is one 50 ms valve window. With numba installed (``pip install "bioloco_gym[fast]"``) the CPGs step compiled, the same
+numbers about five times faster (:mod:`bioloco_gym.neural.two_level_kernel`).
 
 Action (Box(-1, 1, (5,))), ``param_names`` in order:
 
@@ -165,8 +166,7 @@ class PneumaticQuadrupedController(ControllerWrapper):
         drive, gain, alpha, beta, load_gain = values.tolist()
         self._configure_network(drive, gain if self.feedback else 0.0, alpha, beta)
         self._feedback = self.leg_feedback(float(load_gain))
-        for _ in range(self._cpg_steps):
-            self._network.step(self._feedback)
+        self._network.step(self._feedback, self._cpg_steps)
         outputs = self._network.outputs
         # The valve duty of a 50 ms window is set at its start from the motoneurons' f(V) (section 2.3.2).
         if self._tick_in_step == 0:

@@ -14,7 +14,9 @@ conductance-weighted reversal potential, which is stable at any step although th
 constant is below 1 ms (the reference code's RK2 at 2 ms needs V clipped to stay bounded). h_NaP likewise.
 The period shifts by about 2 % against a 0.25 ms step (modelling notes).
 :class:`TwoLevelNetwork` integrates in place on buffers it owns (the controller's form); :func:`two_level_step` is
-the same step as a pure function.
+the same step as a pure function. With numba installed (the ``fast`` extra) the network steps through
+:mod:`bioloco_gym.neural.two_level_kernel`, the same operations compiled into one call (bit for bit the same numbers
+where NumPy's exp is the C library's; to rounding elsewhere).
 
 Network per leg (names in :data:`NEURONS`): the Markin half-centre RG-F / RG-E with In-F / In-E; four PF
 neurons; six motoneurons, driven by the PF neurons through a motor map (:data:`MOTOR_MAPS`: the reference notes'
@@ -31,6 +33,7 @@ from typing import Any
 
 import numpy as np
 
+from bioloco_gym.neural import two_level_kernel
 from bioloco_gym.validation import require_choice
 
 #: Neurons of one leg, in array order. Type-1 (NaP + K + leak) first, type-2 (leak only) after.
@@ -97,6 +100,9 @@ TRANSITION_TAU_H = 40.0
 #: g_NaP (nS) of the transition neurons (fill-in; the PF value is 0.5): a strong, fast-inactivating NaP
 #: current turns the RG phase switch into a 15-30 ms burst instead of a plateau.
 TRANSITION_G_NAP = 3.5
+#: How :class:`TwoLevelNetwork` steps: ``"auto"`` (numba's compiled step where numba is installed, else NumPy's),
+#: ``"numpy"``, ``"numba"`` (:mod:`bioloco_gym.neural.two_level_kernel`; the same numbers, see there).
+BACKENDS = ("auto", "numpy", "numba")
 #: Which values above are not in the public record.
 FILL_IN = ("PF_Lo/PF_Td wiring, drive and tau_h", "In_Td/In_Lo", "motoneuron map weights")
 
@@ -290,9 +296,22 @@ class TwoLevelNetwork:
         params: Parameters.
         batch: Leading shape of the state, legs last (``(4,)`` for one robot; ``(envs, 4)`` for several).
         coupling: Optional (legs, legs) inter-leg RG weights (see :func:`two_level_step`).
+        backend: A key of :data:`BACKENDS`; ``"auto"`` steps through the compiled step where numba is installed.
     """
 
-    def __init__(self, params: TwoLevelParams, batch: tuple[int, ...], coupling: np.ndarray | None = None) -> None:
+    def __init__(
+        self,
+        params: TwoLevelParams,
+        batch: tuple[int, ...],
+        coupling: np.ndarray | None = None,
+        *,
+        backend: str = "auto",
+    ) -> None:
+        require_choice("backend", backend, BACKENDS)
+        if backend == "numba" and not two_level_kernel.AVAILABLE:
+            raise ValueError('backend="numba" needs numba: pip install "bioloco_gym[fast]" (or backend="numpy")')
+        self.backend = backend
+        self._compiled = backend == "numba" or (backend == "auto" and two_level_kernel.AVAILABLE)
         self._batch = batch
         shape = batch + (len(NEURONS),)
         #: Broadcast shape of a per-row, per-neuron constant against a stacked (rows, *batch, 16) buffer.
@@ -320,6 +339,13 @@ class TwoLevelNetwork:
         n_legs = batch[-1] if batch else 1
         self._coupling_input = np.empty(batch[:-1] + (2 * n_legs, 2))
         self._coupling_rows = np.moveaxis(self._coupling_input.reshape(batch[:-1] + (2, n_legs, 2)), -3, 0)
+        # The compiled step's (robots, legs, 16) views of the state, which it updates in place (no buffer swap).
+        robots = (-1, n_legs, len(NEURONS))
+        self._v_robots, self._h_robots = self._v.reshape(robots), self._h.reshape(robots)
+        self._gates_robots = self._gates.reshape((len(self._gates),) + robots)
+        self._feedback_robots = self._feedback_input.reshape(robots[:2])
+        self._kernel_synaptic = np.empty((2, n_legs, len(NEURONS)))
+        self._kernel_coupling_input = np.empty((2 * n_legs, 2))
         self.configure(params, coupling)
         self.set_state(two_level_initial_state(batch[-1]) if batch else TwoLevelState(self._v, self._h))
 
@@ -347,6 +373,18 @@ class TwoLevelNetwork:
         # 0-d arrays: NumPy converts a Python scalar operand on every call, an array it takes as it is.
         self._scalars = {name: np.array(float(getattr(p, name))) for name in ("c", "v_th")}
         self._scalars["feedback_gain"] = np.array(float(params.feedback_gain))
+        # The compiled step's constants (two_level_kernel.step_network's arguments).
+        n_legs = self._batch[-1] if self._batch else 1
+        self._kernel_coupling = np.zeros((0, n_legs)) if self._coupling is None else self._coupling
+        self._kernel_scalars = np.array(
+            [params.dt_ms, p.c, p.v_th, params.feedback_gain, p.g_syn_e, p.g_syn_i, p.g_leak], dtype=float
+        )
+        per_neuron = np.stack([const.g_nap, const.g_k, const.tau_h_max, _TYPE1.astype(float)])
+        self._kernel_arguments = (
+            self._v_robots, self._h_robots, self._gates_robots, self._feedback_robots, self._a, _B, self._drive_input,
+            self._kernel_coupling, self._kernel_scalars, per_neuron, const.reversal, const.gate_offset,
+            const.gate_scale, self._kernel_synaptic, self._kernel_coupling_input,
+        )  # fmt: skip
 
     def set_state(self, state: TwoLevelState) -> None:
         """Copy ``state`` in; its f(V) and gating variables are computed from it."""
@@ -357,10 +395,16 @@ class TwoLevelNetwork:
     def __getstate__(self) -> dict[str, Any]:
         # The buffers are read through views taken once (__init__); a pickle would copy each view apart from its
         # buffer, so the network pickles as what builds it and its state.
-        return {"params": self.params, "batch": self._batch, "coupling": self._coupling_weights, "state": self.state}
+        return {
+            "params": self.params,
+            "batch": self._batch,
+            "coupling": self._coupling_weights,
+            "backend": self.backend,
+            "state": self.state,
+        }
 
     def __setstate__(self, saved: dict[str, Any]) -> None:
-        self.__init__(saved["params"], saved["batch"], saved["coupling"])  # type: ignore[misc]
+        self.__init__(saved["params"], saved["batch"], saved["coupling"], backend=saved["backend"])  # type: ignore[misc]
         self.set_state(saved["state"])
 
     @property
@@ -379,8 +423,16 @@ class TwoLevelNetwork:
         # f = 0 below V_th (A4); f >= 0, so the product equals np.where(v >= V_th, f, 0) bit for bit.
         self._f *= np.greater_equal(self._v, self._scalars["v_th"], out=self._above_threshold)
 
-    def step(self, feedback: np.ndarray | float = 0.0) -> None:
-        """One exponential-Euler step (``params.dt_ms``) with the leg-load ``feedback`` (legs,) of eq. A5."""
+    def step(self, feedback: np.ndarray | float = 0.0, steps: int = 1) -> None:
+        """``steps`` exponential-Euler steps of ``params.dt_ms`` with the leg-load ``feedback`` (legs,) of eq. A5."""
+        if self._compiled:
+            self._feedback_input[...] = feedback
+            two_level_kernel.step_network(*self._kernel_arguments, steps)
+            return
+        for _ in range(steps):
+            self._numpy_step(feedback)
+
+    def _numpy_step(self, feedback: np.ndarray | float) -> None:
         params, const = self.params, self._const
         v, h, f, g = self._v, self._h, self._f, self._conductances
         g_na, g_k, exc, inh = self._g_na, self._g_k, self._exc, self._inh
