@@ -141,6 +141,20 @@ def env_speed(
     return result
 
 
+def two_level_cpg_step() -> str:
+    """Which step the pneumatic quadruped's CPGs take here: numba's compiled one (with its version) or NumPy's.
+
+    Part of every speed result: the controller's cost differs about fivefold between the two.
+    """
+    from bioloco_gym.neural import two_level_kernel
+
+    if not two_level_kernel.AVAILABLE:
+        return "numpy (pip install 'bioloco_gym[fast]' for the compiled step)"
+    import numba
+
+    return f"numba {numba.__version__} (compiled)"
+
+
 def bench_speed(
     env_ids: list[str] | None = None, *, out: str | Path | None = None, **kwargs: Any
 ) -> list[dict[str, Any]]:
@@ -148,7 +162,8 @@ def bench_speed(
     from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
 
     env_ids = env_ids or [*CONTROLLER_ENVS, *BODY_ENVS]
-    results = [env_speed(e, **kwargs) for e in env_ids]
+    cpg_step = two_level_cpg_step()
+    results = [{**env_speed(e, **kwargs), "two_level_cpg_step": cpg_step} for e in env_ids]
     header = (
         f"{'env':32s} {'env steps/s':>12s} {'physics/s':>11s} {'raw mj_step/s':>14s} {'ratio':>6s} "
         f"{'ctrl us/step':>12s} {'physics us':>10s} {'rest us':>9s}  vec (env steps/s)"
@@ -163,6 +178,7 @@ def bench_speed(
             f"{r['raw_mj_step_per_s']:14.0f} {r['ratio']:6.2f} {ctrl:>12s} {r['physics_us_per_env_step']:10.0f} "
             f"{r['rest_us_per_env_step']:9.0f}  {vec}"
         )
+    print(f"two-level CPG step (the pneumatic quadruped's controller): {cpg_step}")
     if out is not None:
         Path(out).parent.mkdir(parents=True, exist_ok=True)
         Path(out).write_text(json.dumps(results, indent=1))
