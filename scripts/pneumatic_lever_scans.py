@@ -1,6 +1,6 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
 fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet, gate_timing,
-loaded_stance, lateral_push, drive or seeds.
+loaded_stance, lateral_push, drive, seeds or feedback_gate.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -74,6 +74,10 @@ at a time").
   networks with feedback on the 0.75 m/s belt, 20 s, seed 0 from the exact start and seed 1 from a 0.01 disturbance,
   on the shipped body (fill-in map) and ``LOADED_STANCE_DESIGN`` (the seed's synergy): pace, fall, footfall cycle and
   the roll's strongest period.
+- ``feedback_gate`` (not in ``all``; twenty-ninth session, ~2 minutes with the ``fast`` extra): eq. A5 as the seed
+  writes it (the foot switch alone, ``feedback_gate="foot"``) against the lab code's gate (the foot switch while
+  RG-E leads, the default), on the shipped body at the preset's w, 0.1 and 0.3 and on ``LOADED_STANCE_DESIGN`` (the
+  seed's synergy): pace, cycle, roll period and stance share in RG-E over seeds 0-3, the strong network over 0-1.
 - ``seeds`` (not in ``all``; twenty-fourth session, ~1.5 minutes): the pace test's run (weak network, 30 s) and the
   strong-network test's run (20 s) over seeds 0-11 (the tests run seed 0, or 0-3), on both bodies of ``drive``: how
   many pace without a fall, how far off the pace pattern, and the footfall cycles.
@@ -105,9 +109,10 @@ from bioloco_gym.claims.pneumatic import (
     lift_above_hanging_and_feet_share,
     pneumatic_run,
     roll_period_s,
+    stance_share_in_extensor_phase,
 )
 from bioloco_gym.claims.two_level_cpg import period_ms
-from bioloco_gym.controllers.pneumatic import extensor_phase
+from bioloco_gym.controllers.pneumatic import FEEDBACK_GATES, extensor_phase
 from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N
 from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign
 
@@ -262,6 +267,7 @@ def belt_run(
     seconds: float = 30.0,
     drive: float | None = None,
     reset_noise_scale: float = 0.0,
+    feedback_gate: str = "foot_and_extensor",
 ) -> tuple[Rollout, GaitReport]:
     """A run with feedback on the pace tests' 0.75 m/s belt (w, k_f and drive None: the preset's)."""
     return pneumatic_run(
@@ -273,6 +279,7 @@ def belt_run(
         design=design,
         motor_map=motor_map,
         reset_noise_scale=reset_noise_scale,
+        feedback_gate=feedback_gate,
         values=feedback_values(w, k_f) + (() if drive is None else (("drive", drive),)),
     )
 
@@ -615,6 +622,51 @@ def lateral_push_scan() -> None:
         )
 
 
+#: The ``feedback_gate`` scan's bodies and feedback gains (None: the preset's).
+GATE_RUNS: tuple[tuple[str, float | None], ...] = (
+    ("shipped body", None),
+    ("shipped body", 0.1),
+    ("shipped body", 0.3),
+    ("loaded_stance", None),
+)
+
+
+def gated_run(body: str, w: float | None, gate: str, coupling: str, seed: int) -> tuple[bool, float, float, float]:
+    """One run of the ``feedback_gate`` scan: (paces without a fall, footfall cycle / the CPGs' own, roll period /
+    footfall cycle, smallest stance share in RG-E over the feet)."""
+    motor_map, design = DRIVE_BODIES[body]
+    seconds = 30.0 if coupling == "weak" else 20.0
+    run, report = belt_run(seed, w, None, motor_map, design, coupling, seconds, feedback_gate=gate)
+    paced = bool(is_pace(report) and not run.fallen)
+    share = float(np.min(stance_share_in_extensor_phase(run)))
+    return paced, report.period / OWN_CYCLE_S, roll_period_s(run) / report.period, share
+
+
+def feedback_gate_scan() -> None:
+    """:data:`GATE_RUNS` with each eq. A5 gate: the weak network over seeds 0-3, the strong one over seeds 0-1."""
+    jobs = [
+        (body, w, gate, coupling, seed)
+        for body, w in GATE_RUNS
+        for gate in FEEDBACK_GATES
+        for coupling, seeds in (("weak", range(4)), ("strong", range(2)))
+        for seed in seeds
+    ]
+    with ProcessPoolExecutor(2) as pool:
+        runs = dict(zip(jobs, pool.map(gated_run, *zip(*jobs, strict=True)), strict=True))
+    for body, w in GATE_RUNS:
+        for gate in FEEDBACK_GATES:
+            weak = [runs[(body, w, gate, "weak", seed)] for seed in range(4)]
+            strong = [runs[(body, w, gate, "strong", seed)] for seed in range(2)]
+            print(
+                f"{body}, w {'preset' if w is None else w}, gate {gate}: pace in {sum(r[0] for r in weak)} of 4 "
+                f"seeds, cycles x{min(r[1] for r in weak):.2f}-{max(r[1] for r in weak):.2f} of the CPGs' own, roll "
+                f"period x{min(r[2] for r in weak):.2f}-{max(r[2] for r in weak):.2f} of the footfall cycle, stance "
+                f"in RG-E >= {min(r[3] for r in weak):.2f}; strong network paces in {sum(r[0] for r in strong)} of 2 "
+                f"(cycles x{min(r[1] for r in strong):.2f}-{max(r[1] for r in strong):.2f})",
+                flush=True,
+            )
+
+
 #: The scans that are not one lever on every claim (not in ``all``), by name.
 NAMED_SCANS = {
     "lateral_push": lateral_push_scan,
@@ -626,6 +678,7 @@ NAMED_SCANS = {
     "load_gain": load_gain_scan,
     "drive": drive_scan,
     "seeds": seeds_scan,
+    "feedback_gate": feedback_gate_scan,
 }
 
 

@@ -184,6 +184,7 @@ def test_bad_kwargs_raise_value_error(kwargs, needle):
         ("BioLoco/PneumaticQuadruped-v0", {"coupling": "medium"}, "weak"),
         ("BioLoco/PneumaticQuadruped-v0", {"motor_map": "paper"}, "paper_touchdown"),
         ("BioLoco/PneumaticQuadruped-v0", {"cpg_init": "random"}, "perturbed"),
+        ("BioLoco/PneumaticQuadruped-v0", {"feedback_gate": "extensor"}, "foot_and_extensor"),
         ("BioLoco/PneumaticQuadruped-v0", {"belt_speed": [(0.0, 1.0), (0.0, 0.5)]}, "strictly rising"),
         ("BioLoco/PneumaticQuadruped-v0", {"grf_noise_n": -1.0}, "grf_noise_n"),
         ("BioLoco/DACBOT-v0", {"terrain": "flat"}, "treadmill"),

@@ -1,4 +1,4 @@
-"""Eq. A5 of the pneumatic quadruped's seed: the leg-load feedback to RG-F, gated by the foot switch."""
+"""Eq. A5 of the pneumatic quadruped's seed: the leg-load feedback to RG-F, gated by the foot switch (and the RG)."""
 
 import gymnasium as gym
 import numpy as np
@@ -19,7 +19,15 @@ def controller_env():
     env.close()
 
 
-def test_leg_feedback_is_the_load_sigmoid_while_the_foot_stands_in_the_extensor_phase(controller_env):
+@pytest.mark.parametrize(
+    "feedback_gate, open_legs",
+    [("foot_and_extensor", [True, False, True, False]), ("foot", [True, True, True, False])],
+)
+def test_leg_feedback_is_the_load_sigmoid_while_the_foot_stands_in_the_extensor_phase(feedback_gate, open_legs):
+    # The default gate is the lab code's (foot switch and RG-E leading); "foot" is eq. A5 as the seed writes it, open
+    # in the flexor phase too.
+    controller_env = gym.make("BioLoco/PneumaticQuadruped-v0", feedback_gate=feedback_gate)
+    controller_env.reset(seed=0)
     body = controller_env.unwrapped
     outputs = controller_env.get_wrapper_attr("_network").outputs  # f(V) of the current state, (legs, neurons)
     outputs[:, IDX["RG_F"]] = (0.1, 0.9, 0.1, 0.1)  # RF in its flexor phase, the others extending
@@ -28,8 +36,9 @@ def test_leg_feedback_is_the_load_sigmoid_while_the_foot_stands_in_the_extensor_
     load = np.array([121.0, 200.0, 338.0, 338.0])
     body.tension[body._load_muscle] = load
     k_f = 0.005
-    expected = np.where([True, False, True, False], 1.0 / (1.0 + np.exp(-(load - 5.0) * k_f)), 0.0)
+    expected = np.where(open_legs, 1.0 / (1.0 + np.exp(-(load - 5.0) * k_f)), 0.0)
     np.testing.assert_allclose(controller_env.get_wrapper_attr("leg_feedback")(k_f), expected)
+    controller_env.close()
 
 
 @pytest.mark.parametrize("k_f, graded", [(0.05, False), (0.005, True)])

@@ -36,11 +36,13 @@ Arguments (besides the body's): ``feedback`` (False sets w to 0, nothing else ch
 PF -> motoneuron map, with which the shipped body's claims were measured; ``"paper_touchdown"``: the same with the
 seed's touch-down synergy, PF_td driving Mn1, Mn4 and Mn6, for studies of the load signal; model card, "The
 paper's touch-down synergy"); ``cpg_init`` (``"in_phase"``, the default: the four CPGs in one state, the paper's
-start; ``"perturbed"``: each neuron's potential off by up to :data:`PERTURBED_START_MV`, seeded by ``reset``).
+start; ``"perturbed"``: each neuron's potential off by up to :data:`PERTURBED_START_MV`, seeded by ``reset``);
+``feedback_gate`` (``"foot_and_extensor"``, the default: the lab code's condition above; ``"foot"``: the foot switch
+alone, eq. A5 as the seed writes it, for comparison; model card, "Eq. A5 as the seed writes it").
 
 Version history: v0, first release; before the first tagged release its default body changed once (sixth
 session: the body search of the model card; the earlier body is ``pneumatic_model.FIRST_BODY_DESIGN``); the seventh
-added ``motor_map`` (default unchanged).
+added ``motor_map`` (default unchanged), the twenty-ninth ``feedback_gate`` (default unchanged).
 """
 
 from __future__ import annotations
@@ -69,6 +71,10 @@ def extensor_phase(cpg: np.ndarray) -> np.ndarray:
 
 
 CPG_INITS = ("in_phase", "perturbed")
+#: When eq. A5's feedback is on: ``"foot_and_extensor"`` (the default) while the foot switch reads >= 5 N and the RG
+#: extensor is the more active, as the lab's robot code gates it (controllers.md 1.4); ``"foot"``: while the foot
+#: switch reads >= 5 N, eq. A5 as the seed writes it.
+FEEDBACK_GATES = ("foot_and_extensor", "foot")
 #: ``cpg_init="perturbed"``: every neuron of every leg starts off the common state by up to this much (mV, uniform,
 #: seeded), legs that are in phase as in the paper's start but, as no four real circuits are, not identical.
 PERTURBED_START_MV = 1.0
@@ -114,10 +120,13 @@ class PneumaticQuadrupedController(ControllerWrapper):
         coupling: str = "weak",
         motor_map: str = "fill_in",
         cpg_init: str = "in_phase",
+        feedback_gate: str = "foot_and_extensor",
     ) -> None:
         require_choice("coupling", coupling, COUPLINGS)
         require_choice("cpg_init", cpg_init, CPG_INITS)
+        require_choice("feedback_gate", feedback_gate, FEEDBACK_GATES)
         self.cpg_init = cpg_init
+        self.feedback_gate = feedback_gate
         if not isinstance(env.unwrapped, PneumaticQuadrupedBodyEnv):
             raise TypeError("PneumaticQuadrupedController wraps a PneumaticQuadrupedBodyEnv")
         self.quadruped: PneumaticQuadrupedBodyEnv = env.unwrapped
@@ -135,7 +144,14 @@ class PneumaticQuadrupedController(ControllerWrapper):
         self._shares = np.zeros(self.quadruped.nu)
         self._feedback = np.zeros(n)
         self._tick_in_step = 0
-        super().__init__(env, feedback=feedback, coupling=coupling, motor_map=motor_map, cpg_init=cpg_init)
+        super().__init__(
+            env,
+            feedback=feedback,
+            coupling=coupling,
+            motor_map=motor_map,
+            cpg_init=cpg_init,
+            feedback_gate=feedback_gate,
+        )
 
     def reset_controller(self, rng: np.random.Generator) -> None:
         # All four CPGs start in the same state (the paper: legs in phase while suspended); only the foot
@@ -149,8 +165,10 @@ class PneumaticQuadrupedController(ControllerWrapper):
         self._tick_in_step = 0
 
     def leg_feedback(self, load_gain: float) -> np.ndarray:
-        """(legs,) eq. A5 with the stance gate of the lab's code."""
-        stance = self.quadruped.foot_contact() & extensor_phase(self._network.outputs[:, _RG])  # foot switch >= 5 N
+        """(legs,) eq. A5, on while the stance gate :attr:`feedback_gate` is open."""
+        stance = self.quadruped.foot_contact()  # foot switch >= 5 N
+        if self.feedback_gate == "foot_and_extensor":
+            stance &= extensor_phase(self._network.outputs[:, _RG])
         sigmoid = 1.0 / (1.0 + np.exp(-(self.quadruped.leg_load - LOAD_CENTRE_N) * load_gain))
         return np.where(stance, sigmoid, 0.0)
 
