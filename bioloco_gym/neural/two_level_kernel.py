@@ -90,94 +90,70 @@ if AVAILABLE:
             coupling_input: (2 L, 2) work buffer.
             steps: How many steps.
         """
-        for _ in range(steps):
-            _step_once(
-                v, h, gates, feedback, a, b, drive_input, coupling, scalars, per_neuron, reversal, gate_offset,
-                gate_scale, synaptic, coupling_input,
-            )  # fmt: skip
-
-    @numba.njit(cache=True, nogil=True)
-    def _step_once(
-        v: np.ndarray,
-        h: np.ndarray,
-        gates: np.ndarray,
-        feedback: np.ndarray,
-        a: np.ndarray,
-        b: np.ndarray,
-        drive_input: np.ndarray,
-        coupling: np.ndarray,
-        scalars: np.ndarray,
-        per_neuron: np.ndarray,
-        reversal: np.ndarray,
-        gate_offset: np.ndarray,
-        gate_scale: np.ndarray,
-        synaptic: np.ndarray,
-        coupling_input: np.ndarray,
-    ) -> None:  # pragma: no cover - compiled
-        """One step of :func:`step_network`."""
         dt, capacitance, v_th, gain = scalars[0], scalars[1], scalars[2], scalars[3]
         g_syn_e, g_syn_i, g_leak = scalars[4], scalars[5], scalars[6]
         n_robots, n_legs, n = v.shape
         has_coupling = coupling.shape[0] > 0
-        for robot in range(n_robots):
-            f = gates[0, robot]
-            # Synaptic inputs of eq. A3 from the present outputs, before any potential moves.
-            for leg in range(n_legs):
-                for i in range(n):
-                    exc = 0.0
-                    inh = 0.0
-                    for j in range(n):
-                        exc = _fma(f[leg, j], a[j, i], exc)
-                        inh = _fma(f[leg, j], b[j, i], inh)
-                    synaptic[0, leg, i] = exc + drive_input[i]
-                    synaptic[1, leg, i] = inh
-                synaptic[1, leg, 0] += gain * feedback[robot, leg]  # the leg load inhibits RG-F (A5)
-            if has_coupling:  # RG-F couples to RG-F, RG-E to RG-E
-                for row in range(2 * n_legs):
-                    for k in range(2):
-                        acc = 0.0
-                        for leg in range(n_legs):
-                            acc = _fma(coupling[row, leg], f[leg, k], acc)
-                        coupling_input[row, k] = acc
+        for _ in range(steps):
+            for robot in range(n_robots):
+                f = gates[0, robot]
+                # Synaptic inputs of eq. A3 from the present outputs, before any potential moves.
                 for leg in range(n_legs):
-                    for k in range(2):
-                        synaptic[0, leg, k] += coupling_input[leg, k]
-                        synaptic[1, leg, k] += coupling_input[n_legs + leg, k]
-            for leg in range(n_legs):
-                for i in range(n):
-                    v_old, h_old = v[robot, leg, i], h[robot, leg, i]
-                    g_na = per_neuron[0, i] * gates[1, robot, leg, i] * h_old
-                    g_k = gates[2, robot, leg, i] ** 4.0 * per_neuron[1, i]
-                    g_exc = synaptic[0, leg, i] * g_syn_e
-                    g_inh = synaptic[1, leg, i] * g_syn_i
-                    # V relaxes towards the conductance-weighted mean of the reversal potentials over the step.
-                    g_total = g_na + g_k + g_leak + g_exc + g_inh
-                    current = g_na * reversal[0, i]
-                    current = current + g_k * reversal[1, i]
-                    current = current + g_leak * reversal[2, i]
-                    current = current + g_exc * reversal[3, i]
-                    current = current + g_inh * reversal[4, i]
-                    v_inf = current / g_total
-                    decay = np.exp(-dt * g_total / capacitance)
-                    v[robot, leg, i] = (v_old - v_inf) * decay + v_inf
-                    if per_neuron[3, i] == 0.0:
-                        # An interneuron has no NaP current: h stays 0 (the NumPy step's product with 0 gives
-                        # +0.0 too, since h_inf (1 - decay) >= 0) and its g_NaP, g_K are 0 whatever the gates.
-                        h[robot, leg, i] = 0.0
-                        continue
-                    # h_NaP relaxes towards h_inf with tau_h,max / cosh((v + 51) / 8).
-                    tau_h = per_neuron[2, i] / np.cosh((v_old + 51.0) / 8.0)
-                    h_decay = np.exp(-dt / tau_h)
-                    h_inf = gates[3, robot, leg, i]
-                    h[robot, leg, i] = ((h_old - h_inf) * h_decay + h_inf) * per_neuron[3, i]
-            # The gates of the new V; f = 0 below V_th (A4).
-            for leg in range(n_legs):
-                for i in range(n):
-                    v_new = v[robot, leg, i]
-                    # f(V), then the NaP and K gates, which only type-1 neurons use.
-                    for row in range(4 if per_neuron[3, i] != 0.0 else 1):
-                        gates[row, robot, leg, i] = 1.0 / (
-                            np.exp((v_new - gate_offset[row, i]) / gate_scale[row, i]) + 1.0
-                        )
-                    if not v_new >= v_th:
-                        gates[0, robot, leg, i] = 0.0 * gates[0, robot, leg, i]
+                    for i in range(n):
+                        exc = 0.0
+                        inh = 0.0
+                        for j in range(n):
+                            exc = _fma(f[leg, j], a[j, i], exc)
+                            inh = _fma(f[leg, j], b[j, i], inh)
+                        synaptic[0, leg, i] = exc + drive_input[i]
+                        synaptic[1, leg, i] = inh
+                    synaptic[1, leg, 0] += gain * feedback[robot, leg]  # the leg load inhibits RG-F (A5)
+                if has_coupling:  # RG-F couples to RG-F, RG-E to RG-E
+                    for row in range(2 * n_legs):
+                        for k in range(2):
+                            acc = 0.0
+                            for leg in range(n_legs):
+                                acc = _fma(coupling[row, leg], f[leg, k], acc)
+                            coupling_input[row, k] = acc
+                    for leg in range(n_legs):
+                        for k in range(2):
+                            synaptic[0, leg, k] += coupling_input[leg, k]
+                            synaptic[1, leg, k] += coupling_input[n_legs + leg, k]
+                for leg in range(n_legs):
+                    for i in range(n):
+                        v_old, h_old = v[robot, leg, i], h[robot, leg, i]
+                        g_na = per_neuron[0, i] * gates[1, robot, leg, i] * h_old
+                        g_k = gates[2, robot, leg, i] ** 4.0 * per_neuron[1, i]
+                        g_exc = synaptic[0, leg, i] * g_syn_e
+                        g_inh = synaptic[1, leg, i] * g_syn_i
+                        # V relaxes towards the conductance-weighted mean of the reversal potentials over the step.
+                        g_total = g_na + g_k + g_leak + g_exc + g_inh
+                        current = g_na * reversal[0, i]
+                        current = current + g_k * reversal[1, i]
+                        current = current + g_leak * reversal[2, i]
+                        current = current + g_exc * reversal[3, i]
+                        current = current + g_inh * reversal[4, i]
+                        v_inf = current / g_total
+                        decay = np.exp(-dt * g_total / capacitance)
+                        v[robot, leg, i] = (v_old - v_inf) * decay + v_inf
+                        if per_neuron[3, i] == 0.0:
+                            # An interneuron has no NaP current: h stays 0 (the NumPy step's product with 0 gives
+                            # +0.0 too, since h_inf (1 - decay) >= 0) and its g_NaP, g_K are 0 whatever the gates.
+                            h[robot, leg, i] = 0.0
+                            continue
+                        # h_NaP relaxes towards h_inf with tau_h,max / cosh((v + 51) / 8).
+                        tau_h = per_neuron[2, i] / np.cosh((v_old + 51.0) / 8.0)
+                        h_decay = np.exp(-dt / tau_h)
+                        h_inf = gates[3, robot, leg, i]
+                        h[robot, leg, i] = ((h_old - h_inf) * h_decay + h_inf) * per_neuron[3, i]
+                # The gates of the new V; f = 0 below V_th (A4).
+                for leg in range(n_legs):
+                    for i in range(n):
+                        v_new = v[robot, leg, i]
+                        # f(V), then the NaP and K gates, which only type-1 neurons use.
+                        for row in range(4 if per_neuron[3, i] != 0.0 else 1):
+                            gates[row, robot, leg, i] = 1.0 / (
+                                np.exp((v_new - gate_offset[row, i]) / gate_scale[row, i]) + 1.0
+                            )
+                        if not v_new >= v_th:
+                            gates[0, robot, leg, i] = 0.0 * gates[0, robot, leg, i]
