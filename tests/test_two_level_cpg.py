@@ -246,6 +246,37 @@ def test_the_compiled_step_gives_the_numpy_steps_numbers_bit_for_bit_for_the_con
     np.testing.assert_array_equal(compiled.outputs, numpy_network.outputs)
 
 
+@pytest.mark.skipif(not two_level_kernel.AVAILABLE, reason="numba is not installed (the 'fast' extra)")
+def test_the_compiled_step_loads_where_numba_has_nowhere_to_cache_it(monkeypatch):
+    # A read-only install with no user cache folder: numba raises at cache=True (numba issue 5566). The kernel module
+    # must still import and step, compiled without its cache.
+    import importlib.util
+
+    import numba
+
+    njit = numba.njit
+
+    def njit_without_a_cache_location(*args, **kwargs):
+        if kwargs.get("cache"):
+            raise RuntimeError("cannot cache function: no locator available")
+        return njit(*args, **kwargs)
+
+    monkeypatch.setattr(numba, "njit", njit_without_a_cache_location)
+    spec = importlib.util.spec_from_file_location("uncached_kernel", two_level_kernel.__file__)
+    uncached = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(uncached)
+    monkeypatch.undo()
+    assert type(uncached.step_network._cache).__name__ == "NullCache"  # compiled, not cached
+    cached_run, uncached_run = (TwoLevelNetwork(TwoLevelParams(drive=1.9), (4,), backend="numba") for _ in range(2))
+    for _ in range(50):
+        cached_run.step(np.full(4, 0.5), 2)
+    monkeypatch.setattr(two_level_kernel, "step_network", uncached.step_network)
+    for _ in range(50):
+        uncached_run.step(np.full(4, 0.5), 2)
+    np.testing.assert_array_equal(uncached_run.state.v, cached_run.state.v)
+    assert not np.array_equal(uncached_run.state.v, two_level_initial_state(4).v)
+
+
 def test_a_network_steps_n_times_as_n_single_steps_and_names_its_backends(monkeypatch):
     params = TwoLevelParams(drive=1.9, feedback_gain=0.3)
     for backend in INSTALLED_BACKENDS:

@@ -49,7 +49,19 @@ if AVAILABLE:
     #: a * b + c rounded once, callable from compiled code: the accumulate of the BLAS kernels.
     _fma = cast(Callable[[float, float, float], float], intrinsic(_fma_typing))
 
-    @numba.njit(cache=True, nogil=True)
+    def _compiled(function: Any) -> Any:
+        """``numba.njit``, cached on disk where numba finds a writable place for its cache.
+
+        That is next to this file, the user's cache folder or ``NUMBA_CACHE_DIR``; in a read-only install without one
+        numba refuses ``cache=True`` at import (RuntimeError, numba issue 5566), so the step is then compiled afresh
+        in each process instead (~1.4 s).
+        """
+        try:
+            return numba.njit(cache=True, nogil=True)(function)
+        except RuntimeError:
+            return numba.njit(nogil=True)(function)
+
+    @_compiled
     def step_network(
         v: np.ndarray,
         h: np.ndarray,
