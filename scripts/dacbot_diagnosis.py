@@ -8,7 +8,7 @@ Prints, for the reflex controller alone (the rhythm the CPGs learn):
 2. the cadence at belt 0.21 / 0.29 / 0.37 m/s for body variants the model card lists as tried: a support frame
    that carries more of the weight, faster, slower or weaker motors, the AEA threshold, a frame stiff in z, wider
    hip stops, softer or stiffer frame springs in pitch and fore-aft, a torso held leaning forward or back, softer or
-   stiffer ankle springs; for the controller's sensor preprocessing
+   stiffer ankle springs, shorter or longer feet; for the controller's sensor preprocessing
    (eq. 1) with less lag or none; for a role switch that asks less of the landing knee than the lab's 170 degrees;
    for a foot switch that needs more of the foot's load; for the knees driven by the lab code's three rules
    (``knee_control="state_machine"``) instead of their motor neurons; and for the lab code's two other DACBOT gait
@@ -179,6 +179,11 @@ def main() -> None:
     for ankle in (0.1, 2.0, 5.0):
         sprung = DacbotDesign(leg=BipedLeg(ankle_stiffness=ankle))
         print(f"  ankle springs {ankle} N·m/rad (0.5 now): {cadence(sprung, labels=True)}")
+    # The flat foot's length heel to toe (not given; 5 cm now): a longer sole touches the belt sooner in the swing and
+    # keeps its switch on longer as the leg turns over it.
+    for length in (0.03, 0.08, 0.11):
+        footed = DacbotDesign(leg=BipedLeg(foot_length=length))
+        print(f"  feet {100 * length:.0f} cm long (5 now): {cadence(footed, labels=True)}")
     # The controller's preprocessing (eq. 1, w_r 0.8 in the paper: a 0.22 s lag at 20 Hz) with less lag or none.
     for w_r in (0.55, 0.3, 0.0):
         print(f"  sensor filter w_r {w_r}: {cadence(None, sensor_filter=w_r)}")
