@@ -1,7 +1,7 @@
 """The two-level CPG step (eqs. A1-A5 of seed 000) compiled by numba: one call a step instead of ~40 NumPy calls.
 
 :class:`~bioloco_gym.neural.two_level_cpg.TwoLevelNetwork` steps four legs' 16 neurons. On arrays that small
-NumPy's per-call cost, not the arithmetic, sets the price (about 55 us a step, 50 steps an env step of the
+NumPy's per-call cost, not the arithmetic, sets the price (about 45 us a step, 50 steps an env step of the
 pneumatic quadruped), so with numba installed (``pip install "bioloco_gym[fast]"``) the network steps through
 :func:`step_network` instead. It performs the NumPy step's operations in the same order on the same operands:
 
@@ -13,8 +13,9 @@ pneumatic quadruped), so with numba installed (``pip install "bioloco_gym[fast]"
 - ``exp``, ``cosh`` and ``x ** 4`` from the C library, as NumPy's own loops call them on CPUs without AVX-512.
 
 So on such a CPU the two give the same numbers bit for bit (``scripts/trajectory_fingerprint.py`` compares the
-whole env), and elsewhere they agree to rounding (a test bounds the difference per step). Without numba nothing
-here is compiled and :data:`AVAILABLE` is False.
+whole env), and elsewhere they agree to rounding (a test bounds the difference over 3 s of rhythm); so do networks
+of a single leg, for which NumPy's ``matmul`` takes a matrix-vector kernel that sums in another order. Without numba
+nothing here is compiled and :data:`AVAILABLE` is False.
 """
 
 from __future__ import annotations
