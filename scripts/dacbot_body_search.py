@@ -21,7 +21,9 @@ the ~1 rad/s at which the 0.21 m/s belt would carry a stance leg, does the belt 
 threshold (:data:`FAST_KNEE_RANGES`) on the model card's frame, which lifts nothing: does a cadence that follows the
 belt need flight there too? ``... damped_frame`` (~3 minutes) draws the frame's up-down damping as well; ``... soles``
 (twenty-fifth session, ~12 minutes) runs the ``fast_knees`` bodies on damped rubber soles (:data:`SOLES`, the feet's
-contact ``solref``) instead, and the largest riser and its neighbours under the adaptive controller.
+contact ``solref``) instead, and the largest riser and its neighbours under the adaptive controller; ``...
+soles_preset`` (twenty-ninth session, ~8 minutes) the same on the first sole at the preset's Theta_A, 400 bodies, and
+every riser whose feet stay on the belt under the adaptive controller on the paper's belt change.
 
 Numbers go on the model card (envs_assets/dacbot/README.md, "Belt speed and the body").
 """
@@ -254,6 +256,33 @@ def soles() -> None:
     print_neighbourhood(others)
 
 
+#: The ``soles_preset`` search: :data:`FAST_KNEE_RANGES` without the AEA threshold (the preset's 95 deg, the lab
+#: code's theta_max of the hip), on the first of :data:`SOLES`.
+PRESET_AEA_RANGES: Ranges = {k: v for k, v in FAST_KNEE_RANGES.items() if k != "aea_threshold"}
+
+
+def soles_preset(samples: int = 400) -> None:
+    """Fast-knee bodies on damped soles at the preset's Theta_A (seed 4): does a rising cadence with the feet on the
+    belt need a lower AEA threshold, as the ``soles`` search's risers all had?"""
+    frame = parameters_of(DacbotDesign())
+    time, ratio = SOLES[0]
+    drawn = random_bodies(PRESET_AEA_RANGES, samples, np.random.default_rng(4))
+    bodies = [{**frame, **b, "foot_time": time, "foot_ratio": ratio} for b in drawn]
+    with ProcessPoolExecutor(2) as pool:
+        walking, rising = walkers_and_risers(pool, bodies)
+        grounded = [r for r in rising if r[1][2] < 0.2]
+        changes = list(pool.map(belt_change, [b for b, _ in grounded]))
+    print(f"soles {time} s, ratio {ratio}, Theta_A 95: {len(walking)} of {samples} alternate on both belts, ", end="")
+    print(f"{len(rising)} rise > 5 %")
+    print_flight_bands([c for _, c in walking])
+    for (b, c), (rise, spread, _) in zip(grounded, changes, strict=True):
+        drawn_values = ", ".join(f"{k} {b[k]:.2f}" for k in PRESET_AEA_RANGES)
+        print(
+            f"    {drawn_values}: {c[0]:.3f} -> {c[1]:.3f} Hz, both feet off {c[2]:.2f}; adaptive belt change: CPG "
+            f"x{rise:.3f}, spread {100 * spread:.1f} %"
+        )
+
+
 def main(samples: int = 200) -> None:
     rng = np.random.default_rng(0)
     bodies = random_bodies(RANGES, samples, rng)
@@ -279,6 +308,6 @@ def main(samples: int = 200) -> None:
 
 
 if __name__ == "__main__":
-    {"slow_hips": slow_hips, "fast_knees": fast_knees, "damped_frame": damped_frame, "soles": soles}.get(
-        sys.argv[1] if len(sys.argv) > 1 else "", main
-    )()
+    searches = {"slow_hips": slow_hips, "fast_knees": fast_knees, "damped_frame": damped_frame, "soles": soles}
+    searches["soles_preset"] = soles_preset
+    searches.get(sys.argv[1] if len(sys.argv) > 1 else "", main)()
