@@ -2,8 +2,18 @@
 
 import numpy as np
 import pytest
+from helpers import compiled_code_matches_numpy_bit_for_bit
 
-from bioloco_gym.envs.pneumatics import MuscleParams, fill_share, mckibben_force, pressure_step, valve_open
+from bioloco_gym import compiled
+from bioloco_gym.envs.pneumatics import (
+    MuscleParams,
+    fill_share,
+    mckibben_force,
+    muscle_constants,
+    muscle_tick,
+    pressure_step,
+    valve_open,
+)
 
 P = MuscleParams()
 
@@ -65,3 +75,38 @@ def test_a_design_variant_changes_the_model():
     assert stops == {"LF_scapula": 0.1, "RF_elbow": 0.1, "LH_hip": 0.03, "RH_ankle": 0.03}
     assert default.model.joint("LF_scapula").solref[0] == 0.03
     assert variant.muscle.fill_tau_s == 0.02 and default.muscle.fill_tau_s == 0.05
+
+
+def test_the_muscle_tick_is_the_valve_pressure_and_force_laws_in_one_call():
+    # The body's per-tick update (compiled where numba is installed) against the three laws called one by one: the
+    # same formulas, so the same numbers; bit for bit as plain Python always, compiled where NumPy's exp is libm's.
+    rng = np.random.default_rng(0)
+    tendons = rng.permutation(30)[:24]
+    tendon_lengths = rng.uniform(-0.05, 0.05, 30)
+    standing = rng.uniform(0.2, 0.3, 24)
+    rest = standing * rng.uniform(1.0, 1.3, 24)
+    share, pressure = rng.uniform(0.0, 1.0, 24), rng.uniform(0.0, 0.6, 24)
+    ticks = [getattr(muscle_tick, "py_func", muscle_tick)]
+    exact = [True]
+    if compiled.AVAILABLE:
+        ticks.append(muscle_tick)
+        exact.append(compiled_code_matches_numpy_bit_for_bit())
+    filled = vented = False
+    for t in rng.uniform(0.0, 10.0, 20):
+        expected = pressure_step(pressure, valve_open(t, share, P), 0.002, P)
+        tension = mckibben_force(expected, 1.0 - (standing + tendon_lengths[tendons]) / rest, P)
+        for tick, bitwise in zip(ticks, exact, strict=True):
+            ctrl = np.full(30, 7.0)
+            new, got, rise = tick(
+                t, share, pressure, tendon_lengths, tendons, standing, rest, 0.002, *muscle_constants(P), ctrl
+            )
+            check = np.testing.assert_array_equal if bitwise else lambda a, b: np.testing.assert_allclose(a, b, 1e-14)
+            check(new, expected)
+            check(got, tension)
+            check(rise, np.maximum(expected - pressure, 0.0))
+            check(ctrl[:24], -tension)
+            assert np.all(ctrl[24:] == 7.0)  # the other actuators' controls untouched
+        filled, vented = filled or np.any(expected > pressure), vented or np.any(expected < pressure)
+        assert np.ptp(tension) > 100.0
+        pressure = expected
+    assert filled and vented

@@ -3,11 +3,11 @@
 Runs and measures: :mod:`bioloco_gym.claims.two_level_cpg`.
 """
 
-import math
 import pickle
 
 import numpy as np
 import pytest
+from helpers import compiled_code_matches_numpy_bit_for_bit
 
 from bioloco_gym.claims.two_level_cpg import extensor_phase_ms, gated_feedback_run, network_run, period_ms
 from bioloco_gym.neural import two_level_kernel
@@ -224,21 +224,11 @@ def test_the_compiled_step_follows_the_numpy_step(batch, motor_map, coupled):
     np.testing.assert_allclose(compiled.outputs, numpy_network.outputs, rtol=0, atol=1e-10)
 
 
-def _numpy_elementwise_is_the_c_librarys() -> bool:
-    """Whether NumPy's exp and cosh give the C library's numbers here (they do not where NumPy uses its AVX-512
-    loops), and numba calls the C library too (not Intel's SVML), so that the compiled step can match bit for bit."""
-    x = np.random.default_rng(0).uniform(-40.0, 40.0, 20_000)
-    libm = np.array([[math.exp(a), math.cosh(a)] for a in x])
-    import numba
-
-    return np.array_equal(np.stack([np.exp(x), np.cosh(x)], axis=1), libm) and not numba.config.USING_SVML
-
-
 @pytest.mark.skipif(not two_level_kernel.AVAILABLE, reason="numba is not installed (the 'fast' extra)")
 def test_the_compiled_step_gives_the_numpy_steps_numbers_bit_for_bit_for_the_controllers_four_legs():
     # The claim behind "the same trajectories bit for bit" (scripts/trajectory_fingerprint.py): the compiled step
     # repeats NumPy's operations, its matmul as BLAS's FMA chain. Only where NumPy's exp is the C library's.
-    if not _numpy_elementwise_is_the_c_librarys():
+    if not compiled_code_matches_numpy_bit_for_bit():
         pytest.skip("NumPy's exp/cosh differ from the C library's on this CPU: the backends agree to rounding only")
     numpy_network, compiled = _stepped_pair((4,), "fill_in", ASYMMETRIC_COUPLING, 3000)
     np.testing.assert_array_equal(compiled.state.v, numpy_network.state.v)
@@ -249,7 +239,7 @@ def test_the_compiled_step_gives_the_numpy_steps_numbers_bit_for_bit_for_the_con
 @pytest.mark.skipif(not two_level_kernel.AVAILABLE, reason="numba is not installed (the 'fast' extra)")
 def test_the_compiled_step_loads_where_numba_has_nowhere_to_cache_it(monkeypatch):
     # A read-only install with no user cache folder: numba raises at cache=True (numba issue 5566). The kernel module
-    # must still import and step, compiled without its cache.
+    # must still import and step, compiled without its cache (bioloco_gym.compiled's fallback).
     import importlib.util
 
     import numba

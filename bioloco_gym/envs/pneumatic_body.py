@@ -14,7 +14,8 @@ fills the muscle ((a + 1) / 2); for the rest of the window it vents (section 2.3
 Muscles: pressure relaxes towards the 0.6 MPa supply while the valve fills and towards atmosphere while it vents,
 first order with tau 50 ms (the design's ``muscle.fill_tau_s``); tension from pressure and contraction by the
 McKibben law of :func:`~bioloco_gym.envs.pneumatics.mckibben_force` (800 N at 0.6 MPa and no contraction, 0 at
-34 %), applied to the muscle's tendon every 2 ms control tick.
+34 %), applied to the muscle's tendon every 2 ms control tick (:func:`~bioloco_gym.envs.pneumatics.muscle_tick`, one
+call a tick, compiled where numba is installed: the same numbers).
 
 Observation (57, float32): joint angles (12, rad, 0 = standing, positive = extension), joint velocities (12),
 muscle pressures / 0.6 MPa (24), foot switches (4, 0/1), IMU roll and pitch (rad, right side down and nose down
@@ -68,7 +69,7 @@ from bioloco_gym.envs.pneumatic_model import (
     robot_xml,
     standing_lengths,
 )
-from bioloco_gym.envs.pneumatics import mckibben_force, pressure_step, valve_open
+from bioloco_gym.envs.pneumatics import muscle_constants, muscle_tick
 from bioloco_gym.envs.push import PushSpec
 from bioloco_gym.envs.treadmill import BeltSchedule, BeltSpeed, Treadmill
 from bioloco_gym.validation import flag, instance_or_default, non_negative, require_choice
@@ -152,6 +153,7 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
         self.weight = 9.81 * float(model.body_subtreemass[self._torso])
         self.pressure = np.zeros(n_muscles)
         self.tension = np.zeros(n_muscles)
+        self._muscle_constants = muscle_constants(self.muscle)
         self.foot_force = np.zeros(len(LEG_NAMES))
         self._fill_power = np.zeros(self._force_buf.shape[0])
         self.contact_threshold_n = STANCE_FORCE_N
@@ -168,14 +170,19 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
         return self._standing_length + self.data.ten_length[self._tendon_ids]
 
     def _apply_command(self, ctrl: np.ndarray) -> None:
-        # ctrl: the 24 valve duties of this window. Valves, then pressures over the tick, then tensions.
-        is_open = valve_open(float(self.data.time), ctrl, self.muscle)
-        new = pressure_step(self.pressure, is_open, self.tick_dt, self.muscle)
-        rise = np.maximum(new - self.pressure, 0.0)
-        self.pressure = new
-        contraction = 1.0 - self.muscle_lengths() / self._rest_length
-        self.tension = mckibben_force(self.pressure, contraction, self.muscle)
-        self.data.ctrl[: self.nu] = -self.tension  # a tendon motor pulls with negative force
+        # ctrl: the 24 valve duties of this window. Valves, then pressures over the tick, then tensions, in one call.
+        self.pressure, self.tension, rise = muscle_tick(
+            float(self.data.time),
+            ctrl,
+            self.pressure,
+            self.data.ten_length,
+            self._tendon_ids,
+            self._standing_length,
+            self._rest_length,
+            self.tick_dt,
+            *self._muscle_constants,
+            self.data.ctrl,
+        )
         if self._sample_index < len(self._fill_power):
             self._fill_power[self._sample_index] = MUSCLE_VOLUME * 1e6 * float(rise.sum()) / self.tick_dt
 

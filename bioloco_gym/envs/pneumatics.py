@@ -19,6 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from bioloco_gym.compiled import compiled, jitable
+
 
 @dataclass(frozen=True, kw_only=True)
 class MuscleParams:
@@ -54,19 +56,94 @@ def fill_share(activity: np.ndarray, params: MuscleParams) -> np.ndarray:
 
 def valve_open(t: float, share: np.ndarray, params: MuscleParams) -> np.ndarray:
     """Whether each valve is open at time ``t``: open for the first ``share`` of every window."""
-    phase = (t % params.window_s) / params.window_s
-    return phase < np.asarray(share)
+    return _valve_open(t, np.asarray(share), params.window_s)
 
 
 def pressure_step(pressure: np.ndarray, is_open: np.ndarray, dt: float, params: MuscleParams) -> np.ndarray:
     """Muscle pressures after ``dt``: exact first-order relaxation towards supply (open) or atmosphere (closed)."""
-    target = np.where(is_open, params.supply_pressure, 0.0)
-    return target + (np.asarray(pressure) - target) * np.exp(-dt / params.fill_tau_s)
+    return _relaxed_pressure(np.asarray(pressure), is_open, dt, params.supply_pressure, params.fill_tau_s)
 
 
 def mckibben_force(pressure: np.ndarray, contraction: np.ndarray, params: MuscleParams) -> np.ndarray:
     """Tension (N, >= 0) of muscles at ``pressure`` (MPa) and ``contraction`` (share of rest length)."""
-    rest = (1.0 - params.max_contraction) ** 2
-    shape = ((1.0 - np.asarray(contraction)) ** 2 - rest) / (1.0 - rest)
-    force = params.max_force * np.asarray(pressure) / params.supply_pressure * shape
+    return _tension(
+        np.asarray(pressure), np.asarray(contraction), params.max_force, params.max_contraction, params.supply_pressure
+    )
+
+
+def muscle_constants(params: MuscleParams) -> tuple[float, float, float, float, float]:
+    """The scalars :func:`muscle_tick` takes after ``dt``: window, supply pressure, time constant, F_max, eps_max."""
+    return params.window_s, params.supply_pressure, params.fill_tau_s, params.max_force, params.max_contraction
+
+
+# The formulas, once each: plain NumPy when called from Python, compiled into muscle_tick where numba is installed.
+@jitable
+def _valve_open(t: float, share: np.ndarray, window: float) -> np.ndarray:
+    phase = (t % window) / window
+    return phase < share
+
+
+@jitable
+def _relaxed_pressure(pressure: np.ndarray, is_open: np.ndarray, dt: float, supply: float, tau: float) -> np.ndarray:
+    target = np.where(is_open, supply, 0.0)
+    return target + (pressure - target) * np.exp(-dt / tau)
+
+
+@jitable
+def _tension(
+    pressure: np.ndarray, contraction: np.ndarray, max_force: float, max_contraction: float, supply: float
+) -> np.ndarray:
+    rest = (1.0 - max_contraction) ** 2
+    shape = ((1.0 - contraction) ** 2 - rest) / (1.0 - rest)
+    force = max_force * pressure / supply * shape
     return np.maximum(force, 0.0)
+
+
+@compiled
+def muscle_tick(
+    t: float,
+    share: np.ndarray,
+    pressure: np.ndarray,
+    tendon_lengths: np.ndarray,
+    tendons: np.ndarray,
+    standing_length: np.ndarray,
+    rest_length: np.ndarray,
+    dt: float,
+    window: float,
+    supply: float,
+    tau: float,
+    max_force: float,
+    max_contraction: float,
+    ctrl: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One control tick of the muscles in one call: valves, pressures, tensions and the tendon motors' controls.
+
+    The same formulas as :func:`valve_open`, :func:`pressure_step` and :func:`mckibben_force` (the functions they
+    share), compiled where numba is installed (:mod:`bioloco_gym.compiled`), plain NumPy otherwise.
+
+    Args:
+        t: Time at the tick's start (s).
+        share: (muscles,) the window's valve duties.
+        pressure: (muscles,) pressures at ``t`` (MPa).
+        tendon_lengths: MuJoCo's ``ten_length``; ``tendons`` the muscles' tendon ids in it.
+        tendons: See ``tendon_lengths``.
+        standing_length: (muscles,) each muscle's length at the standing pose (its tendon's zero), m.
+        rest_length: (muscles,) each muscle's relaxed length L0, m.
+        dt: The tick (s).
+        window: Valve window (s).
+        supply: Supply pressure (MPa).
+        tau: Filling and venting time constant (s).
+        max_force: F_max (N).
+        max_contraction: eps_max.
+        ctrl: MuJoCo's ``ctrl``, whose first (muscles,) entries, the tendon motors', are overwritten with minus the
+            tensions (a tendon motor pulls with negative force).
+
+    Returns:
+        The pressures after ``dt``, the tensions at them, and each muscle's pressure rise (>= 0) over the tick.
+    """
+    new = _relaxed_pressure(pressure, _valve_open(t, share, window), dt, supply, tau)
+    rise = np.maximum(new - pressure, 0.0)
+    contraction = 1.0 - (standing_length + tendon_lengths[tendons]) / rest_length
+    tension = _tension(new, contraction, max_force, max_contraction, supply)
+    ctrl[: tension.shape[0]] = -tension
+    return new, tension, rise

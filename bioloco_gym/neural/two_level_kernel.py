@@ -25,18 +25,13 @@ from typing import Any, cast
 
 import numpy as np
 
-try:
-    import numba
+from bioloco_gym.compiled import AVAILABLE, compiled
+
+__all__ = ["AVAILABLE", "step_network"]
+
+if AVAILABLE:  # else the network keeps its NumPy step
     from numba import types
     from numba.extending import intrinsic
-
-    #: Whether numba is installed, so that :func:`step_network` exists.
-    AVAILABLE = True
-except ImportError:  # the optional "fast" extra is not installed: the network keeps its NumPy step
-    AVAILABLE = False
-
-
-if AVAILABLE:
 
     def _fma_typing(typingctx: Any, a: Any, b: Any, c: Any) -> Any:
         """Numba's typing of the fused multiply-add: float64 operands, LLVM's ``llvm.fma`` (one rounding)."""
@@ -50,19 +45,7 @@ if AVAILABLE:
     #: a * b + c rounded once, callable from compiled code: the accumulate of the BLAS kernels.
     _fma = cast(Callable[[float, float, float], float], intrinsic(_fma_typing))
 
-    def _compiled(function: Any) -> Any:
-        """``numba.njit``, cached on disk where numba finds a writable place for its cache.
-
-        That is next to this file, the user's cache folder or ``NUMBA_CACHE_DIR``; in a read-only install without one
-        numba refuses ``cache=True`` at import (RuntimeError, numba issue 5566), so the step is then compiled afresh
-        in each process instead (~1.4 s).
-        """
-        try:
-            return numba.njit(cache=True, nogil=True)(function)
-        except RuntimeError:
-            return numba.njit(nogil=True)(function)
-
-    @_compiled
+    @compiled
     def step_network(
         v: np.ndarray,
         h: np.ndarray,
