@@ -237,12 +237,12 @@ def test_the_compiled_step_gives_the_numpy_steps_numbers_bit_for_bit_for_the_con
 
 
 @pytest.mark.skipif(not two_level_kernel.AVAILABLE, reason="numba is not installed (the 'fast' extra)")
-def test_the_compiled_step_loads_where_numba_has_nowhere_to_cache_it(monkeypatch):
-    # A read-only install with no user cache folder: numba raises at cache=True (numba issue 5566). The kernel module
-    # must still import and step, compiled without its cache (bioloco_gym.compiled's fallback).
-    import importlib.util
-
+def test_compiled_code_loads_where_numba_has_nowhere_to_cache_it(monkeypatch):
+    # A read-only install with no user cache folder: numba raises at cache=True (numba issue 5566).
+    # bioloco_gym.compiled then compiles without the cache, for the CPG step and the muscle tick alike.
     import numba
+
+    from bioloco_gym.compiled import compiled
 
     njit = numba.njit
 
@@ -252,15 +252,21 @@ def test_the_compiled_step_loads_where_numba_has_nowhere_to_cache_it(monkeypatch
         return njit(*args, **kwargs)
 
     monkeypatch.setattr(numba, "njit", njit_without_a_cache_location)
-    spec = importlib.util.spec_from_file_location("uncached_kernel", two_level_kernel.__file__)
-    uncached = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(uncached)
+
+    def twice(x):
+        return 2.0 * x
+
+    uncached = compiled(twice)
+    assert type(uncached._cache).__name__ == "NullCache"  # compiled, not cached
+    assert uncached(1.5) == 3.0
+    # The CPG step compiled that way steps as the cached one.
+    uncached_step = compiled(two_level_kernel.step_network.py_func)
     monkeypatch.undo()
-    assert type(uncached.step_network._cache).__name__ == "NullCache"  # compiled, not cached
+    assert type(uncached_step._cache).__name__ == "NullCache"
     cached_run, uncached_run = (TwoLevelNetwork(TwoLevelParams(drive=1.9), (4,), backend="numba") for _ in range(2))
     for _ in range(50):
         cached_run.step(np.full(4, 0.5), 2)
-    monkeypatch.setattr(two_level_kernel, "step_network", uncached.step_network)
+    monkeypatch.setattr(two_level_kernel, "step_network", uncached_step)
     for _ in range(50):
         uncached_run.step(np.full(4, 0.5), 2)
     np.testing.assert_array_equal(uncached_run.state.v, cached_run.state.v)

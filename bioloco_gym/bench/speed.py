@@ -142,13 +142,14 @@ def env_speed(
 
 
 def two_level_cpg_step() -> str:
-    """Which step the pneumatic quadruped's CPGs take here: numba's compiled one (with its version) or NumPy's.
+    """Whether the pneumatic quadruped's per-tick paths (its CPG step, its muscles' tick) run compiled here.
 
-    Part of every speed result: the controller's cost differs about fivefold between the two.
+    numba's version where they do (:mod:`bioloco_gym.compiled`), else NumPy. Part of every speed result: the
+    pneumatic controller's cost differs about fivefold between the two.
     """
-    from bioloco_gym.neural import two_level_kernel
+    from bioloco_gym import compiled
 
-    if not two_level_kernel.AVAILABLE:
+    if not compiled.AVAILABLE:
         return "numpy (pip install 'bioloco_gym[fast]' for the compiled step)"
     import numba
 

@@ -336,7 +336,7 @@ class TwoLevelNetwork:
         self._feedback_input = np.empty(batch)
         # Inter-leg input to RG-F and RG-E, (*batch[:-1], 2 legs, 2): the excitatory rows, then the inhibitory ones;
         # read through a view shaped (2, *batch, 2) like the synaptic rows it is added to.
-        n_legs = batch[-1] if batch else 1
+        self._n_legs = n_legs = batch[-1] if batch else 1
         self._coupling_input = np.empty(batch[:-1] + (2 * n_legs, 2))
         self._coupling_rows = np.moveaxis(self._coupling_input.reshape(batch[:-1] + (2, n_legs, 2)), -3, 0)
         # The compiled step's (robots, legs, 16) views of the state, which it updates in place (no buffer swap).
@@ -374,8 +374,7 @@ class TwoLevelNetwork:
         self._scalars = {name: np.array(float(getattr(p, name))) for name in ("c", "v_th")}
         self._scalars["feedback_gain"] = np.array(float(params.feedback_gain))
         # The compiled step's constants (two_level_kernel.step_network's arguments).
-        n_legs = self._batch[-1] if self._batch else 1
-        self._kernel_coupling = np.zeros((0, n_legs)) if self._coupling is None else self._coupling
+        self._kernel_coupling = np.zeros((0, self._n_legs)) if self._coupling is None else self._coupling
         self._kernel_scalars = np.array(
             [params.dt_ms, p.c, p.v_th, params.feedback_gain, p.g_syn_e, p.g_syn_i, p.g_leak], dtype=float
         )
