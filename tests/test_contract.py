@@ -412,3 +412,14 @@ def test_force_sensing_feet_switch_at_their_threshold(env_id, at_threshold):
         expected = body.foot_force >= threshold if at_threshold else body.foot_force > threshold
         assert np.array_equal(info["foot_contact"], expected)
     env.close()
+
+
+def test_human_rendering_without_a_display_is_a_value_error_at_make(monkeypatch):
+    # MuJoCo's viewer ends the process where GLFW finds no display; the env asks GLFW first and raises instead.
+    glfw = pytest.importorskip("glfw")
+    monkeypatch.setattr(glfw, "init", lambda: False)
+    with pytest.raises(ValueError, match="rgb_array"):
+        gym.make("BioLoco/DACBOT-v0", render_mode="human")
+    monkeypatch.setattr(glfw, "init", lambda: True)
+    env = gym.make("BioLoco/DACBOT-v0", render_mode="human")  # a display: the window opens at the first frame
+    assert env.unwrapped.render_mode == "human"

@@ -36,6 +36,30 @@ from bioloco_gym.envs.sample_history import HistoryRequest, SampleHistory, add_h
 from bioloco_gym.validation import finite_number, non_negative, positive_int
 
 
+def require_display() -> None:
+    """Raise ``ValueError`` where ``render_mode="human"`` cannot open MuJoCo's viewer window.
+
+    Without a display MuJoCo's viewer does not raise: its C code prints "could not initialize GLFW" and ends the
+    process, so a training run started with the wrong mode would die at its first frame. GLFW's own ``init``
+    reports the same failure as a return value, so the env asks it first, at construction.
+    """
+    import warnings
+
+    headless = 'on a headless machine use render_mode="rgb_array" (with MUJOCO_GL=egl or osmesa), or `bioloco render`'
+    try:
+        import glfw  # what mujoco's viewer opens its window with
+    except ImportError as err:  # pyglfw raises this where the GLFW library itself is missing
+        raise ValueError(f'render_mode="human" needs GLFW for MuJoCo\'s viewer ({err}); {headless}') from err
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # glfw reports the failure as a warning as well as the return value
+        if glfw.init():
+            return
+    raise ValueError(
+        f'render_mode="human" needs a display for MuJoCo\'s viewer window and GLFW found none (DISPLAY or '
+        f"WAYLAND_DISPLAY); {headless}"
+    )
+
+
 @dataclass(frozen=True, kw_only=True)
 class Clock:
     """The nested clocks of a body env (see the module docstring).
@@ -149,6 +173,8 @@ class MujocoBodyEnv(gym.Env[np.ndarray, np.ndarray]):
             clock = refined_clock(clock, self.timestep_divisor)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
+        if render_mode == "human":
+            require_display()
         self.target_speed = None if target_speed is None else finite_number("target_speed (m/s, or None)", target_speed)
         self.model = model
         self.data = mujoco.MjData(model)
