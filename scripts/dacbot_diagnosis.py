@@ -1,4 +1,4 @@
-"""Why DACBOT's cadence does not rise with the belt: python scripts/dacbot_diagnosis.py (about two minutes).
+"""Why DACBOT's cadence does not rise with the belt: python scripts/dacbot_diagnosis.py (about three minutes).
 
 Prints, for the reflex controller alone (the rhythm the CPGs learn):
 
@@ -11,8 +11,10 @@ Prints, for the reflex controller alone (the rhythm the CPGs learn):
    stiffer ankle springs, shorter or longer feet; for the controller's sensor preprocessing
    (eq. 1) with less lag or none; for a role switch that asks less of the landing knee than the lab's 170 degrees;
    for a foot switch that needs more of the foot's load; for the knees driven by the lab code's three rules
-   (``knee_control="state_machine"``) instead of their motor neurons; and for the lab code's two other DACBOT gait
-   profiles (stretch-receptor ranges and gains).
+   (``knee_control="state_machine"``) instead of their motor neurons; for the lab code's two other DACBOT gait
+   profiles (stretch-receptor ranges and gains); and for levers aimed at a stance foot that rides the belt (a role
+   switch at touchdown with more friction, weaker hips or a stiff fore-aft frame, a frame relaxed below standing, a
+   rear hip stop nearer vertical), with the feet's slip over the belt.
 
 All runs are seed 0; the env has no random element. Numbers go on the model card (envs_assets/dacbot/README.md).
 """
@@ -32,6 +34,7 @@ from bioloco_gym.analysis.gait import debounce, leading_touchdowns
 from bioloco_gym.bench.rollout import Rollout, rollout
 from bioloco_gym.claims.dacbot import reflex_belt_gait
 from bioloco_gym.claims.runs import Overrides, preset_run
+from bioloco_gym.envs.base import body_of
 from bioloco_gym.envs.dacbot_body import HIP_ZERO_DEG, KNEE_ZERO_DEG
 from bioloco_gym.envs.dacbot_model import BipedLeg, BipedTorso, DacbotDesign, VoltageMotor
 from bioloco_gym.neural.reflex import ReflexParams
@@ -93,19 +96,42 @@ def stride_geometry(run: Rollout, t0: float = 20.0) -> dict[str, float]:
     }
 
 
-def network_cadence(reflex: ReflexParams, values: Overrides = (), *, labels: bool = False) -> str:
-    """:func:`cadence` of the model card body under another reflex network (its constants, not a keyword of the env).
+def network_cadence(
+    reflex: ReflexParams,
+    values: Overrides = (),
+    *,
+    labels: bool = False,
+    design: DacbotDesign | None = None,
+    foot_friction: float | None = None,
+    slip: bool = False,
+) -> str:
+    """:func:`cadence` under another reflex network (its constants, not a keyword of the env), 30-50 s.
 
-    ``values`` replace preset values (G and Theta_A are the action's), as in :func:`cadence`.
+    ``values`` replace preset values (G and Theta_A are the action's), as in :func:`cadence`; ``design`` is the body
+    (the model card's by default); ``foot_friction`` replaces the sliding friction of every geom (a contact takes
+    the larger of its pair's, so this is the feet's on the belt); with ``slip`` each entry adds the feet's mean speed
+    over the belt while their switches are on (m/s).
     """
     hz = []
     for belt in BELTS:
-        env = gym.make("BioLoco/DACBOT-v0", controller="reflex", belt_speed=belt, max_episode_steps=10**6)
+        env = gym.make(
+            "BioLoco/DACBOT-v0", controller="reflex", belt_speed=belt, design=design, max_episode_steps=10**6
+        )
         env.set_wrapper_attr("reflex", reflex)
-        report = rollout(env, bioloco_gym.hand_tuned(env, dict(values)), 50.0, seed=0).gait_between(30.0, 50.0)
+        if foot_friction is not None:
+            friction = body_of(env).model.geom_friction
+            friction[:, 0] = np.where(friction[:, 0] > 0.0, foot_friction, 0.0)
+        policy = bioloco_gym.hand_tuned(env, dict(values))
+        run = rollout(env, policy, 50.0, seed=0, record=("foot_slip", "foot_contact"))
         env.close()
-        text = f"{1.0 / report.period:.3f}" if report.stepping else "none"
-        hz.append(f"{text} ({report.label})" if labels else text)
+        report = run.gait_between(30.0, 50.0)
+        text = f"{1.0 / report.period:.3f}" if report.stepping and math.isfinite(report.period) else "none"
+        notes = [report.label] if labels else []
+        if slip:
+            late = slice(int(30.0 / run.step_dt), None)
+            down = np.asarray(run.infos["foot_contact"])[late]
+            notes.append(f"slip {np.abs(np.asarray(run.infos['foot_slip'])[late])[down].mean():.2f}")
+        hz.append(f"{text} ({', '.join(notes)})" if notes else text)
     return " / ".join(hz)
 
 
@@ -212,6 +238,29 @@ def main() -> None:
         text = network_cadence(profile, (("motor_gain", hip_gain), ("aea_threshold", hip_range[1])), labels=True)
         shown = (*hip_range, *knee_range, hip_gain, knee_gain)
         print(f"  lab gait profile {shown} (default (75, 95, 115, 175, 2.2, 1.8)): {text}")
+    # A stance foot that rides the belt (thirtieth session): the roles switched at touchdown (landing knee 100 deg)
+    # with a foot that grips (friction 3.0), weaker hips or a stiff fore-aft frame; a frame relaxed below standing,
+    # which leaves more of the weight to the feet; a rear hip stop nearer vertical, so that the hips sag less.
+    touchdown = ReflexParams(stance_knee=100.0)
+    lab = ReflexParams()
+    print(f"  roles switch at touchdown, foot friction 3.0: {network_cadence(touchdown, foot_friction=3.0, slip=True)}")
+    weak_hips = DacbotDesign(hip_motor=replace(motor, stall_torque=0.35))
+    print(f"  roles switch at touchdown, hips 0.35 N·m: {network_cadence(touchdown, design=weak_hips, slip=True)}")
+    held = DacbotDesign(torso=replace(torso, support_x_stiffness=1000.0))
+    text = network_cadence(touchdown, design=held, foot_friction=3.0, slip=True)
+    print(f"  roles switch at touchdown, friction 3.0, frame 1000 N/m fore-aft: {text}")
+    for lift in (-0.02, -0.04):
+        for stiffness in (100.0, 30.0):
+            low = DacbotDesign(torso=replace(torso, support_z_lift=lift, support_z_stiffness=stiffness))
+            for name, network in (("lab switch", lab), ("switch at touchdown", touchdown)):
+                text = network_cadence(network, design=low, labels=True, slip=True)
+                frame = f"frame relaxed {-100 * lift:.0f} cm below standing, {stiffness:.0f} N/m up-down"
+                print(f"  {frame}, {name}: {text}")
+    for rear in (10, 15, 20):
+        upright = DacbotDesign(leg=BipedLeg(hip_range=(-math.radians(rear), math.radians(30))))
+        for name, network in (("lab switch", lab), ("switch at touchdown", touchdown)):
+            text = network_cadence(network, design=upright, labels=True, slip=True)
+            print(f"  rear hip stop {rear} deg back (30 now), {name}: {text}")
 
 
 if __name__ == "__main__":
