@@ -16,12 +16,16 @@ Prints, for the reflex controller alone (the rhythm the CPGs learn):
    switch at touchdown with more friction, weaker hips or a stiff fore-aft frame, a frame relaxed below standing, a
    rear hip stop nearer vertical), with the feet's slip over the belt.
 
+``python scripts/dacbot_diagnosis.py figure`` draws two strides of the reflex on each belt (hip and knee angles, foot
+switches, the network's stance, the foot's reach) into ``docs/dacbot_stride_trace.png``.
+
 All runs are seed 0; the env has no random element. Numbers go on the model card (envs_assets/dacbot/README.md).
 """
 
 from __future__ import annotations
 
 import math
+import sys
 import warnings
 from dataclasses import replace
 from typing import Any
@@ -145,7 +149,66 @@ def cadence(design: DacbotDesign | None, *, labels: bool = False, **kwargs: Any)
     return " / ".join(hz)
 
 
+FIGURE = "docs/dacbot_stride_trace.png"
+
+
+def figure(path: str = FIGURE, t0: float = 24.0, seconds: float = 4.6) -> None:
+    """Two strides of the reflex alone on each belt: where the half-cycle goes (the README's DACBOT section).
+
+    Per belt: the hip and knee encoder angles of both legs (the network's receptor limits dashed), and per leg the foot
+    switch (thin bar) under the network's stance (the ground-contact neuron, thick bar), with the foot's position
+    relative to its hip.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    reflex = ReflexParams()
+    fig, axes = plt.subplots(3, 2, figsize=(11, 7.5), sharex=True, sharey="row")
+    for column, belt in enumerate((0.21, 0.37)):
+        run = reflex_run(t0 + seconds, belt)
+        rows = slice(int(round(t0 / run.step_dt)), None)
+        time = np.arange(len(run.x_velocity))[rows] * run.step_dt
+        angles = np.asarray(run.infos["joint_angles_deg"])[rows]
+        stance = np.asarray(run.infos["reflex_stance"])[rows] > 0.5
+        contact = np.asarray(run.infos["foot_contact"])[rows]
+        reach = 100.0 * np.asarray(run.infos["foot_reach"])[rows]
+        hip_ax, knee_ax, foot_ax = axes[:, column]
+        for leg, (name, colour) in enumerate((("L", "tab:blue"), ("R", "tab:red"))):
+            hip_ax.plot(time, angles[:, 2 * leg], color=colour, label=f"hip {name}")
+            knee_ax.plot(time, angles[:, 2 * leg + 1], color=colour, label=f"knee {name}")
+            base = 1.5 * (1 - leg)
+            foot_ax.fill_between(time, base, base + 0.9, where=stance[:, leg], color=colour, alpha=0.35, step="mid")
+            foot_ax.fill_between(time, base + 0.35, base + 0.55, where=contact[:, leg], color=colour, step="mid")
+            foot_ax.plot(time, base + 0.45 + reach[:, leg] / 20.0, color="k", lw=0.8)
+        for limit in reflex.hip_range:
+            hip_ax.axhline(limit, color="0.5", ls="--", lw=0.8)
+        knee_ax.axhline(SWITCH_KNEE_DEG, color="0.5", ls="--", lw=0.8)
+        hip_ax.set_title(f"belt {belt} m/s, reflex alone (seed 0)", fontsize=10)
+        foot_ax.set_xlabel("time (s)")
+    axes[0, 0].set_ylabel("hip (deg; 90 vertical)")
+    axes[1, 0].set_ylabel("knee (deg; 180 straight)")
+    axes[2, 0].set_ylabel("L (top), R")
+    axes[2, 0].set_yticks([])
+    axes[0, 0].legend(fontsize=8, loc="lower left")
+    axes[1, 0].legend(fontsize=8, loc="lower left")
+    fig.suptitle(
+        "wide bars: the network's stance (its ground-contact neuron); narrow bars: the foot switch; black: the foot's"
+        " position relative to its hip\n(18 cm a wide bar's height, its middle 0, down = behind); dashed: the hip"
+        " receptors' 75 and 95 deg, the network's 170 deg role switch",
+        fontsize=9,
+    )
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.93))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print(f"wrote {path}")
+
+
 def main() -> None:
+    if sys.argv[1:] == ["figure"]:
+        figure()
+        return
     print(f"hip = {HIP_ZERO_DEG:.0f} deg vertical, knee {KNEE_ZERO_DEG:.0f} deg straight; left leg, 20-40 s")
     for belt in (0.21, 0.37):
         g = stride_geometry(reflex_run(40.0, belt))
