@@ -1,4 +1,4 @@
-"""A controller of your own on a shipped body: python scripts/example_own_controller.py (about 10 seconds).
+"""A controller of your own on a shipped body: python scripts/example_own_controller.py (about 5 seconds).
 
 The suite's bodies are plain Gymnasium envs and its controllers are wrappers over them (``ControllerWrapper``), so a
 new controller is one class: the parameters its action drives (``param_specs``), its state and one control tick.
