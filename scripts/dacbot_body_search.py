@@ -23,7 +23,11 @@ belt need flight there too? ``... damped_frame`` (~3 minutes) draws the frame's 
 (twenty-fifth session, ~12 minutes) runs the ``fast_knees`` bodies on damped rubber soles (:data:`SOLES`, the feet's
 contact ``solref``) instead, and the largest riser and its neighbours under the adaptive controller; ``...
 soles_preset`` (twenty-ninth session, ~8 minutes) the same on the first sole at the preset's Theta_A, 400 bodies, and
-every riser whose feet stay on the belt under the adaptive controller on the paper's belt change.
+every riser whose feet stay on the belt under the adaptive controller on the paper's belt change; ``...
+touchdown_switch`` (thirtieth session, ~4 minutes) 200 bodies of the first search's ranges, the frame relaxed from 3 cm
+below to 3 cm above standing, under a network whose legs change roles at touchdown, as the seed's text has it
+(``role_switch="touchdown"``), the adaptive controller on the belt change for the risers whose feet stay on the belt,
+and the cadence of the four largest of them over seven belt speeds.
 
 Numbers go on the model card (envs_assets/dacbot/README.md, "Belt speed and the body").
 """
@@ -283,6 +287,84 @@ def soles_preset(samples: int = 400) -> None:
         )
 
 
+#: The ``touchdown_switch`` search: :data:`RANGES` with the frame relaxed from 3 cm below to 3 cm above standing (so
+#: that the feet may carry all of the weight), under a network whose legs change roles at touchdown.
+TOUCHDOWN_RANGES: Ranges = {**RANGES, "frame_lift": (-0.03, 0.03, False)}
+
+
+def touchdown_cadence(p: dict[str, float]) -> tuple[float, float, float]:
+    """:func:`reflex_cadence` with the legs changing roles at touchdown (``role_switch="touchdown"``, the seed's text:
+    "this swing leg makes contact with the ground and exchanges its role with the current stance leg") instead of
+    the lab code's once the landing knee has straightened."""
+    hz, flight = [], 0.0
+    for belt in (0.21, 0.37):
+        run = reflex_run(50.0, belt, design_from(p), role_switch="touchdown")
+        report = run.gait_between(30.0, 50.0)
+        walks = all(report.stepping) and not run.fallen and report.label == "alternating"
+        hz.append(1.0 / report.period if walks else float("nan"))
+        flight = flight_share(run) if belt == 0.21 else flight
+    return hz[0], hz[1], flight
+
+
+def touchdown_belt_change(p: dict[str, float]) -> tuple[float, float, float]:
+    """:func:`belt_change` with ``role_switch="touchdown"``."""
+    run = dacbot_run(100.0, belt_speed=BELT_CHANGE, design=design_from(p), role_switch="touchdown")
+    slow, settled, spread = belt_change_response(run)
+    return float(np.min(settled / slow)), float(np.max(spread)), float(np.max(slow))
+
+
+#: Belt speeds (m/s) over which ``touchdown_switch`` follows the cadence of its grounded risers.
+GRADED_BELTS = (0.17, 0.21, 0.25, 0.29, 0.33, 0.37, 0.41)
+
+
+def graded_cadence(p: dict[str, float]) -> str:
+    """The reflex cadence (Hz, "irregular" where it does not alternate) of a body under ``role_switch="touchdown"`` on
+    each of :data:`GRADED_BELTS`."""
+    hz = []
+    for belt in GRADED_BELTS:
+        report = reflex_run(50.0, belt, design_from(p), role_switch="touchdown").gait_between(30.0, 50.0)
+        hz.append(f"{1.0 / report.period:.2f}" if report.label == "alternating" else report.label)
+    return " / ".join(hz)
+
+
+def touchdown_switch(samples: int = 200) -> None:
+    """Random bodies (:data:`TOUCHDOWN_RANGES`, seed 5) with the legs changing roles at touchdown: does the seed's
+    role switch let the cadence follow the belt on plausible bodies whose feet stay on it? Then, for the risers that
+    fly under 20 % of the time, the adaptive controller on the paper's belt change."""
+    bodies = random_bodies(TOUCHDOWN_RANGES, samples, np.random.default_rng(5))
+    with ProcessPoolExecutor(2) as pool:
+        cadences = list(pool.map(touchdown_cadence, bodies))
+        walking = [(b, c) for b, c in zip(bodies, cadences, strict=True) if not np.isnan(c[:2]).any()]
+        rising = [(b, c) for b, c in walking if c[1] > 1.05 * c[0]]
+        grounded = sorted((r for r in rising if r[1][2] < 0.2), key=lambda r: r[1][1] / r[1][0])
+        changes = list(pool.map(touchdown_belt_change, [b for b, _ in grounded]))
+        graded = list(pool.map(graded_cadence, [b for b, _ in grounded[-4:]]))
+    print(f"{samples} random bodies, roles switched at touchdown: {len(walking)} alternate on both belts, ", end="")
+    print(f"{len(rising)} of them rise > 5 %")
+    for lo, hi in ((-0.03, -0.01), (-0.01, 0.0), (0.0, 0.01), (0.01, 0.03)):
+        band = [(b, c) for b, c in walking if lo <= b["frame_lift"] < hi]
+        up = [(b, c) for b, c in band if c[1] > 1.05 * c[0]]
+        print(f"  frame lift {100 * lo:+.0f} to {100 * hi:+.0f} cm: {len(up)} of {len(band)} rise")
+    print_flight_bands([c for _, c in walking])
+    low = [(b, c) for b, c in walking if b["frame_lift"] < -0.01]
+    for name in ("knee_speed", "frame_x", "hip_speed"):
+        risen = [b[name] for b, c in low if c[1] > 1.05 * c[0]]
+        level = [b[name] for b, c in low if c[1] <= 1.05 * c[0]]
+        if risen and level:
+            medians = f"median {np.median(risen):.3g} in the risers, {np.median(level):.3g} in the others"
+            print(f"  frame below -1 cm, {name}: {medians}")
+    for (b, c), (rise, spread, slow) in zip(grounded, changes, strict=True):
+        drawn = ", ".join(f"{k} {b[k]:.3g}" for k in TOUCHDOWN_RANGES)
+        print(
+            f"    {drawn}: {c[0]:.3f} -> {c[1]:.3f} Hz, both feet off {c[2]:.2f}; adaptive belt change: CPG "
+            f"{slow:.3f} Hz x{rise:.2f}, spread {100 * spread:.0f} %"
+        )
+    belts = " / ".join(f"{v:.2f}" for v in GRADED_BELTS)
+    print(f"  the four largest of those risers over the belts {belts} m/s (Hz):")
+    for line in graded:
+        print(f"    {line}")
+
+
 def main(samples: int = 200) -> None:
     rng = np.random.default_rng(0)
     bodies = random_bodies(RANGES, samples, rng)
@@ -310,4 +392,5 @@ def main(samples: int = 200) -> None:
 if __name__ == "__main__":
     searches = {"slow_hips": slow_hips, "fast_knees": fast_knees, "damped_frame": damped_frame, "soles": soles}
     searches["soles_preset"] = soles_preset
+    searches["touchdown_switch"] = touchdown_switch
     searches.get(sys.argv[1] if len(sys.argv) > 1 else "", main)()

@@ -301,10 +301,10 @@ def main() -> None:
         text = network_cadence(profile, (("motor_gain", hip_gain), ("aea_threshold", hip_range[1])), labels=True)
         shown = (*hip_range, *knee_range, hip_gain, knee_gain)
         print(f"  lab gait profile {shown} (default (75, 95, 115, 175, 2.2, 1.8)): {text}")
-    # A stance foot that rides the belt (thirtieth session): the roles switched at touchdown (landing knee 100 deg)
+    # A stance foot that rides the belt (thirtieth session): the roles switched at touchdown (the seed's text)
     # with a foot that grips (friction 3.0), weaker hips or a stiff fore-aft frame; a frame relaxed below standing,
     # which leaves more of the weight to the feet; a rear hip stop nearer vertical, so that the hips sag less.
-    touchdown = ReflexParams(stance_knee=100.0)
+    touchdown = ReflexParams(role_switch="touchdown")
     lab = ReflexParams()
     print(f"  roles switch at touchdown, foot friction 3.0: {network_cadence(touchdown, foot_friction=3.0, slip=True)}")
     weak_hips = DacbotDesign(hip_motor=replace(motor, stall_torque=0.35))

@@ -6,6 +6,7 @@ import pytest
 
 import bioloco_gym  # noqa: F401
 from bioloco_gym.claims.dacbot import dacbot_run
+from bioloco_gym.claims.runs import preset_run
 from bioloco_gym.controllers.sensors import LowPass, SensorFailure
 from bioloco_gym.envs.treadmill import BeltSchedule
 from bioloco_gym.neural.reflex import ReflexParams, reflex_initial_state, reflex_step
@@ -54,9 +55,9 @@ def test_sensor_failure_switches_contacts_off_and_freezes_angles():
         SensorFailure(-1.0)
 
 
-def _settle(state, angles, contact, ticks=10):
+def _settle(state, angles, contact, ticks=10, params=None):
     for _ in range(ticks):
-        state, u = reflex_step(state, ReflexParams(), np.array(angles, float), np.array(contact, float))
+        state, u = reflex_step(state, params or ReflexParams(), np.array(angles, float), np.array(contact, float))
     return state, u
 
 
@@ -104,6 +105,40 @@ def test_reflex_aea_extends_the_swing_knee_and_contact_passes_stance():
     state, u = _settle(state, [80, 178, 100, 175], [1, 1])  # R knee straight, R foot down
     assert list(state.stance) == [0.0, 1.0]
     assert u[2] < -1.0 and u[0] > 1.0  # roles swapped: R hip backwards, L hip forwards
+
+
+def test_the_seeds_role_switch_hands_over_stance_at_touchdown_with_the_knee_still_bent():
+    # Right leg swinging past its AEA, its foot down, its knee at 150 deg: the lab code's network waits for the knee
+    # to pass 170 deg; role_switch="touchdown" (the seed's "makes contact ... and exchanges its role") does not.
+    for role_switch, stance in (("knee_straight", [1.0, 0.0]), ("touchdown", [0.0, 1.0])):
+        params = ReflexParams(role_switch=role_switch)
+        state, _ = _settle(reflex_initial_state(np.array([85.0, 85.0])), [85, 178, 85, 150], [1, 0])
+        state, _ = _settle(state, [80, 178, 100, 150], [1, 0])  # past the AEA, foot still up: no change yet
+        assert list(state.stance) == [1.0, 0.0]
+        state, _ = _settle(state, [80, 178, 100, 150], [1, 1], params=params)
+        assert list(state.stance) == stance, role_switch
+    with pytest.raises(ValueError, match="touchdown"):
+        ReflexParams(role_switch="contact")
+
+
+def test_with_the_seeds_role_switch_the_network_takes_a_landed_leg_as_stance_at_once():
+    # In the env (reflex alone, 0.21 m/s belt, 30 s): the time from a foot's touchdown to its leg's ground-contact
+    # neuron switching on, measured over every switch. The lab code's network waits ~0.7 s for the filtered knee to
+    # pass 170 deg (README, DACBOT: the belt-carried part of the stance falls inside the network's swing).
+    def median_delay(role_switch: str) -> float:
+        record = ("reflex_stance", "foot_contact")
+        run = preset_run("BioLoco/DACBOT-v0", 30.0, controller="reflex", role_switch=role_switch, record=record)
+        stance, contact = run.infos["reflex_stance"] > 0.5, run.infos["foot_contact"]
+        delays = []
+        for step, leg in zip(*np.nonzero(stance[1:] & ~stance[:-1]), strict=True):
+            down = step + 1
+            while down > 0 and contact[down - 1, leg]:
+                down -= 1
+            delays.append((step + 1 - down) * run.step_dt)
+        return float(np.median(delays[2:]))  # after the start's first steps
+
+    assert median_delay("knee_straight") > 0.5
+    assert median_delay("touchdown") < 0.2
 
 
 def test_reflex_is_paralysed_without_sensor_changes():

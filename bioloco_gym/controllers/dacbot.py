@@ -25,7 +25,7 @@ Observation (18): the body's 12 values followed by the AFDC outputs H0, H1 of th
 frequencies (Hz). ``info["cpg"]``: (2, 3), per leg H0, H1 and the frequency in Hz; ``info["driving"]``:
 ``"reflex"`` or ``"cpg"``; ``info["reflex_stance"]``: (2,) the reflex network's ground-contact neurons G_L, G_R
 (1 = the leg it treats as the stance leg; the roles change when the swing leg touches down past its AEA with the
-knee extended, controllers.md 3.3).
+knee extended, controllers.md 3.3, or at touchdown with ``role_switch="touchdown"``).
 
 Arguments (besides the body's): ``controller`` (``"adaptive"``, ``"reflex"``), ``sensor_failure_time`` (s or
 None: from then on the contacts read off and the joint angles freeze, as in the paper), ``feedback`` (False: the
@@ -33,7 +33,10 @@ controller reads no sensors at all, as after a failure at t = 0), ``sensor_filte
 the preprocessing neuron, eq. 1, with input weight 1 - w_r; paper 0.8, i.e. a 0.22 s lag at 20 Hz; 0 = raw
 sensors; for studies of the filter's lag, see the model card), ``knee_control`` (``"neurons"``, default: the knees
 driven by their motor neurons like the hips, the RunBot II network of the paper's Fig. 4; ``"state_machine"``: the
-three knee rules of the lab's DACBOT code, controllers.md 3.3; measured against each other on the model card).
+three knee rules of the lab's DACBOT code, controllers.md 3.3; measured against each other on the model card),
+``role_switch`` (``"knee_straight"``, default: the swing leg takes over stance when its foot touches down past its
+AEA with the knee extended past 170 deg, the lab's code; ``"touchdown"``: at touchdown past its AEA, however the knee
+is bent, the seed's text, section 2.2.2; model card, Status).
 
 Version history: v0, first release.
 """
@@ -75,6 +78,7 @@ class DACBOTController(ControllerWrapper):
         feedback: bool = True,
         sensor_filter: float = 0.8,
         knee_control: str = "neurons",
+        role_switch: str = "knee_straight",
     ) -> None:
         require_choice("controller", controller, CONTROLLERS)
         if not isinstance(env.unwrapped, DACBOTBodyEnv):
@@ -88,7 +92,8 @@ class DACBOTController(ControllerWrapper):
         input_weight = round(1.0 - self.sensor_filter, 12)
         self.angle_filter = LowPass(self.sensor_filter, input_weight)
         self.contact_filter = LowPass(self.sensor_filter, input_weight)
-        self.reflex = ReflexParams(knee_control=knee_control)  # ValueError naming the choices for a bad one
+        # ValueErrors naming the choices for a bad one.
+        self.reflex = ReflexParams(knee_control=knee_control, role_switch=role_switch)
         self.afdc = AFDCParams()
         self._state: ReflexState = reflex_initial_state(np.full(2, 90.0))
         self._cpg: AFDCState = afdc_initial_state(2, self.afdc)
@@ -103,6 +108,7 @@ class DACBOTController(ControllerWrapper):
             feedback=feedback,
             sensor_filter=sensor_filter,
             knee_control=knee_control,
+            role_switch=role_switch,
         )
 
     def reset_controller(self, rng: np.random.Generator) -> None:

@@ -34,6 +34,12 @@ from bioloco_gym.validation import require_choice
 #: ``"state_machine"``, by the three rules of the lab's DACBOT code (controllers.md 3.3, "DACBOT variant").
 KNEE_CONTROLS = ("neurons", "state_machine")
 
+#: When the swing leg takes over stance: ``"knee_straight"``, once its foot touches down past its AEA with the knee
+#: extended past ``stance_knee`` (the lab's RunBot II / DACBOT code, controllers.md 3.3); or ``"touchdown"``, as soon
+#: as its foot touches down past its AEA, with no condition on the knee (the seed's text, section 2.2.2: "this swing
+#: leg makes contact with the ground and exchanges its role with the current stance leg").
+ROLE_SWITCHES = ("knee_straight", "touchdown")
+
 #: Joint order of every per-joint array.
 JOINTS: tuple[str, ...] = ("L_hip", "L_knee", "R_hip", "R_knee")
 _HIP = np.array([True, False, True, False])
@@ -50,12 +56,13 @@ class ReflexParams:
         aea_slope: alpha_A of the AEA receptor (DACBOT: 100, a near step).
         aea_latch: A swing leg's AEA latches once its receptor exceeds this (DACBOT: 0.25).
         sensor_slope: alpha_S of the joint stretch receptors (4 per degree).
-        stance_knee: Knee angle above which a touching foot may take over stance (170 deg).
+        stance_knee: Knee angle above which a touching foot may take over stance (170 deg; ``"knee_straight"`` only).
         hip_gain: G for the hip motors (2.2).
         knee_gain: G for the knee motors (1.8).
         threshold: theta_N of interneurons and motor neurons (5).
         retention: T, the per-tick retention of the neuron state (exp(-1)).
         knee_control: A key of :data:`KNEE_CONTROLS`.
+        role_switch: A key of :data:`ROLE_SWITCHES`.
     """
 
     hip_range: tuple[float, float] = (75.0, 95.0)
@@ -70,9 +77,11 @@ class ReflexParams:
     threshold: float = 5.0
     retention: float = float(np.exp(-1.0))
     knee_control: str = "neurons"
+    role_switch: str = "knee_straight"
 
     def __post_init__(self) -> None:
         require_choice("knee_control", self.knee_control, KNEE_CONTROLS)
+        require_choice("role_switch", self.role_switch, ROLE_SWITCHES)
         for name in ("hip_range", "knee_range"):
             lo, hi = getattr(self, name)
             if not lo < hi:
@@ -90,6 +99,11 @@ class ReflexParams:
     def joint_max(self) -> np.ndarray:
         """(4,) theta_max of every joint's stretch receptors, in :data:`JOINTS` order."""
         return np.where(_HIP, self.hip_range[1], self.knee_range[1])
+
+    @cached_property
+    def switch_knee(self) -> float:
+        """The knee angle a landing leg must exceed to take over stance (-inf for ``"touchdown"``: no condition)."""
+        return self.stance_knee if self.role_switch == "knee_straight" else -np.inf
 
 
 @dataclass(frozen=True)
@@ -167,10 +181,11 @@ def reflex_step(
             last_aea[leg] > params.aea_latch or raw_aea[leg] > params.aea_latch or (hips[leg] > theta_a and forward)
         )
         aea.append(1.0 if latched else raw_aea[leg])
-    # Ground contact: the swing leg takes over stance when it has reached its AEA, its knee is extended and its
-    # foot touches the ground.
+    # Ground contact: the swing leg takes over stance when it has reached its AEA and its foot touches the ground,
+    # with its knee extended (``role_switch="knee_straight"``) or however it is bent (``"touchdown"``).
+    switch_knee = params.switch_knee
     for leg in (0, 1):
-        if swinging[leg] and aea[leg] > 0.5 and knees[leg] > params.stance_knee and contact[leg] > 0.5:
+        if swinging[leg] and aea[leg] > 0.5 and knees[leg] > switch_knee and contact[leg] > 0.5:
             stance = [1.0, 0.0] if leg == 0 else [0.0, 1.0]
     aea = [raw_aea[leg] if stance[leg] > 0.5 else aea[leg] for leg in (0, 1)]
     gl, gr = stance
