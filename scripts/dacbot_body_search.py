@@ -24,7 +24,7 @@ belt need flight there too? ``... damped_frame`` (~3 minutes) draws the frame's 
 contact ``solref``) instead, and the largest riser and its neighbours under the adaptive controller; ``...
 soles_preset`` (twenty-ninth session, ~8 minutes) the same on the first sole at the preset's Theta_A, 400 bodies, and
 every riser whose feet stay on the belt under the adaptive controller on the paper's belt change; ``...
-touchdown_switch`` (thirtieth session, ~4 minutes) 200 bodies of the first search's ranges, the frame relaxed from 3 cm
+touchdown_switch`` (thirtieth session, ~5 minutes) 200 bodies of the first search's ranges, the frame relaxed from 3 cm
 below to 3 cm above standing, under a network whose legs change roles at touchdown, as the seed's text has it
 (``role_switch="touchdown"``), the adaptive controller on the belt change for the risers whose feet stay on the belt,
 and the cadence of the four largest of them over seven belt speeds.
@@ -329,17 +329,25 @@ def graded_cadence(p: dict[str, float]) -> str:
 
 def touchdown_switch(samples: int = 200) -> None:
     """Random bodies (:data:`TOUCHDOWN_RANGES`, seed 5) with the legs changing roles at touchdown: does the seed's
-    role switch let the cadence follow the belt on plausible bodies whose feet stay on it? Then, for the risers that
-    fly under 20 % of the time, the adaptive controller on the paper's belt change."""
+    role switch let the cadence follow the belt on plausible bodies whose feet stay on it? The same bodies under the
+    lab code's switch first, as the control. Then, for the touchdown risers that fly under 20 % of the time, the
+    adaptive controller on the paper's belt change."""
     bodies = random_bodies(TOUCHDOWN_RANGES, samples, np.random.default_rng(5))
     with ProcessPoolExecutor(2) as pool:
+        # The control: the same bodies under the lab code's role switch.
+        lab_walking, lab_rising = walkers_and_risers(pool, bodies)
         cadences = list(pool.map(touchdown_cadence, bodies))
         walking = [(b, c) for b, c in zip(bodies, cadences, strict=True) if not np.isnan(c[:2]).any()]
         rising = [(b, c) for b, c in walking if c[1] > 1.05 * c[0]]
         grounded = sorted((r for r in rising if r[1][2] < 0.2), key=lambda r: r[1][1] / r[1][0])
         changes = list(pool.map(touchdown_belt_change, [b for b, _ in grounded]))
         graded = list(pool.map(graded_cadence, [b for b, _ in grounded[-4:]]))
-    print(f"{samples} random bodies, roles switched at touchdown: {len(walking)} alternate on both belts, ", end="")
+    print(f"{samples} random bodies, the lab's role switch: {len(lab_walking)} alternate on both belts, ", end="")
+    print(f"{len(lab_rising)} of them rise > 5 %")
+    below = [c for b, c in lab_walking if b["frame_lift"] < -0.01]
+    print(f"  frame lift -3 to -1 cm: {sum(c[1] > 1.05 * c[0] for c in below)} of {len(below)} rise")
+    print_flight_bands([c for _, c in lab_walking])
+    print(f"the same bodies, roles switched at touchdown: {len(walking)} alternate on both belts, ", end="")
     print(f"{len(rising)} of them rise > 5 %")
     for lo, hi in ((-0.03, -0.01), (-0.01, 0.0), (0.0, 0.01), (0.01, 0.03)):
         band = [(b, c) for b, c in walking if lo <= b["frame_lift"] < hi]

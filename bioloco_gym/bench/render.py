@@ -56,7 +56,8 @@ def render_video(
             for i in range(int(round(seconds / body_of(env).dt))):
                 obs, _, terminated, truncated, _ = env.step(actor.predict(obs)[0])
                 if i % every == 0:
-                    writer.append_data(env.render())  # type: ignore[attr-defined]
+                    # ImageIO before 2.39 has no types for its writer; from 2.39 it has them.
+                    writer.append_data(env.render())  # type: ignore[attr-defined, unused-ignore]
                 if terminated or truncated:
                     break
     finally:
