@@ -69,7 +69,11 @@ def test_dacbot_lever_table_sensor_lag_row():
         return " / ".join(f"{dacbot.stepping_hz(dacbot.reflex_belt_gait(b, **kwargs)):.3f}" for b in (0.21, 0.29, 0.37))
 
     _in_readme(f"| none: the model card body | — | {cadences()} |")
-    _in_readme("| " + "; ".join(cadences(sensor_filter=w) for w in (0.55, 0.3, 0.0)) + ": steps a fifth shorter")
+    lag = [cadences(sensor_filter=w) for w in (0.55, 0.3, 0.0)]
+    row = next(line for line in README.splitlines() if line.startswith("| less sensor lag"))
+    # Without the filter (w_r 0) the gait is the row's most irregular: NumPy's AVX-512 kernels, which it picks at run
+    # time on CPUs that have them, move its cadence by a step in 20 s, so the row gives both kinds of CPU's values.
+    assert f"| {lag[0]}; {lag[1]}; " in row and lag[2] in row, f"the README's sensor-lag row should say {lag} ({row})"
 
 
 def test_dacbot_speed_slip_and_weighted_shank():

@@ -67,6 +67,8 @@ def test_step_is_pure_and_batched():
 
 def test_the_pure_step_is_the_in_place_networks_step():
     # two_level_step builds a network for one step; a network kept from step to step must give the same numbers.
+    # With numba, both step through the compiled step, and a state set from outside gets the compiled step's own
+    # gates (on AVX-512 CPUs NumPy's exp would give other last bits).
     params = TwoLevelParams(drive=1.9, feedback_gain=0.03)
     coupling = np.array(
         [[0.0, -0.02, 0.02, 0.0], [-0.02, 0.0, 0.0, 0.02], [0.02, 0.0, 0.0, -0.02], [0.0, 0.02, -0.02, 0.0]]
@@ -80,18 +82,29 @@ def test_the_pure_step_is_the_in_place_networks_step():
         network.step(feedback)
     np.testing.assert_array_equal(network.state.v, state.v)
     np.testing.assert_array_equal(network.state.h, state.h)
-    np.testing.assert_array_equal(network.outputs, population_output(state.v, params.neuron))
+    assert_outputs_of_state(network)
     assert not np.array_equal(state.v, two_level_initial_state(4).v)
 
 
-def test_the_in_place_network_batches_over_envs_keeps_its_state_when_reconfigured_and_survives_a_pickle():
+def assert_outputs_of_state(network: TwoLevelNetwork) -> None:
+    """A network's outputs are eq. A4 of its state: bit for bit, unless its compiled step's exp (the C library's)
+    rounds otherwise than NumPy's (AVX-512 CPUs)."""
+    exact = network.backend == "numpy" or not two_level_kernel.AVAILABLE or compiled_code_matches_numpy_bit_for_bit()
+    expected = population_output(network.state.v, network.params.neuron)
+    np.testing.assert_allclose(network.outputs, expected, rtol=0, atol=0.0 if exact else 1e-15)
+
+
+@pytest.mark.parametrize("backend", ["numpy", "numba"])
+def test_the_in_place_network_batches_over_envs_keeps_its_state_when_reconfigured_and_survives_a_pickle(backend):
     # The controller's TwoLevelNetwork: two robots' CPGs in one (envs, legs) batch step as two networks of one robot
     # each; configure() changes the parameters and nothing else; a pickled network goes on as the original.
+    if backend == "numba" and not two_level_kernel.AVAILABLE:
+        pytest.skip("numba is not installed (the 'fast' extra)")
     coupling = np.array([[0.0, -0.1, 0.1, 0.0], [-0.1, 0.0, 0.0, 0.1], [0.1, 0.0, 0.0, -0.1], [0.0, 0.1, -0.1, 0.0]])
     params = TwoLevelParams(drive=1.9, feedback_gain=0.05)
     starts = [two_level_initial_state(4, extensor_first=np.array(e)) for e in ([0, 1, 1, 0], [1, 1, 0, 0])]
-    singles = [TwoLevelNetwork(params, (4,), coupling) for _ in starts]
-    batch = TwoLevelNetwork(params, (2, 4), coupling)
+    singles = [TwoLevelNetwork(params, (4,), coupling, backend=backend) for _ in starts]
+    batch = TwoLevelNetwork(params, (2, 4), coupling, backend=backend)
     batch.set_state(TwoLevelState(v=np.stack([s.v for s in starts]), h=np.stack([s.h for s in starts])))
     feedback = np.array([[0.0, 1.0, 0.5, 0.0], [1.0, 0.0, 0.0, 0.2]])
     for network, start in zip(singles, starts, strict=True):
@@ -110,7 +123,8 @@ def test_the_in_place_network_batches_over_envs_keeps_its_state_when_reconfigure
         for _ in range(50):
             network.step()
     np.testing.assert_array_equal(copy.state.v, singles[0].state.v)
-    np.testing.assert_array_equal(copy.outputs, population_output(copy.state.v, copy.params.neuron))
+    assert copy.backend == backend
+    assert_outputs_of_state(copy)
     assert not np.array_equal(copy.state.v, before.v)
 
 

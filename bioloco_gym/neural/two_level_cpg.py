@@ -386,7 +386,11 @@ class TwoLevelNetwork:
         )  # fmt: skip
 
     def set_state(self, state: TwoLevelState) -> None:
-        """Copy ``state`` in; its f(V) and gating variables are computed from it."""
+        """Copy ``state`` in; its f(V) and gating variables are computed from it.
+
+        A network that steps through the compiled step computes them with its code, so that a state set here steps
+        as one stepped to, whatever NumPy's ``exp`` rounds to on the CPU.
+        """
         self._v[...] = state.v
         self._h[...] = state.h
         self._update_gates()
@@ -418,6 +422,12 @@ class TwoLevelNetwork:
 
     def _update_gates(self) -> None:
         """f(V), m_NaP, m_K and h_NaP,inf of the present V, one logistic on the stacked buffer."""
+        if self._compiled:  # the compiled step's own gates (its exp is the C library's)
+            scalars, per_neuron, const = self._kernel_scalars, self._kernel_arguments[9], self._const
+            two_level_kernel.update_gates(
+                self._v_robots, self._gates_robots, scalars[2], per_neuron, const.gate_offset, const.gate_scale
+            )
+            return
         _logistic(self._v, self._gate_offset, self._gate_scale, self._gates)
         # f = 0 below V_th (A4); f >= 0, so the product equals np.where(v >= V_th, f, 0) bit for bit.
         self._f *= np.greater_equal(self._v, self._scalars["v_th"], out=self._above_threshold)

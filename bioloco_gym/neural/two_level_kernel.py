@@ -14,8 +14,10 @@ pneumatic quadruped), so with numba installed (``pip install "bioloco_gym[fast]"
 
 So on such a CPU the two give the same numbers bit for bit (``scripts/trajectory_fingerprint.py`` compares the
 whole env), and elsewhere they agree to rounding (a test bounds the difference over 3 s of rhythm); so do networks
-of a single leg, for which NumPy's ``matmul`` takes a matrix-vector kernel that sums in another order. Without numba
-nothing here is compiled and :data:`AVAILABLE` is False.
+of a single leg, for which NumPy's ``matmul`` takes a matrix-vector kernel that sums in another order. A state set
+from outside gets its gates from :func:`update_gates`, the step's own code, so that a compiled network steps alike
+whether its state came from a step or not, on any CPU. Without numba nothing here is compiled and :data:`AVAILABLE`
+is False.
 """
 
 from __future__ import annotations
@@ -25,9 +27,9 @@ from typing import Any, cast
 
 import numpy as np
 
-from bioloco_gym.compiled import AVAILABLE, compiled
+from bioloco_gym.compiled import AVAILABLE, compiled, jitable
 
-__all__ = ["AVAILABLE", "step_network"]
+__all__ = ["AVAILABLE", "step_network", "update_gates"]
 
 if AVAILABLE:  # else the network keeps its NumPy step
     from numba import types
@@ -44,6 +46,45 @@ if AVAILABLE:  # else the network keeps its NumPy step
 
     #: a * b + c rounded once, callable from compiled code: the accumulate of the BLAS kernels.
     _fma = cast(Callable[[float, float, float], float], intrinsic(_fma_typing))
+
+    @jitable
+    def _robot_gates(
+        v: np.ndarray,
+        gates: np.ndarray,
+        robot: int,
+        v_th: float,
+        per_neuron: np.ndarray,
+        gate_offset: np.ndarray,
+        gate_scale: np.ndarray,
+    ) -> None:  # pragma: no cover - compiled into its callers
+        """The gates of one robot's present V (``gates[:, robot]``); f = 0 below V_th (A4)."""
+        n_legs, n = v.shape[1], v.shape[2]
+        for leg in range(n_legs):
+            for i in range(n):
+                v_now = v[robot, leg, i]
+                # f(V), then the NaP and K gates, which only type-1 neurons use.
+                for row in range(4 if per_neuron[3, i] != 0.0 else 1):
+                    gates[row, robot, leg, i] = 1.0 / (np.exp((v_now - gate_offset[row, i]) / gate_scale[row, i]) + 1.0)
+                if not v_now >= v_th:
+                    gates[0, robot, leg, i] = 0.0 * gates[0, robot, leg, i]
+
+    @compiled
+    def update_gates(
+        v: np.ndarray,
+        gates: np.ndarray,
+        v_th: float,
+        per_neuron: np.ndarray,
+        gate_offset: np.ndarray,
+        gate_scale: np.ndarray,
+    ) -> None:  # pragma: no cover - compiled; tests compare it with the NumPy step
+        """The gates of a state that was set, not stepped (reset, a pickle), as :func:`step_network` computes them.
+
+        So a compiled network's numbers do not depend on whether its state came from a step or from outside: on a
+        CPU where NumPy's ``exp`` is not the C library's (AVX-512) NumPy's gates would differ from the step's in the
+        last bit.
+        """
+        for robot in range(v.shape[0]):
+            _robot_gates(v, gates, robot, v_th, per_neuron, gate_offset, gate_scale)
 
     @compiled
     def step_network(
@@ -142,14 +183,4 @@ if AVAILABLE:  # else the network keeps its NumPy step
                         h_decay = np.exp(-dt / tau_h)
                         h_inf = gates[3, robot, leg, i]
                         h[robot, leg, i] = ((h_old - h_inf) * h_decay + h_inf) * per_neuron[3, i]
-                # The gates of the new V; f = 0 below V_th (A4).
-                for leg in range(n_legs):
-                    for i in range(n):
-                        v_new = v[robot, leg, i]
-                        # f(V), then the NaP and K gates, which only type-1 neurons use.
-                        for row in range(4 if per_neuron[3, i] != 0.0 else 1):
-                            gates[row, robot, leg, i] = 1.0 / (
-                                np.exp((v_new - gate_offset[row, i]) / gate_scale[row, i]) + 1.0
-                            )
-                        if not v_new >= v_th:
-                            gates[0, robot, leg, i] = 0.0 * gates[0, robot, leg, i]
+                _robot_gates(v, gates, robot, v_th, per_neuron, gate_offset, gate_scale)
