@@ -423,3 +423,4 @@ def test_human_rendering_without_a_display_is_a_value_error_at_make(monkeypatch)
     monkeypatch.setattr(glfw, "init", lambda: True)
     env = gym.make("BioLoco/DACBOT-v0", render_mode="human")  # a display: the window opens at the first frame
     assert env.unwrapped.render_mode == "human"
+    env.close()  # no frame was drawn, so no window to close

@@ -378,7 +378,7 @@ class TwoLevelNetwork:
         self._kernel_scalars = np.array(
             [params.dt_ms, p.c, p.v_th, params.feedback_gain, p.g_syn_e, p.g_syn_i, p.g_leak], dtype=float
         )
-        per_neuron = np.stack([const.g_nap, const.g_k, const.tau_h_max, _TYPE1.astype(float)])
+        self._kernel_per_neuron = per_neuron = np.stack([const.g_nap, const.g_k, const.tau_h_max, _TYPE1.astype(float)])
         self._kernel_arguments = (
             self._v_robots, self._h_robots, self._gates_robots, self._feedback_robots, self._a, _B, self._drive_input,
             self._kernel_coupling, self._kernel_scalars, per_neuron, const.reversal, const.gate_offset,
@@ -423,9 +423,9 @@ class TwoLevelNetwork:
     def _update_gates(self) -> None:
         """f(V), m_NaP, m_K and h_NaP,inf of the present V, one logistic on the stacked buffer."""
         if self._compiled:  # the compiled step's own gates (its exp is the C library's)
-            scalars, per_neuron, const = self._kernel_scalars, self._kernel_arguments[9], self._const
+            v_th, const = self._kernel_scalars[2], self._const
             two_level_kernel.update_gates(
-                self._v_robots, self._gates_robots, scalars[2], per_neuron, const.gate_offset, const.gate_scale
+                self._v_robots, self._gates_robots, v_th, self._kernel_per_neuron, const.gate_offset, const.gate_scale
             )
             return
         _logistic(self._v, self._gate_offset, self._gate_scale, self._gates)
