@@ -27,7 +27,9 @@ every riser whose feet stay on the belt under the adaptive controller on the pap
 touchdown_switch`` (thirtieth session, ~5 minutes) 200 bodies of the first search's ranges, the frame relaxed from 3 cm
 below to 3 cm above standing, under a network whose legs change roles at touchdown, as the seed's text has it
 (``role_switch="touchdown"``), the adaptive controller on the belt change for the risers whose feet stay on the belt,
-and the cadence of the four largest of them over seven belt speeds.
+and the cadence of the four largest of them over seven belt speeds; ``... knee_threshold`` (thirty-second session,
+~1 minute) four of those grounded risers (:data:`GROUNDED_RISERS`) under role switches from the seed's to the lab's
+(:data:`SWITCHES`) over six belts, and one's stride geometry: what sets the jump at ~0.25 m/s.
 
 Numbers go on the model card (envs_assets/dacbot/README.md, "Belt speed and the body").
 """
@@ -40,10 +42,11 @@ from dataclasses import replace
 
 import numpy as np
 from body_search import Ranges, random_bodies
-from dacbot_diagnosis import reflex_run
+from dacbot_diagnosis import network_cadence, reflex_run, stride_geometry
 
 from bioloco_gym.claims.dacbot import BELT_CHANGE, belt_change_response, dacbot_run, flight_share, reflex_belt_gait
 from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN, DacbotDesign
+from bioloco_gym.neural.reflex import ReflexParams
 
 #: Search ranges: (low, high, log-uniform) per parameter.
 RANGES: Ranges = {
@@ -373,6 +376,68 @@ def touchdown_switch(samples: int = 200) -> None:
         print(f"    {line}")
 
 
+#: Four of the grounded risers of ``touchdown_switch`` (both feet off the 0.21 m/s belt under 20 % of the time,
+#: frames relaxed 2.5-2.9 cm below standing), their parameters to three figures as it prints them.
+GROUNDED_RISERS: dict[str, dict[str, float]] = {
+    "A": {"hip_speed": 4.43, "hip_torque": 0.75, "knee_speed": 7.66, "knee_torque": 1.05, "frame_x": 321.0,
+          "frame_z": 224.0, "frame_lift": -0.029, "frame_pitch": 9.96},
+    "B": {"hip_speed": 5.22, "hip_torque": 0.989, "knee_speed": 8.85, "knee_torque": 0.81, "frame_x": 352.0,
+          "frame_z": 122.0, "frame_lift": -0.0275, "frame_pitch": 4.37},
+    "C": {"hip_speed": 4.88, "hip_torque": 0.323, "knee_speed": 6.51, "knee_torque": 0.376, "frame_x": 503.0,
+          "frame_z": 399.0, "frame_lift": -0.0255, "frame_pitch": 3.41},
+    "D": {"hip_speed": 3.82, "hip_torque": 0.37, "knee_speed": 8.0, "knee_torque": 0.813, "frame_x": 954.0,
+          "frame_z": 266.0, "frame_lift": -0.0289, "frame_pitch": 1.79},
+}  # fmt: skip
+#: Role switches from the seed's (at touchdown, however the knee is bent) to the lab code's (knee past 170 deg).
+SWITCHES: dict[str, ReflexParams] = {
+    "at touchdown": ReflexParams(role_switch="touchdown"),
+    "knee past 130 deg": ReflexParams(stance_knee=130.0),
+    "knee past 150 deg": ReflexParams(stance_knee=150.0),
+    "knee past 170 deg (lab)": ReflexParams(),
+}
+#: The belts of the knee-threshold comparison (m/s).
+SWITCH_BELTS = GRADED_BELTS[:-1]
+
+
+def switch_cadence(job: tuple[str, str]) -> str:
+    """The reflex cadence of one of :data:`GROUNDED_RISERS` under one of :data:`SWITCHES` on :data:`SWITCH_BELTS`."""
+    body, switch = job
+    return network_cadence(SWITCHES[switch], design=design_from(GROUNDED_RISERS[body]), belts=SWITCH_BELTS)
+
+
+def touchdown_stride(belt: float) -> dict[str, float]:
+    """Body A's stride under the switch at touchdown on one belt: :func:`dacbot_diagnosis.stride_geometry` (30-50 s)
+    with the feet's mean slip over the belt while their switches are on (m/s)."""
+    run = reflex_run(50.0, belt, design_from(GROUNDED_RISERS["A"]), role_switch="touchdown")
+    late = slice(int(30.0 / run.step_dt), None)
+    down = np.asarray(run.infos["foot_contact"])[late]
+    slip = float(np.abs(np.asarray(run.infos["foot_slip"])[late])[down].mean())
+    return stride_geometry(run, 30.0) | {"slip": slip, "hz": 1.0 / run.gait_between(30.0, 50.0).period}
+
+
+def knee_threshold() -> None:
+    """What sets the grounded risers' jump at ~0.25 m/s: their cadence over the belts under four role switches, and
+    body A's stride geometry on each belt."""
+    jobs = [(body, switch) for body in GROUNDED_RISERS for switch in SWITCHES]
+    with ProcessPoolExecutor(2) as pool:
+        cadences = dict(zip(jobs, pool.map(switch_cadence, jobs), strict=True))
+        strides = list(pool.map(touchdown_stride, SWITCH_BELTS))
+    print("reflex cadence (Hz) on the belts " + " / ".join(f"{b:.2f}" for b in SWITCH_BELTS) + " m/s, 30-50 s:")
+    for job, text in cadences.items():
+        print(f"  body {job[0]}, roles switched {job[1]}: {text}")
+    print("body A, roles switched at touchdown (medians over the left leg's steps, 30-50 s):")
+    for belt, g in zip(SWITCH_BELTS, strides, strict=True):
+        print(
+            f"  belt {belt:.2f} m/s: {g['hz']:.3f} Hz; touchdown at knee {g['knee_td']:.0f} deg, foot"
+            f" {g['reach_td']:+.1f} cm from the hip, carried to {g['reach_back']:+.1f} cm; feet down slip"
+            f" {g['slip']:.2f} m/s over the belt"
+        )
+    span = max(g["reach_td"] - g["reach_back"] for g in strides)
+    print(f"the longest stance stroke: {span:.1f} cm; the paper's robot, one foot down at a time, covers the belt")
+    for belt, hz in ((0.21, 0.45), (0.37, 0.53)):
+        print(f"  at {belt} m/s and {hz} Hz: {100 * belt / (2 * hz):.1f} cm a stance")
+
+
 def main(samples: int = 200) -> None:
     rng = np.random.default_rng(0)
     bodies = random_bodies(RANGES, samples, rng)
@@ -401,4 +466,5 @@ if __name__ == "__main__":
     searches = {"slow_hips": slow_hips, "fast_knees": fast_knees, "damped_frame": damped_frame, "soles": soles}
     searches["soles_preset"] = soles_preset
     searches["touchdown_switch"] = touchdown_switch
+    searches["knee_threshold"] = knee_threshold
     searches.get(sys.argv[1] if len(sys.argv) > 1 else "", main)()

@@ -108,16 +108,17 @@ def network_cadence(
     design: DacbotDesign | None = None,
     foot_friction: float | None = None,
     slip: bool = False,
+    belts: tuple[float, ...] = BELTS,
 ) -> str:
     """:func:`cadence` under another reflex network (its constants, not a keyword of the env), 30-50 s.
 
     ``values`` replace preset values (G and Theta_A are the action's), as in :func:`cadence`; ``design`` is the body
     (the model card's by default); ``foot_friction`` replaces the sliding friction of every geom (a contact takes
     the larger of its pair's, so this is the feet's on the belt); with ``slip`` each entry adds the feet's mean speed
-    over the belt while their switches are on (m/s).
+    over the belt while their switches are on (m/s); ``belts`` are the belt speeds (m/s).
     """
     hz = []
-    for belt in BELTS:
+    for belt in belts:
         env = gym.make(
             "BioLoco/DACBOT-v0", controller="reflex", belt_speed=belt, design=design, max_episode_steps=10**6
         )
