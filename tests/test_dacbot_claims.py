@@ -126,8 +126,10 @@ def test_after_sensor_failure_the_cpgs_keep_it_walking_for_30_s():
     "bodies rise with their feet on the belt, most with Theta_A lowered to 85-92 deg; at the preset's 95 deg 6 of 380 "
     "walkers rise x1.05-1.09 and their CPGs at most x1.085, none also settling within 2 % (soles_preset search); with "
     "the seed's role switch (role_switch='touchdown') 25 of 91 grounded random bodies rise (6 of 76 of the same bodies "
-    "under the lab's switch), carried by the belt up to "
-    "~0.25 m/s and then jumping to a flat 0.8-1.0 Hz, and the default body steps at 0.87 -> 0.77 Hz (touchdown_switch)",
+    "under the lab's switch), carried by the belt up to ~0.25 m/s and then jumping to a flat 0.8-1.0 Hz, and the "
+    "default body steps at 0.87 -> 0.77 Hz (touchdown_switch); past the jump the landed foot slides and the "
+    "switch's knee threshold sets the cadence, and the paper's 0.53 Hz at 0.37 m/s needs 35 cm of belt a stance "
+    "against the leg's 22 cm stroke (knee_threshold)",
 )
 def test_faster_belt_raises_the_cpg_frequency_within_10_s():
     slow, settled, spread = belt_change_response(dacbot_run(100.0, belt_speed=BELT_CHANGE))
