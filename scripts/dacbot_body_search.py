@@ -40,11 +40,21 @@ import sys
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 
+import gymnasium as gym
 import numpy as np
 from body_search import Ranges, random_bodies
 from dacbot_diagnosis import network_cadence, reflex_run, stride_geometry
 
-from bioloco_gym.claims.dacbot import BELT_CHANGE, belt_change_response, dacbot_run, flight_share, reflex_belt_gait
+import bioloco_gym
+from bioloco_gym.bench.rollout import rollout
+from bioloco_gym.claims.dacbot import (
+    BELT_CHANGE,
+    RECORD,
+    belt_change_response,
+    dacbot_run,
+    flight_share,
+    reflex_belt_gait,
+)
 from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN, DacbotDesign
 from bioloco_gym.neural.reflex import ReflexParams
 
@@ -415,13 +425,33 @@ def touchdown_stride(belt: float) -> dict[str, float]:
     return stride_geometry(run, 30.0) | {"slip": slip, "hz": 1.0 / run.gait_between(30.0, 50.0).period}
 
 
+#: Knee thresholds (deg) between the lab's 170 and none, for the adaptive controller on the paper's belt change.
+MIDDLE_KNEES = (140.0, 150.0, 160.0)
+
+
+def threshold_belt_change(job: tuple[str, float]) -> tuple[float, float]:
+    """:func:`belt_change` for one of :data:`GROUNDED_RISERS` with the roles switched past a knee of ``job[1]`` deg:
+    the CPGs' smallest rise and largest spread."""
+    body, knee = job
+    design = design_from(GROUNDED_RISERS[body])
+    env = gym.make("BioLoco/DACBOT-v0", belt_speed=BELT_CHANGE, design=design, max_episode_steps=10**6)
+    env.set_wrapper_attr("reflex", ReflexParams(stance_knee=knee))
+    run = rollout(env, bioloco_gym.hand_tuned(env), 100.0, seed=0, record=RECORD)
+    env.close()
+    slow, settled, spread = belt_change_response(run)
+    return float(np.min(settled / slow)), float(np.max(spread))
+
+
 def knee_threshold() -> None:
     """What sets the grounded risers' jump at ~0.25 m/s: their cadence over the belts under four role switches, and
-    body A's stride geometry on each belt."""
+    body A's stride geometry on each belt; then the adaptive controller on the paper's belt change under
+    :data:`MIDDLE_KNEES`."""
     jobs = [(body, switch) for body in GROUNDED_RISERS for switch in SWITCHES]
+    changes = [(body, knee) for body in GROUNDED_RISERS for knee in MIDDLE_KNEES]
     with ProcessPoolExecutor(2) as pool:
         cadences = dict(zip(jobs, pool.map(switch_cadence, jobs), strict=True))
         strides = list(pool.map(touchdown_stride, SWITCH_BELTS))
+        responses = dict(zip(changes, pool.map(threshold_belt_change, changes), strict=True))
     print("reflex cadence (Hz) on the belts " + " / ".join(f"{b:.2f}" for b in SWITCH_BELTS) + " m/s, 30-50 s:")
     for job, text in cadences.items():
         print(f"  body {job[0]}, roles switched {job[1]}: {text}")
@@ -436,6 +466,9 @@ def knee_threshold() -> None:
     print(f"the longest stance stroke: {span:.1f} cm; the paper's robot, one foot down at a time, covers the belt")
     for belt, hz in ((0.21, 0.45), (0.37, 0.53)):
         print(f"  at {belt} m/s and {hz} Hz: {100 * belt / (2 * hz):.1f} cm a stance")
+    print("adaptive controller, belt 0.21 -> 0.37 m/s (the claim: CPGs x1.05 or more, settled within 2 %):")
+    for (body, knee), (rise, spread) in responses.items():
+        print(f"  body {body}, roles switched past {knee:.0f} deg: CPG x{rise:.3f}, spread {100 * spread:.1f} %")
 
 
 def main(samples: int = 200) -> None:
