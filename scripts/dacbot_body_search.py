@@ -422,7 +422,9 @@ def touchdown_stride(belt: float) -> dict[str, float]:
     late = slice(int(30.0 / run.step_dt), None)
     down = np.asarray(run.infos["foot_contact"])[late]
     slip = float(np.abs(np.asarray(run.infos["foot_slip"])[late])[down].mean())
-    return stride_geometry(run, 30.0) | {"slip": slip, "hz": 1.0 / run.gait_between(30.0, 50.0).period}
+    hz = 1.0 / run.gait_between(30.0, 50.0).period
+    # The left foot's time off the belt a stride: its swing.
+    return stride_geometry(run, 30.0) | {"slip": slip, "hz": hz, "swing": (1.0 - down[:, 0].mean()) / hz}
 
 
 #: Knee thresholds (deg) between the lab's 170 and none, for the adaptive controller on the paper's belt change.
@@ -460,7 +462,7 @@ def knee_threshold() -> None:
         print(
             f"  belt {belt:.2f} m/s: {g['hz']:.3f} Hz; touchdown at knee {g['knee_td']:.0f} deg, foot"
             f" {g['reach_td']:+.1f} cm from the hip, carried to {g['reach_back']:+.1f} cm; feet down slip"
-            f" {g['slip']:.2f} m/s over the belt"
+            f" {g['slip']:.2f} m/s over the belt; the left foot off it {g['swing']:.2f} s a stride"
         )
     span = max(g["reach_td"] - g["reach_back"] for g in strides)
     print(f"the longest stance stroke: {span:.1f} cm; the paper's robot, one foot down at a time, covers the belt")
