@@ -40,13 +40,10 @@ import sys
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 
-import gymnasium as gym
 import numpy as np
 from body_search import Ranges, random_bodies
-from dacbot_diagnosis import network_cadence, reflex_run, stride_geometry
+from dacbot_diagnosis import network_cadence, network_rollout, reflex_run, stride_geometry
 
-import bioloco_gym
-from bioloco_gym.bench.rollout import rollout
 from bioloco_gym.claims.dacbot import (
     BELT_CHANGE,
     RECORD,
@@ -54,6 +51,7 @@ from bioloco_gym.claims.dacbot import (
     dacbot_run,
     flight_share,
     reflex_belt_gait,
+    stance_slip,
 )
 from bioloco_gym.envs.dacbot_model import BELT_ADAPTIVE_DESIGN, DacbotDesign
 from bioloco_gym.neural.reflex import ReflexParams
@@ -419,12 +417,10 @@ def touchdown_stride(belt: float) -> dict[str, float]:
     """Body A's stride under the switch at touchdown on one belt: :func:`dacbot_diagnosis.stride_geometry` (30-50 s)
     with the feet's mean slip over the belt while their switches are on (m/s)."""
     run = reflex_run(50.0, belt, design_from(GROUNDED_RISERS["A"]), role_switch="touchdown")
-    late = slice(int(30.0 / run.step_dt), None)
-    down = np.asarray(run.infos["foot_contact"])[late]
-    slip = float(np.abs(np.asarray(run.infos["foot_slip"])[late])[down].mean())
+    left_down = np.asarray(run.infos["foot_contact"])[int(30.0 / run.step_dt) :, 0]
     hz = 1.0 / run.gait_between(30.0, 50.0).period
     # The left foot's time off the belt a stride: its swing.
-    return stride_geometry(run, 30.0) | {"slip": slip, "hz": hz, "swing": (1.0 - down[:, 0].mean()) / hz}
+    return stride_geometry(run, 30.0) | {"slip": stance_slip(run), "hz": hz, "swing": (1.0 - left_down.mean()) / hz}
 
 
 #: Knee thresholds (deg) between the lab's 170 and none, for the adaptive controller on the paper's belt change.
@@ -435,11 +431,8 @@ def threshold_belt_change(job: tuple[str, float]) -> tuple[float, float]:
     """:func:`belt_change` for one of :data:`GROUNDED_RISERS` with the roles switched past a knee of ``job[1]`` deg:
     the CPGs' smallest rise and largest spread."""
     body, knee = job
-    design = design_from(GROUNDED_RISERS[body])
-    env = gym.make("BioLoco/DACBOT-v0", belt_speed=BELT_CHANGE, design=design, max_episode_steps=10**6)
-    env.set_wrapper_attr("reflex", ReflexParams(stance_knee=knee))
-    run = rollout(env, bioloco_gym.hand_tuned(env), 100.0, seed=0, record=RECORD)
-    env.close()
+    reflex = ReflexParams(stance_knee=knee)
+    run = network_rollout(reflex, 100.0, BELT_CHANGE, design=design_from(GROUNDED_RISERS[body]), record=RECORD)
     slow, settled, spread = belt_change_response(run)
     return float(np.min(settled / slow)), float(np.max(spread))
 

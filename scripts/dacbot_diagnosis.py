@@ -100,6 +100,32 @@ def stride_geometry(run: Rollout, t0: float = 20.0) -> dict[str, float]:
     }
 
 
+def network_rollout(
+    reflex: ReflexParams,
+    seconds: float,
+    belt_speed: Any,
+    *,
+    values: Overrides = (),
+    design: DacbotDesign | None = None,
+    foot_friction: float | None = None,
+    record: tuple[str, ...] = ("foot_slip", "foot_contact"),
+    **kwargs: Any,
+) -> Rollout:
+    """A seed-0 run of ``BioLoco/DACBOT-v0`` (``kwargs``: more ``gym.make`` keywords) under another reflex network.
+
+    ``values`` replace preset values; ``foot_friction`` replaces the sliding friction of every geom (a contact takes
+    the larger of its pair's, so this is the feet's on the belt).
+    """
+    env = gym.make("BioLoco/DACBOT-v0", belt_speed=belt_speed, design=design, max_episode_steps=10**6, **kwargs)
+    env.set_wrapper_attr("reflex", reflex)
+    if foot_friction is not None:
+        friction = body_of(env).model.geom_friction
+        friction[:, 0] = np.where(friction[:, 0] > 0.0, foot_friction, 0.0)
+    run = rollout(env, bioloco_gym.hand_tuned(env, dict(values)), seconds, seed=0, record=record)
+    env.close()
+    return run
+
+
 def network_cadence(
     reflex: ReflexParams,
     values: Overrides = (),
@@ -113,22 +139,15 @@ def network_cadence(
     """:func:`cadence` under another reflex network (its constants, not a keyword of the env), 30-50 s.
 
     ``values`` replace preset values (G and Theta_A are the action's), as in :func:`cadence`; ``design`` is the body
-    (the model card's by default); ``foot_friction`` replaces the sliding friction of every geom (a contact takes
-    the larger of its pair's, so this is the feet's on the belt); with ``slip`` each entry adds the feet's mean speed
-    over the belt while their switches are on (m/s); ``belts`` are the belt speeds (m/s).
+    (the model card's by default); ``foot_friction`` the feet's sliding friction (:func:`network_rollout`); with
+    ``slip`` each entry adds the feet's mean speed over the belt while their switches are on (m/s); ``belts`` are
+    the belt speeds (m/s).
     """
     hz = []
     for belt in belts:
-        env = gym.make(
-            "BioLoco/DACBOT-v0", controller="reflex", belt_speed=belt, design=design, max_episode_steps=10**6
+        run = network_rollout(
+            reflex, 50.0, belt, values=values, design=design, foot_friction=foot_friction, controller="reflex"
         )
-        env.set_wrapper_attr("reflex", reflex)
-        if foot_friction is not None:
-            friction = body_of(env).model.geom_friction
-            friction[:, 0] = np.where(friction[:, 0] > 0.0, foot_friction, 0.0)
-        policy = bioloco_gym.hand_tuned(env, dict(values))
-        run = rollout(env, policy, 50.0, seed=0, record=("foot_slip", "foot_contact"))
-        env.close()
         report = run.gait_between(30.0, 50.0)
         text = f"{1.0 / report.period:.3f}" if report.stepping and math.isfinite(report.period) else "none"
         notes = [report.label] if labels else []
