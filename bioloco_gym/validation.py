@@ -125,6 +125,19 @@ def non_negative_pair(name: str, value: object) -> tuple[float, float]:
     return left, right
 
 
+def signed_unit_numbers(name: str, value: object, parts: Sequence[str]) -> tuple[float, ...]:
+    """``value`` as one float in [-1, 1] per name in ``parts``, or a ``ValueError`` naming the parts in order.
+
+    Args:
+        name: The argument's name, as the user typed it.
+        value: What the user passed.
+        parts: What each number multiplies, in order (named in the message).
+    """
+    if isinstance(value, str) or not isinstance(value, Iterable) or len(numbers := list(value)) != len(parts):
+        raise ValueError(f"{name} must be {len(parts)} numbers in [-1, 1] ({', '.join(parts)}), got {value!r}")
+    return tuple(number_in(f"{name} ({part})", v, -1.0, 1.0) for part, v in zip(parts, numbers, strict=True))
+
+
 def keyframes(name: str, value: object, columns: Sequence[str], *, strictly_rising: bool) -> np.ndarray:
     """``value`` as a float table of rows ``(time_s, ...)``, or a ``ValueError`` naming the expected layout.
 

@@ -1,6 +1,7 @@
 """The ML-CPG quadruped paper's claims (seed 001), each with its mechanism switched off."""
 
 import gymnasium as gym
+import numpy as np
 import pytest
 
 from bioloco_gym.analysis.criteria import is_trot
@@ -13,6 +14,7 @@ from bioloco_gym.claims.mlcpg import (
     speed,
 )
 from bioloco_gym.claims.runs import furthest_x
+from bioloco_gym.neural.mlcpg import EQ16_POSTURAL_SIGNS
 
 
 @pytest.mark.parametrize("seed", [0, 1])
@@ -60,3 +62,22 @@ def test_bad_controller_keywords_raise_value_errors():
         gym.make("BioLoco/MLCPGQuadruped-v0", terrain="ice")
     with pytest.raises(ValueError, match="postural_reflex"):
         gym.make("BioLoco/MLCPGQuadruped-v0", postural_reflex="yes")
+    with pytest.raises(ValueError, match=r"fore hip, hind hip, fore knee, hind knee"):
+        gym.make("BioLoco/MLCPGQuadruped-v0", postural_signs=(1.0, -1.0))
+    with pytest.raises(ValueError, match=r"postural_signs \(hind knee\)"):
+        gym.make("BioLoco/MLCPGQuadruped-v0", postural_signs=(1.0, -1.0, 1.0, -2.0))
+
+
+def test_the_postural_signs_choose_the_reading_of_eq_16():
+    # The reflex acts only through its signs: all four at 0 is the reflex off, and another reading of them moves the
+    # robot differently on the ramp (reached at 8-10 s).
+    seconds = 15.0
+    off = hill_run(0, postural_reflex=False)
+    zero = mlcpg_run(0, seconds=seconds, terrain="slope", postural_signs=(0.0, 0.0, 0.0, 0.0))[0]
+    default = mlcpg_run(0, seconds=seconds, terrain="slope", postural_signs=EQ16_POSTURAL_SIGNS)[0]
+    knees = mlcpg_run(0, seconds=seconds, terrain="slope", postural_signs=(0.0, 0.0, 1.0, -1.0))[0]
+    steps = len(zero.infos["torso_x"])
+    np.testing.assert_array_equal(zero.infos["torso_x"], off.infos["torso_x"][:steps])
+    np.testing.assert_array_equal(default.infos["torso_x"], hill_run(0).infos["torso_x"][:steps])
+    assert not np.array_equal(default.infos["pitch"], knees.infos["pitch"])
+    assert not np.array_equal(knees.infos["pitch"], zero.infos["pitch"])

@@ -389,6 +389,33 @@ def test_mlcpg_quadruped_matches_the_paper_and_stands_without_warnings(scene):
     assert data.xpos[torso, 2] > 0.2 and sum(data.warning[w].number for w in range(len(data.warning))) == 0
 
 
+@pytest.mark.parametrize(("leg", "eq16_knee_sign"), [("LF", 1.0), ("LH", -1.0)])
+def test_mlcpg_joint_conventions_of_the_postural_readings(leg, eq16_knee_sign):
+    # The joint conventions that the readings of eq. 16 (scripts/mlcpg_reflex_readings.py) rest on: a knee's + flexes
+    # its leg, fore (elbow) and hind (knee) alike, and a hip's + swings its foot forward. With equal links, eq. 16's
+    # knee offsets (fore +k phi, flexing; hind -k phi, extending) and every hip at -k phi / 2 keep each foot straight
+    # under its hip (the "leg length alone" reading).
+    from bioloco_gym.envs.mlcpg_model import robot_xml
+
+    model = load_scene("mlcpg_quadruped", "flat", robot_xml())
+    data = mujoco.MjData(model)
+    hip = model.joint(f"{leg}_hip")
+
+    def foot_from_hip(hip_angle: float, knee_angle: float) -> np.ndarray:
+        data.qpos[:] = model.qpos0
+        data.qpos[hip.qposadr[0]] = hip_angle
+        data.qpos[model.joint(f"{leg}_knee").qposadr[0]] = knee_angle
+        mujoco.mj_kinematics(model, data)
+        return (data.geom(f"{leg}_foot").xpos - data.xanchor[hip.id])[[0, 2]]
+
+    standing = foot_from_hip(0.0, 0.0)
+    assert standing[0] == pytest.approx(0.0, abs=1e-6)
+    assert foot_from_hip(0.0, 0.2)[1] > standing[1] + 0.01  # flexed: the foot nearer the hip
+    assert foot_from_hip(0.1, 0.0)[0] > 0.01  # the hip's +: the foot forward
+    assert foot_from_hip(-0.1, 0.2 * eq16_knee_sign)[0] == pytest.approx(0.0, abs=1e-6)
+    assert foot_from_hip(0.0, 0.2 * eq16_knee_sign)[0] > 0.01  # the knee alone moves the foot forward, fore and hind
+
+
 def test_the_mlcpg_slope_scene_is_the_course_the_body_env_names():
     # scene_slope.xml's boxes and mlcpg_body.SLOPE_COURSE describe one hill: ramp faces at 12 degrees meeting the
     # ground and the plateau at the named x and height.

@@ -35,6 +35,9 @@ each tick; :class:`~bioloco_gym.controllers.sensors.LowPass`); one env step is 5
 
 Arguments (besides the body's): ``feedback`` (False: the sensory inputs of the RG and PF layers are zero; the
 postural reflex is a separate switch), ``postural_reflex`` (False: k_p acts as 0, the paper's Experiment 1),
+``postural_signs`` (the multipliers of k_p phi_pitch on the (fore hip, hind hip, fore knee, hind knee), each in
+[-1, 1]; default ``EQ16_POSTURAL_SIGNS`` = (1, -1, 1, -1), eq. 16 read on this model's joints; the seed gives the
+signs in its own, unpublished joint frames, so other readings are a keyword: model card choice 11),
 ``contact_filter`` (0.3).
 
 Version history: v0, first release.
@@ -51,15 +54,16 @@ from bioloco_gym.controllers.base import ControllerWrapper, ParamSpec, make_stac
 from bioloco_gym.controllers.sensors import LowPass
 from bioloco_gym.envs.mlcpg_body import MLCPGQuadrupedBodyEnv
 from bioloco_gym.neural.mlcpg import (
-    POSTURAL_SIDE,
+    EQ16_POSTURAL_SIGNS,
     MLCPGParams,
     active_pattern,
     initial_state,
     mlcpg_step,
     motor_targets,
+    postural_sides,
     sensory_inputs,
 )
-from bioloco_gym.validation import flag, number_in
+from bioloco_gym.validation import flag, number_in, signed_unit_numbers
 
 
 class MLCPGController(ControllerWrapper):
@@ -83,6 +87,7 @@ class MLCPGController(ControllerWrapper):
         *,
         feedback: bool = True,
         postural_reflex: bool = True,
+        postural_signs: tuple[float, float, float, float] = EQ16_POSTURAL_SIGNS,
         contact_filter: float = 0.3,
     ) -> None:
         if not isinstance(env.unwrapped, MLCPGQuadrupedBodyEnv):
@@ -90,13 +95,24 @@ class MLCPGController(ControllerWrapper):
         self.robot: MLCPGQuadrupedBodyEnv = env.unwrapped
         self.feedback = flag("feedback", feedback)
         self.postural_reflex = flag("postural_reflex", postural_reflex)
+        fore_hip, hind_hip, fore_knee, hind_knee = signed_unit_numbers(
+            "postural_signs", postural_signs, ("fore hip", "hind hip", "fore knee", "hind knee")
+        )
+        self.postural_signs = (fore_hip, hind_hip, fore_knee, hind_knee)
+        self._hip_side, self._knee_side = postural_sides(self.postural_signs)
         self.contact_filter = number_in("contact_filter", contact_filter, 0.0, 1.0, high_open=True)
         self.network = MLCPGParams()
         self._state = initial_state(len(self.robot.leg_names))
         self._contact = LowPass(self.contact_filter, 1.0 - self.contact_filter)
         self._no_input = np.zeros_like(self._state)
         self._ctrl = np.zeros(self.robot.nu)
-        super().__init__(env, feedback=feedback, postural_reflex=postural_reflex, contact_filter=contact_filter)
+        super().__init__(
+            env,
+            feedback=feedback,
+            postural_reflex=postural_reflex,
+            postural_signs=self.postural_signs,
+            contact_filter=contact_filter,
+        )
 
     def reset_controller(self, rng: np.random.Generator) -> None:
         self._state = initial_state(len(self.robot.leg_names))
@@ -127,14 +143,15 @@ class MLCPGController(ControllerWrapper):
         )
         # Eq. 16 with the paper's sign: phi_pitch > 0 walking uphill (nose up); the IMU's pitch is nose down positive.
         pitch_up = -self.robot.inclination[1]
-        offset = (k_p * pitch_up if self.postural_reflex else 0.0) * POSTURAL_SIDE
+        reflex = k_p * pitch_up if self.postural_reflex else 0.0
         hip, knee = motor_targets(
             self._state,
             hip_extensor=hip_e,
             hip_flexor=hip_f,
             knee_extensor=knee_e,
             knee_flexor=knee_f,
-            postural_offset=offset,
+            hip_offset=reflex * self._hip_side,
+            knee_offset=reflex * self._knee_side,
         )
         self._ctrl[0::2] = hip
         self._ctrl[1::2] = knee

@@ -42,8 +42,23 @@ NEIGHBOUR = np.array([1, 0, 3, 2])
 RG_E, RG_F, HIP_EXTENSOR, HIP_FLEXOR, KNEE_EXTENSOR, KNEE_FLEXOR = range(6)
 #: PF weights from (g(E), g(F)), rows in the PF order above.
 _PF_FROM_RG = np.array([[1.0, -1.0], [-1.0, 1.0], [-1.0, 1.0], [1.0, 1.0]])
-#: +1 for the fore legs, -1 for the hind ones (eq. 16: the hind legs take the opposite postural offset).
-POSTURAL_SIDE = np.array([1.0, 1.0, -1.0, -1.0])
+#: Eq. 16's signs on this model's joints, (fore hip, hind hip, fore knee, hind knee): the fore legs take +k_p phi,
+#: the hind ones -k_p phi, on hips whose + swings the foot forward and knees whose + flexes (model card, choice 11).
+EQ16_POSTURAL_SIGNS = (1.0, -1.0, 1.0, -1.0)
+#: 1 for each fore leg, in the order LF, RF, LH, RH.
+_FORE = np.array([1.0, 1.0, 0.0, 0.0])
+
+
+def postural_sides(signs: tuple[float, float, float, float]) -> tuple[np.ndarray, np.ndarray]:
+    """Per-leg multipliers of k_p phi_pitch (eq. 16) for the hips and the knees, each (4,), from ``signs``.
+
+    Args:
+        signs: (fore hip, hind hip, fore knee, hind knee), e.g. :data:`EQ16_POSTURAL_SIGNS`.
+    """
+    fore_hip, hind_hip, fore_knee, hind_knee = signs
+    hip = fore_hip * _FORE + hind_hip * (1.0 - _FORE)
+    knee = fore_knee * _FORE + hind_knee * (1.0 - _FORE)
+    return hip, knee
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -202,7 +217,8 @@ def motor_targets(
     hip_flexor: float,
     knee_extensor: float,
     knee_flexor: float,
-    postural_offset: np.ndarray,
+    hip_offset: np.ndarray,
+    knee_offset: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Hip and knee position targets (rad, 0 = standing) of eqs. 15-16, each (legs,).
 
@@ -212,9 +228,10 @@ def motor_targets(
         hip_flexor: Delta s of the hip flexor motoneuron (rad).
         knee_extensor: Delta s of the knee extensor motoneuron (rad, + flexion).
         knee_flexor: Delta s of the knee flexor motoneuron (rad).
-        postural_offset: (legs,) Delta theta of eq. 16 added to hip and knee (zeros without the reflex).
+        hip_offset: (legs,) Delta theta of eq. 16 on the hips (zeros without the reflex).
+        knee_offset: (legs,) Delta theta of eq. 16 on the knees.
     """
     active = active_pattern(state)
-    hip = hip_extensor * active[:, 0] + hip_flexor * active[:, 1] + postural_offset
-    knee = knee_extensor * active[:, 2] + knee_flexor * active[:, 3] + postural_offset
+    hip = hip_extensor * active[:, 0] + hip_flexor * active[:, 1] + hip_offset
+    knee = knee_extensor * active[:, 2] + knee_flexor * active[:, 3] + knee_offset
     return hip, knee
