@@ -46,7 +46,9 @@ def test_without_sensory_feedback_the_robot_does_not_step():
     strict=True,
     reason="known gap (model card, 'Gap, the slope'): with the postural reflex (k_p 0.4) the robot falls sideways at "
     "the foot of the 12 degree ramp in 4 of 4 seeds (furthest x 1.24-1.27 m; also k_p 0.2 and 0.6), and without it "
-    "it crosses the hill in 4 of 4 (90 s), slowly uphill; the paper: without the reflex it slips, with it it walks",
+    "it crosses the hill in 4 of 4 (90 s), slowly uphill; the paper: without the reflex it slips, with it it walks. "
+    "Of six readings of eq. 16's signs (postural_signs; scripts/mlcpg_reflex_readings.py) two cross and four fall, "
+    "and none is needed, since the robot without the reflex crosses",
 )
 def test_the_postural_reflex_carries_the_robot_over_the_hill():
     with_reflex = [hill_run(s) for s in (0, 1)]
