@@ -357,8 +357,8 @@ def roll_make_up(
         f"{label}, strings at the {design.torso.string_ends}, seed {seed}: "
         f"{'fell' if run.fallen else ('paces' if is_pace(report) else 'no pace')}, cycle {cycle:.3f} s; roll sd "
         f"{roll.std():.1f} deg, strongest at {roll_period_s(run):.2f} s, largest amplitude at the pace cycle "
-        f"{amplitude[pace_band].max() if pace_band.any() else 0.0:.1f} deg and below it "
-        f"{amplitude[slow].max():.1f} deg; feet {feet:.2f} of the weight; extensor phases held past 1.5 x their "
+        f"{np.max(amplitude[pace_band]) if pace_band.any() else 0.0:.1f} deg and below it "
+        f"{np.max(amplitude[slow]):.1f} deg; feet {feet:.2f} of the weight; extensor phases held past 1.5 x their "
         f"median {held:.2f} (longest {longest:.2f} s; foot on the belt in them {held_on_belt:.2f})"
     )
 

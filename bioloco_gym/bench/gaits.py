@@ -10,6 +10,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import multiprocessing
 import statistics
 from collections.abc import Iterable
 from concurrent.futures import ProcessPoolExecutor
@@ -132,7 +133,11 @@ def run_tasks(
         return results
     if workers <= 1:
         return [run_task(t) for t in tqdm(tasks, desc=desc, disable=not progress)]
-    with ProcessPoolExecutor(max_workers=workers) as pool:
+    # Workers start from a fresh interpreter (forkserver; spawn where there is none, on Windows), not a fork of this
+    # one: a caller that has loaded torch, numba or Ray runs threads, and a fork of a threaded process can deadlock
+    # (Python 3.12 warns of it; forkserver is 3.14's default on Linux).
+    method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
+    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(method)) as pool:
         return list(tqdm(pool.map(run_task, tasks), total=len(tasks), desc=desc, disable=not progress))
 
 
