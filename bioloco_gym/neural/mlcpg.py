@@ -17,7 +17,7 @@ hind; the legs are coupled, so a state is one robot's network, vectorised over i
   active when u > 1 (eq. 15), i.e. when its RG phase and its sensory condition hold together.
 * **MN** (eqs. 15-16): each active PF neuron moves its joint's position target by its Delta s (inactive: s_0 = 0,
   the standing posture), plus the postural reflex Delta theta = k_p phi_pitch on the fore hips and knees and minus
-  that on the hind ones.
+  that on the hind ones (:data:`EQ16_POSTURAL_SIGNS`; :func:`postural_sides` takes other readings of those signs).
 
 The network has no rhythm of its own: without sensory input it comes to rest from any start (with the steep
 sigma = 80 of the paper's Figs. 3-4 the uniqueness condition of eq. 6 does not hold, so it may rest in one of several
