@@ -240,15 +240,14 @@ def test_the_compiled_step_follows_the_numpy_step(batch, motor_map, coupled):
 
 
 @pytest.mark.skipif(not two_level_kernel.AVAILABLE, reason="numba is not installed (the 'fast' extra)")
-def test_the_compiled_step_gives_the_numpy_steps_numbers_bit_for_bit_for_the_controllers_four_legs():
+def test_the_compiled_step_gives_the_numpy_steps_numbers_bit_for_bit_for_the_controllers_four_legs(request):
     # The claim behind "the same trajectories bit for bit" (scripts/trajectory_fingerprint.py): the compiled step
     # repeats NumPy's operations, its matmul as BLAS's FMA chain. Only where NumPy's exp is the C library's.
     if not compiled_code_matches_numpy_bit_for_bit():
         if numpy_avx512_levels() and "NPY_DISABLE_CPU_FEATURES" not in os.environ:
             # NumPy's AVX-512 exp and cosh round otherwise than the C library's: hold the claim where NumPy runs
             # its other loops, as it does on a CPU without AVX-512.
-            name = "test_the_compiled_step_gives_the_numpy_steps_numbers_bit_for_bit_for_the_controllers_four_legs"
-            passes_without_numpy_avx512(f"{__file__}::{name}")
+            passes_without_numpy_avx512(request.node.nodeid)
             return
         pytest.skip("NumPy's exp/cosh differ from the C library's on this CPU: the backends agree to rounding only")
     numpy_network, compiled = _stepped_pair((4,), "fill_in", ASYMMETRIC_COUPLING, 3000)

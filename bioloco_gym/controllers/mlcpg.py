@@ -95,10 +95,9 @@ class MLCPGController(ControllerWrapper):
         self.robot: MLCPGQuadrupedBodyEnv = env.unwrapped
         self.feedback = flag("feedback", feedback)
         self.postural_reflex = flag("postural_reflex", postural_reflex)
-        fore_hip, hind_hip, fore_knee, hind_knee = signed_unit_numbers(
+        self.postural_signs = signed_unit_numbers(
             "postural_signs", postural_signs, ("fore hip", "hind hip", "fore knee", "hind knee")
         )
-        self.postural_signs = (fore_hip, hind_hip, fore_knee, hind_knee)
         self._hip_side, self._knee_side = postural_sides(self.postural_signs)
         self.contact_filter = number_in("contact_filter", contact_filter, 0.0, 1.0, high_open=True)
         self.network = MLCPGParams()

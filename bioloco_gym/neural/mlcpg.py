@@ -28,6 +28,7 @@ every step from the sensors.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -49,7 +50,7 @@ EQ16_POSTURAL_SIGNS = (1.0, -1.0, 1.0, -1.0)
 _FORE = np.array([1.0, 1.0, 0.0, 0.0])
 
 
-def postural_sides(signs: tuple[float, float, float, float]) -> tuple[np.ndarray, np.ndarray]:
+def postural_sides(signs: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
     """Per-leg multipliers of k_p phi_pitch (eq. 16) for the hips and the knees, each (4,), from ``signs``.
 
     Args:
