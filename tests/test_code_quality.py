@@ -111,3 +111,24 @@ def test_the_readmes_section_links_point_at_its_headings():
     links = set(re.findall(r"\]\(#([^)]+)\)", text))
     assert len(links) >= 10  # the contents line is there
     assert links <= slugs, links - slugs
+
+
+def _headings_slugs(path: Path) -> set[str]:
+    return {_github_slug(line.lstrip("#")) for line in path.read_text().splitlines() if line.startswith("#")}
+
+
+def test_the_documents_links_point_at_files_and_headings():
+    # The README sends readers to docs/ for the research notes and the full benchmark record, and those pages send
+    # them back; a moved file, a renamed heading or a figure left behind must not leave a dead link.
+    documents = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+    assert len(documents) >= 4  # the README and its three notes pages
+    checked = 0
+    for document in documents:
+        for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", document.read_text()):
+            if target.startswith(("http://", "https://")):
+                continue
+            assert (document.parent / target).exists(), f"{document.name} links to {target}, which is not there"
+            checked += 1
+        for target, anchor in re.findall(r"\]\(([^)#\s]+\.md)#([^)]+)\)", document.read_text()):
+            assert anchor in _headings_slugs(document.parent / target), f"{document.name}: {target}#{anchor}"
+    assert checked >= 10  # the figures and the notes pages are found at all

@@ -13,7 +13,10 @@ from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic, ubot
 from bioloco_gym.claims.runs import furthest_x
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
-README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+ROOT = Path(__file__).resolve().parents[1]
+README = (ROOT / "README.md").read_text()
+#: The DACBOT research notes, where the table of levers tried for the belt change lives (linked from the README).
+DACBOT_NOTES = (ROOT / "docs" / "dacbot.md").read_text()
 #: The README's order of the orientations: elbow / knee / outward / inward.
 ORIENTATIONS = ("all_elbow", "all_knee", "outward", "inward")
 
@@ -63,17 +66,19 @@ def test_dacbot_stepping_and_belt_change():
 
 
 def test_dacbot_lever_table_sensor_lag_row():
-    # One row of the README's table of levers tried for the belt change, as scripts/dacbot_diagnosis.py prints it
-    # (reflex alone, 30-50 s on each belt): a stale row (the model or network moved) fails here.
+    # One row of the table of levers tried for the belt change (docs/dacbot.md, the README's DACBOT notes), as
+    # scripts/dacbot_diagnosis.py prints it (reflex alone, 30-50 s on each belt): a stale row (the model or network
+    # moved) fails here.
     def cadences(**kwargs: float) -> str:
         return " / ".join(f"{dacbot.stepping_hz(dacbot.reflex_belt_gait(b, **kwargs)):.3f}" for b in (0.21, 0.29, 0.37))
 
-    _in_readme(f"| none: the model card body | — | {cadences()} |")
+    baseline = f"| none: the model card body | — | {cadences()} |"
+    assert baseline in DACBOT_NOTES, f"docs/dacbot.md should say {baseline!r}"
     lag = [cadences(sensor_filter=w) for w in (0.55, 0.3, 0.0)]
-    row = next(line for line in README.splitlines() if line.startswith("| less sensor lag"))
+    row = next(line for line in DACBOT_NOTES.splitlines() if line.startswith("| less sensor lag"))
     # Without the filter (w_r 0) the gait is the row's most irregular: NumPy's AVX-512 kernels, which it picks at run
     # time on CPUs that have them, move its cadence by a step in 20 s, so the row gives both kinds of CPU's values.
-    assert f"| {lag[0]}; {lag[1]}; " in row and lag[2] in row, f"the README's sensor-lag row should say {lag} ({row})"
+    assert f"| {lag[0]}; {lag[1]}; " in row and lag[2] in row, f"docs/dacbot.md's lag row should say {lag} ({row})"
 
 
 def test_dacbot_speed_slip_and_weighted_shank():
