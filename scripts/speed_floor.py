@@ -1,4 +1,4 @@
-"""How fast a Python env on Lilibot's model can be: python scripts/speed_floor.py (about 30 seconds).
+"""How fast a Python env on Lilibot's model can be: python scripts/speed_floor.py (a few seconds).
 
 Issue 2 set a target of 0.9 for ``bioloco bench speed``'s ratio (env physics steps per second against a bare
 ``mj_step`` loop on the same model); ``BioLoco/Lilibot-v0`` reads ~0.5. This script measures the ceiling of that
