@@ -1,7 +1,8 @@
 """The README's headline numbers are the simulation's: each is measured here and must appear in the README as written.
 
 A change that moves a claim's number (a model, a preset, a neural default) fails here until the README is updated
-from ``bioloco claims <robot>``. The runs are the claims tests' (``bioloco_gym.claims``), cached within a worker.
+from ``bioloco claims <robot>``. The runs are the claims tests' (``bioloco_gym.claims``), cached within a worker. Two
+rows of the DACBOT research notes (``docs/dacbot.md``, linked from the README's DACBOT part) are checked the same way.
 """
 
 from pathlib import Path
