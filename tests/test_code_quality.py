@@ -105,16 +105,15 @@ def _github_slug(heading: str) -> str:
     return re.sub(r"[^\w\- ]", "", heading.strip().lower()).replace(" ", "-")
 
 
-def test_the_readmes_section_links_point_at_its_headings():
-    text = (ROOT / "README.md").read_text()
-    slugs = {_github_slug(line.lstrip("#")) for line in text.splitlines() if line.startswith("#")}
-    links = set(re.findall(r"\]\(#([^)]+)\)", text))
-    assert len(links) >= 10  # the contents line is there
-    assert links <= slugs, links - slugs
-
-
-def _headings_slugs(path: Path) -> set[str]:
+def _heading_slugs(path: Path) -> set[str]:
+    """The anchors of a Markdown file's headings."""
     return {_github_slug(line.lstrip("#")) for line in path.read_text().splitlines() if line.startswith("#")}
+
+
+def test_the_readmes_section_links_point_at_its_headings():
+    links = set(re.findall(r"\]\(#([^)]+)\)", (ROOT / "README.md").read_text()))
+    assert len(links) >= 10  # the contents line is there
+    assert links <= _heading_slugs(ROOT / "README.md"), links - _heading_slugs(ROOT / "README.md")
 
 
 def test_the_documents_links_point_at_files_and_headings():
@@ -124,11 +123,12 @@ def test_the_documents_links_point_at_files_and_headings():
     assert len(documents) >= 4  # the README and its three notes pages
     checked = 0
     for document in documents:
-        for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", document.read_text()):
+        text = document.read_text()
+        for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", text):
             if target.startswith(("http://", "https://")):
                 continue
             assert (document.parent / target).exists(), f"{document.name} links to {target}, which is not there"
             checked += 1
-        for target, anchor in re.findall(r"\]\(([^)#\s]+\.md)#([^)]+)\)", document.read_text()):
-            assert anchor in _headings_slugs(document.parent / target), f"{document.name}: {target}#{anchor}"
+        for target, anchor in re.findall(r"\]\(([^)#\s]+\.md)#([^)]+)\)", text):
+            assert anchor in _heading_slugs(document.parent / target), f"{document.name}: {target}#{anchor}"
     assert checked >= 10  # the figures and the notes pages are found at all
