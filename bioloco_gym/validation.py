@@ -57,6 +57,15 @@ def finite_number(name: str, value: object, requirement: str = "") -> float:
     return number
 
 
+def _range_text(low: float, high: float, low_open: bool = False, high_open: bool = False) -> str:
+    """The range of :func:`number_in` as its messages write it: ">= 0", "< 1", "in [-1, 1]"."""
+    if math.isinf(high):
+        return f"{'>' if low_open else '>='} {low:g}"
+    if math.isinf(low):
+        return f"{'<' if high_open else '<='} {high:g}"
+    return f"in {'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
+
+
 def number_in(
     name: str,
     value: object,
@@ -76,12 +85,7 @@ def number_in(
         low_open: Exclude ``low`` itself.
         high_open: Exclude ``high`` itself.
     """
-    if math.isinf(high):
-        requirement = f"{'>' if low_open else '>='} {low:g}"
-    elif math.isinf(low):
-        requirement = f"{'<' if high_open else '<='} {high:g}"
-    else:
-        requirement = f"in {'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
+    requirement = _range_text(low, high, low_open, high_open)
     number = finite_number(name, value, requirement)
     above = number > low if low_open else number >= low
     below = number < high if high_open else number <= high
@@ -112,6 +116,28 @@ def non_negative(name: str, value: object) -> float:
     return number_in(name, value, 0.0)
 
 
+def numbers_in(
+    name: str, value: object, parts: Sequence[str], low: float = -math.inf, high: float = math.inf
+) -> tuple[float, ...]:
+    """``value`` as one float in [low, high] per name in ``parts``, or a ``ValueError`` naming what is wrong.
+
+    A wrong count names the parts in order; a number out of range names its part.
+
+    Args:
+        name: The argument's name, as the user typed it.
+        value: What the user passed.
+        parts: What each number is, in order (named in the messages).
+        low: Lower bound (included); -inf for none.
+        high: Upper bound (included); inf for none.
+    """
+    if isinstance(value, str) or not isinstance(value, Iterable) or len(numbers := list(value)) != len(parts):
+        raise ValueError(
+            f"{name} must be a sequence of {len(parts)} finite numbers {_range_text(low, high)} ({', '.join(parts)}), "
+            f"got {value!r}"
+        )
+    return tuple(number_in(f"{name} ({part})", v, low, high) for part, v in zip(parts, numbers, strict=True))
+
+
 def non_negative_pair(name: str, value: object) -> tuple[float, float]:
     """``value`` as a (left, right) pair of floats, or a ``ValueError`` unless it is two finite numbers >= 0.
 
@@ -119,23 +145,8 @@ def non_negative_pair(name: str, value: object) -> tuple[float, float]:
         name: The argument's name, as the user typed it.
         value: What the user passed.
     """
-    if isinstance(value, str) or not isinstance(value, Iterable) or len(pair := list(value)) != 2:
-        raise ValueError(f"{name} must be a (left, right) pair of finite numbers >= 0, got {value!r}")
-    left, right = (non_negative(f"{name} ({side})", v) for side, v in zip(("left", "right"), pair, strict=True))
+    left, right = numbers_in(name, value, ("left", "right"), 0.0)
     return left, right
-
-
-def signed_unit_numbers(name: str, value: object, parts: Sequence[str]) -> tuple[float, ...]:
-    """``value`` as one float in [-1, 1] per name in ``parts``, or a ``ValueError`` naming the parts in order.
-
-    Args:
-        name: The argument's name, as the user typed it.
-        value: What the user passed.
-        parts: What each number multiplies, in order (named in the message).
-    """
-    if isinstance(value, str) or not isinstance(value, Iterable) or len(numbers := list(value)) != len(parts):
-        raise ValueError(f"{name} must be {len(parts)} numbers in [-1, 1] ({', '.join(parts)}), got {value!r}")
-    return tuple(number_in(f"{name} ({part})", v, -1.0, 1.0) for part, v in zip(parts, numbers, strict=True))
 
 
 def keyframes(name: str, value: object, columns: Sequence[str], *, strictly_rising: bool) -> np.ndarray:

@@ -12,6 +12,7 @@ from bioloco_gym.validation import (
     keyframes,
     non_negative,
     non_negative_pair,
+    numbers_in,
     require_choice,
 )
 
@@ -71,6 +72,14 @@ def test_non_negative_pair_names_the_side_at_fault():
             non_negative_pair("added_mass", bad)
     with pytest.raises(ValueError, match=r"added_mass \(right\) must be a finite number >= 0"):
         non_negative_pair("added_mass", (0.0, -0.1))
+
+
+def test_numbers_in_names_the_parts_and_the_part_at_fault():
+    assert numbers_in("signs", (1, -0.5), ("hip", "knee"), -1.0, 1.0) == (1.0, -0.5)
+    with pytest.raises(ValueError, match=r"signs must be a sequence of 2 finite numbers in \[-1, 1\] \(hip, knee\)"):
+        numbers_in("signs", (1.0,), ("hip", "knee"), -1.0, 1.0)
+    with pytest.raises(ValueError, match=r"signs \(knee\) must be a finite number in \[-1, 1\]"):
+        numbers_in("signs", (1.0, 1.5), ("hip", "knee"), -1.0, 1.0)
 
 
 def test_keyframes_checks_layout_finiteness_and_time_order():

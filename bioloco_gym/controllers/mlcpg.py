@@ -63,7 +63,7 @@ from bioloco_gym.neural.mlcpg import (
     postural_sides,
     sensory_inputs,
 )
-from bioloco_gym.validation import flag, number_in, signed_unit_numbers
+from bioloco_gym.validation import flag, number_in, numbers_in
 
 
 class MLCPGController(ControllerWrapper):
@@ -95,8 +95,8 @@ class MLCPGController(ControllerWrapper):
         self.robot: MLCPGQuadrupedBodyEnv = env.unwrapped
         self.feedback = flag("feedback", feedback)
         self.postural_reflex = flag("postural_reflex", postural_reflex)
-        self.postural_signs = signed_unit_numbers(
-            "postural_signs", postural_signs, ("fore hip", "hind hip", "fore knee", "hind knee")
+        self.postural_signs = numbers_in(
+            "postural_signs", postural_signs, ("fore hip", "hind hip", "fore knee", "hind knee"), -1.0, 1.0
         )
         self._hip_side, self._knee_side = postural_sides(self.postural_signs)
         self.contact_filter = number_in("contact_filter", contact_filter, 0.0, 1.0, high_open=True)
