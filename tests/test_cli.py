@@ -176,10 +176,10 @@ def test_bench_speed_tiny_writes_valid_json(tmp_path):
     assert {r["env_id"] for r in results} == {*CONTROLLER_ENVS, *BODY_ENVS}
     assert all(r["ratio"] > 0 and set(r["vector"]) == {"1", "2"} for r in results)
     assert all(r["physics_us_per_env_step"] > 0 and np.isfinite(r["rest_us_per_env_step"]) for r in results)
-    # Which CPG step ran is part of the result: the pneumatic controller's cost depends on it.
-    from bioloco_gym.neural import two_level_kernel
+    # Which steps ran is part of the result: the pneumatic and ML-CPG controllers' cost depends on it.
+    from bioloco_gym import compiled
 
-    assert {r["two_level_cpg_step"].split()[0] for r in results} == {"numba" if two_level_kernel.AVAILABLE else "numpy"}
+    assert {r["compiled_steps"].split()[0] for r in results} == {"numba" if compiled.AVAILABLE else "numpy"}
 
 
 def test_render_cli_writes_one_second_video(tmp_path):

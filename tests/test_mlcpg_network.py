@@ -1,8 +1,11 @@
 """The ML-CPG quadruped's network (seed 001): the Hopfield neuron of eqs. 2 and 4-6 and the layers of eqs. 11-16."""
 
+import gymnasium as gym
 import numpy as np
 import pytest
 
+import bioloco_gym
+from bioloco_gym.neural import mlcpg_kernel
 from bioloco_gym.neural.hopfield import (
     ONE_JOINT_WEIGHTS,
     activation,
@@ -26,6 +29,9 @@ from bioloco_gym.neural.mlcpg import (
 
 PARAMS = MLCPGParams()
 WEIGHTS = {"partner_weight": 0.617, "neighbour_weight": 0.955}
+#: The Euler loops this install has: NumPy's, and numba's compiled one with the ``fast`` extra.
+INSTALLED_BACKENDS = ["numpy"] + (["numba"] if mlcpg_kernel.AVAILABLE else [])
+NEEDS_NUMBA = pytest.mark.skipif(not mlcpg_kernel.AVAILABLE, reason="numba is not installed (the 'fast' extra)")
 
 
 def test_the_papers_one_joint_network_has_mu_max_two_and_one_equilibrium_below_its_bound():
@@ -81,15 +87,67 @@ def test_the_stance_group_lifts_off_once_the_other_group_has_landed_behind_it():
     np.testing.assert_array_equal(active_pattern(state)[:, KNEE_FLEXOR - 2], [True, False, False, True])
 
 
-def test_the_network_step_is_pure_and_takes_one_robots_four_legs():
+@pytest.mark.parametrize("backend", INSTALLED_BACKENDS)
+def test_the_network_step_is_pure_and_takes_one_robots_four_legs(backend):
     state = np.random.default_rng(1).uniform(-1, 1, (4, 6))
     inputs = np.full((4, 6), 0.5)
-    before = state.copy()
-    out = mlcpg_step(state, PARAMS, inputs, duration=0.01, **WEIGHTS)
+    before, inputs_before = state.copy(), inputs.copy()
+    out = mlcpg_step(state, PARAMS, inputs, duration=0.01, backend=backend, **WEIGHTS)
     np.testing.assert_array_equal(state, before)
+    np.testing.assert_array_equal(inputs, inputs_before)
     assert out.shape == (4, 6) and not np.array_equal(out, state)
     with pytest.raises(ValueError, match="4 legs"):
-        mlcpg_step(np.zeros((2, 6)), PARAMS, np.zeros((2, 6)), duration=0.01, **WEIGHTS)
+        mlcpg_step(np.zeros((2, 6)), PARAMS, np.zeros((2, 6)), duration=0.01, backend=backend, **WEIGHTS)
+
+
+def test_the_network_step_names_its_backends_and_falls_back_to_numpy_without_numba(monkeypatch):
+    state, inputs = np.zeros((4, 6)), np.full((4, 6), 0.5)
+    with pytest.raises(ValueError, match="auto.*numpy.*numba"):
+        mlcpg_step(state, PARAMS, inputs, duration=0.01, backend="cython", **WEIGHTS)
+    expected = mlcpg_step(state, PARAMS, inputs, duration=0.01, backend="numpy", **WEIGHTS)
+    monkeypatch.setattr(mlcpg_kernel, "AVAILABLE", False)
+    with pytest.raises(ValueError, match="fast"):
+        mlcpg_step(state, PARAMS, inputs, duration=0.01, backend="numba", **WEIGHTS)
+    np.testing.assert_array_equal(mlcpg_step(state, PARAMS, inputs, duration=0.01, **WEIGHTS), expected)
+
+
+@NEEDS_NUMBA
+def test_the_compiled_loop_follows_the_numpy_loop_over_a_long_run():
+    # 20 s of network time from rest, the inputs switched every 0.2 s at random as a walking robot's sensors switch
+    # them: the two loops agree to rounding (BLAS and NumPy's tanh round differently from the compiled sums and the C
+    # library's tanh), and never disagree on which PF neuron is active, the one thing the motoneurons read (eq. 15).
+    rng = np.random.default_rng(3)
+    numpy_state = compiled_state = np.zeros((4, 6))
+    crossings = 0
+    for tick in range(2000):
+        if tick % 20 == 0:
+            inputs = np.where(rng.uniform(size=(4, 6)) > 0.5, 0.99, 0.01)
+            before = active_pattern(numpy_state)
+        numpy_state = mlcpg_step(numpy_state, PARAMS, inputs, duration=0.01, backend="numpy", **WEIGHTS)
+        compiled_state = mlcpg_step(compiled_state, PARAMS, inputs, duration=0.01, backend="numba", **WEIGHTS)
+        np.testing.assert_allclose(compiled_state, numpy_state, rtol=0, atol=1e-8)
+        np.testing.assert_array_equal(active_pattern(compiled_state), active_pattern(numpy_state))
+        crossings += int((active_pattern(numpy_state) != before).sum()) if tick % 20 == 19 else 0
+    assert crossings > 100  # the run switches PF neurons on and off, so the last assertion is a real one
+
+
+@NEEDS_NUMBA
+def test_the_robot_walks_the_same_steps_on_either_loop(monkeypatch):
+    # The compiled loop is a speed-up only: 10 s of the hand-tuned trot on flat ground, the body's state bit for bit
+    # the same at every step (the motoneurons read thresholds, which rounding does not move the potentials across).
+    def body_states() -> np.ndarray:
+        env = gym.make("BioLoco/MLCPGQuadruped-v0")
+        policy = bioloco_gym.hand_tuned(env)
+        obs, _ = env.reset(seed=1)
+        states = []
+        for _ in range(200):
+            obs, *_ = env.step(policy.predict(obs)[0])
+            states.append(env.unwrapped.data.qpos.copy())
+        return np.array(states)
+
+    compiled = body_states()
+    monkeypatch.setattr(mlcpg_kernel, "AVAILABLE", False)
+    np.testing.assert_array_equal(compiled, body_states())
 
 
 def test_network_parameters_refuse_unphysical_values():
@@ -99,15 +157,16 @@ def test_network_parameters_refuse_unphysical_values():
         MLCPGParams(sigma=0.0)
 
 
-def test_the_fused_network_step_is_eq_2_by_euler():
+@pytest.mark.parametrize("backend", INSTALLED_BACKENDS)
+def test_the_fused_network_step_is_eq_2_by_euler(backend):
     # mlcpg_step writes eq. 2's Euler step for all 24 neurons as y (1 - dt / (tau R)) + A tanh(2 sigma y) + b; it must
-    # be the plain step, T g(y) + I with the network's weights, to rounding.
+    # be the plain step, T g(y) + I with the network's weights, to rounding (either loop).
     rng = np.random.default_rng(2)
     weights = network_weights(4, **WEIGHTS)
     damping = np.tile([PARAMS.rg_damping] * 2 + [PARAMS.pf_damping] * 4, 4)
     for _ in range(3):
         state, inputs = rng.uniform(-2, 2, (4, 6)), rng.uniform(0, 1, (4, 6))
-        fused = mlcpg_step(state, PARAMS, inputs, duration=0.01, **WEIGHTS)
+        fused = mlcpg_step(state, PARAMS, inputs, duration=0.01, backend=backend, **WEIGHTS)
         drive = inputs.copy()
         drive[:, :2] *= PARAMS.contact_gain
         y = state.ravel()

@@ -141,16 +141,16 @@ def env_speed(
     return result
 
 
-def two_level_cpg_step() -> str:
-    """Whether the pneumatic quadruped's per-tick paths (its CPG step, its muscles' tick) run compiled here.
+def compiled_steps() -> str:
+    """Whether the compiled per-tick paths run here (:mod:`bioloco_gym.compiled`): numba's version, or NumPy.
 
-    numba's version where they do (:mod:`bioloco_gym.compiled`), else NumPy. Part of every speed result: the
-    pneumatic controller's cost differs about fivefold between the two.
+    They are the pneumatic quadruped's CPG step and muscle tick and the ML-CPG quadruped's Euler loop; part of every
+    speed result, since those controllers' cost differs two- to fivefold between the two.
     """
     from bioloco_gym import compiled
 
     if not compiled.AVAILABLE:
-        return "numpy (pip install 'bioloco_gym[fast]' for the compiled step)"
+        return "numpy (pip install 'bioloco_gym[fast]' for the compiled steps)"
     import numba
 
     return f"numba {numba.__version__} (compiled)"
@@ -163,8 +163,8 @@ def bench_speed(
     from bioloco_gym.registration import BODY_ENVS, CONTROLLER_ENVS
 
     env_ids = env_ids or [*CONTROLLER_ENVS, *BODY_ENVS]
-    cpg_step = two_level_cpg_step()
-    results = [{**env_speed(e, **kwargs), "two_level_cpg_step": cpg_step} for e in env_ids]
+    steps = compiled_steps()
+    results = [{**env_speed(e, **kwargs), "compiled_steps": steps} for e in env_ids]
     header = (
         f"{'env':32s} {'env steps/s':>12s} {'physics/s':>11s} {'raw mj_step/s':>14s} {'ratio':>6s} "
         f"{'ctrl us/step':>12s} {'physics us':>10s} {'rest us':>9s}  vec (env steps/s)"
@@ -179,7 +179,7 @@ def bench_speed(
             f"{r['raw_mj_step_per_s']:14.0f} {r['ratio']:6.2f} {ctrl:>12s} {r['physics_us_per_env_step']:10.0f} "
             f"{r['rest_us_per_env_step']:9.0f}  {vec}"
         )
-    print(f"two-level CPG step (the pneumatic quadruped's controller): {cpg_step}")
+    print(f"compiled steps (the pneumatic and ML-CPG quadrupeds' controllers): {steps}")
     if out is not None:
         Path(out).parent.mkdir(parents=True, exist_ok=True)
         Path(out).write_text(json.dumps(results, indent=1))

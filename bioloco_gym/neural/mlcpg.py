@@ -34,6 +34,8 @@ from functools import lru_cache
 
 import numpy as np
 
+from bioloco_gym.compiled import use_compiled
+from bioloco_gym.neural import mlcpg_kernel
 from bioloco_gym.neural.hopfield import feedback_input
 
 #: The diagonal partner of each leg (LF-RH, RF-LH) and the other leg of its girdle, in the order LF, RF, LH, RH.
@@ -155,13 +157,15 @@ def mlcpg_step(
     partner_weight: float,
     neighbour_weight: float,
     duration: float,
+    backend: str = "auto",
 ) -> np.ndarray:
     """Integrate the RG and PF layers for ``duration`` seconds with the inputs held; returns the new state.
 
     Eq. 2 for every neuron at once, explicit Euler at ``params.dt``. With g(y) = (1 + tanh(2 sigma y)) / 2, one step
     y + (dt / tau) (-y / R + T g(y) + I) is y (1 - dt / (tau R)) + A tanh(2 sigma y) + b with A = dt T / (2 tau) and
     b = dt (T 1 / 2 + I) / tau, which the loop computes in six array operations (the per-call cost of numpy, not
-    arithmetic, is what a step of 24 neurons costs).
+    arithmetic, is what a step of 24 neurons costs), or, compiled, in one call for the whole duration
+    (:mod:`bioloco_gym.neural.mlcpg_kernel`: the same operations, equal to rounding).
 
     Args:
         state: (legs, 6) potentials (columns :data:`RG_E` ... :data:`KNEE_FLEXOR`); not modified.
@@ -170,15 +174,21 @@ def mlcpg_step(
         partner_weight: Excitation of E by the group partner's E.
         neighbour_weight: Inhibition of E and F by the girdle neighbour's E and F.
         duration: Seconds to integrate (a whole number of ``params.dt``).
+        backend: A key of :data:`bioloco_gym.compiled.STEP_BACKENDS`; ``"auto"`` runs the compiled loop where numba
+            is installed.
     """
     if state.shape != (len(PARTNER), 6) or inputs.shape != state.shape:
         raise ValueError(f"state and inputs must be (4 legs, 6 neurons), got {state.shape} and {inputs.shape}")
     gain, decay, half_sums, input_scale = _step_constants(len(state), partner_weight, neighbour_weight, params)
     offset = half_sums + input_scale * inputs.ravel()
     slope = 2.0 * params.sigma
+    steps = max(1, round(duration / params.dt))
     y = state.ravel().copy()
     squashed, coupled = np.empty_like(y), np.empty_like(y)
-    for _ in range(max(1, round(duration / params.dt))):
+    if use_compiled(backend, mlcpg_kernel.AVAILABLE):
+        mlcpg_kernel.integrate(y, gain, decay, offset, slope, steps, squashed)
+        return y.reshape(state.shape)
+    for _ in range(steps):
         np.multiply(y, slope, out=squashed)
         np.tanh(squashed, out=squashed)
         np.matmul(gain, squashed, out=coupled)

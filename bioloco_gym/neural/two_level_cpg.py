@@ -33,6 +33,7 @@ from typing import Any
 
 import numpy as np
 
+from bioloco_gym.compiled import STEP_BACKENDS, use_compiled
 from bioloco_gym.neural import two_level_kernel
 from bioloco_gym.validation import require_choice
 
@@ -102,7 +103,7 @@ TRANSITION_TAU_H = 40.0
 TRANSITION_G_NAP = 3.5
 #: How :class:`TwoLevelNetwork` steps: ``"auto"`` (numba's compiled step where numba is installed, else NumPy's),
 #: ``"numpy"``, ``"numba"`` (:mod:`bioloco_gym.neural.two_level_kernel`; the same numbers, see there).
-BACKENDS = ("auto", "numpy", "numba")
+BACKENDS = STEP_BACKENDS
 #: Which values above are not in the public record.
 FILL_IN = ("PF_Lo/PF_Td wiring, drive and tau_h", "In_Td/In_Lo", "motoneuron map weights")
 
@@ -307,11 +308,8 @@ class TwoLevelNetwork:
         *,
         backend: str = "auto",
     ) -> None:
-        require_choice("backend", backend, BACKENDS)
-        if backend == "numba" and not two_level_kernel.AVAILABLE:
-            raise ValueError('backend="numba" needs numba: pip install "bioloco_gym[fast]" (or backend="numpy")')
+        self._compiled = use_compiled(backend, two_level_kernel.AVAILABLE)
         self.backend = backend
-        self._compiled = backend == "numba" or (backend == "auto" and two_level_kernel.AVAILABLE)
         self._batch = batch
         shape = batch + (len(NEURONS),)
         #: Broadcast shape of a per-row, per-neuron constant against a stacked (rows, *batch, 16) buffer.
