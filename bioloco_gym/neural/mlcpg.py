@@ -103,6 +103,29 @@ def initial_state(n_legs: int = 4) -> np.ndarray:
     return np.zeros((n_legs, 6))
 
 
+def _input_slots() -> np.ndarray:
+    """(4, 6, 3) index of each soft AND's signals into :func:`sensory_inputs`' signal vector (see there)."""
+    legs = np.arange(len(PARTNER))
+    loaded, unloaded, forward, back, unused = legs, 4 + legs, 8 + legs, 12 + legs, 16
+    slots = np.full((len(legs), 6, 3), unused)
+    slots[:, RG_E, 0] = loaded
+    slots[:, RG_F, 0] = unloaded
+    slots[:, HIP_EXTENSOR, :2] = np.stack([loaded, loaded[PARTNER]], axis=1)
+    other_group = np.stack([loaded[NEIGHBOUR], loaded[PARTNER[NEIGHBOUR]]], axis=1)
+    slots[:, HIP_FLEXOR, :2] = other_group
+    slots[:, KNEE_EXTENSOR, 0] = forward
+    slots[:, KNEE_FLEXOR, :2] = other_group
+    slots[:, KNEE_FLEXOR, 2] = back
+    slots.setflags(write=False)
+    return slots
+
+
+#: Which signal each of the three slots of each neuron's soft AND reads (eqs. 13-14): own foot loaded (RG-E, hip
+#: extensor), unloaded (RG-F), the partner's foot loaded (hip extensor), the other group's feet loaded (hip flexor,
+#: knee flexor), the group's hips forward of Theta_h (knee extensor) or not yet (knee flexor), or nothing.
+_INPUT_SLOTS = _input_slots()
+
+
 def sensory_inputs(
     contact: np.ndarray,
     hip: np.ndarray,
@@ -112,23 +135,18 @@ def sensory_inputs(
     hip_threshold: float,
 ) -> np.ndarray:
     """(legs, 6) feedback inputs I of eqs. 13-14 from the foot forces (N) and hip angles (rad, + forward)."""
-    # One soft AND per neuron over up to three signals, each margin already times its slope; an unused slot holds
-    # +inf, whose term exp(-inf) = 0 drops out of the gate's sum.
+    # One soft AND per neuron over up to three signals, each margin already times its slope, gathered from one
+    # vector (loaded, unloaded, forward, back per leg, then +inf for an unused slot, whose term exp(-inf) = 0 drops
+    # out of the gate's sum): one gather instead of an assignment per connection, a control tick's inner loop.
     loaded = params.contact_slope * (contact - contact_threshold)
     group_hips = 0.5 * (hip + hip[PARTNER])  # a group lands together: its knees follow its mean hip angle
     forward = params.hip_slope * (group_hips - hip_threshold)
-    margins = np.full((len(contact), 6, 3), np.inf)
-    margins[:, RG_E, 0] = loaded
-    margins[:, RG_F, 0] = -loaded
-    margins[:, HIP_EXTENSOR, 0] = loaded
-    margins[:, HIP_EXTENSOR, 1] = loaded[PARTNER]
-    other_group = margins[:, HIP_FLEXOR, :2]
-    other_group[:, 0] = loaded[NEIGHBOUR]
-    other_group[:, 1] = loaded[PARTNER[NEIGHBOUR]]
-    margins[:, KNEE_EXTENSOR, 0] = forward
-    margins[:, KNEE_FLEXOR, :2] = other_group
-    margins[:, KNEE_FLEXOR, 2] = -forward
-    return feedback_input(margins, 1.0)
+    signals = np.concatenate((loaded, -loaded, forward, -forward, _UNUSED))
+    return feedback_input(signals[_INPUT_SLOTS], 1.0)
+
+
+#: The signal of an unused slot of :data:`_INPUT_SLOTS`.
+_UNUSED = np.array([np.inf])
 
 
 def network_weights(n_legs: int, partner_weight: float, neighbour_weight: float) -> np.ndarray:
