@@ -6,7 +6,8 @@ much of the weight the legs can hold with every valve held open at one duty (ten
 how the stance muscles move each foot (quasi-statically), in which neural phase each foot is on the belt, the mean
 joint angles per neural phase, each foot's loop in the torso frame per tenth of its CPG's cycle (suspended and on
 the belt; ninth session), the motoneuron outputs per phase of the neural model alone, the torso's bounce on its
-strings, how often the joints sit on their stops, and whether the leg-load estimate tracks the foot force. Records
+strings and its own roll (kicked, with every valve held; thirty-fifth session), how often the joints sit on their
+stops, and whether the leg-load estimate tracks the foot force. Records
 every 2 ms control tick of a 20 s run without feedback on the 1.0 m/s belt (the paper's pronk condition) and of one
 with feedback on the 0.75 m/s belt, and uses their last 10 s. Then where the load falls in the neural cycle (how
 much of each RG-E phase the stance gate of eq. A5 is open, the foot force per RG phase), how far each joint lags its
@@ -124,6 +125,54 @@ def record_ticks(
 
 #: The control tick (s) at which record_ticks samples (the robot's 2 ms sampling).
 TICK_S = 0.002
+
+
+def free_roll(
+    duty: float,
+    belt_speed: float,
+    kick_rad_s: float = 0.5,
+    seconds: float = 4.0,
+    design: PneumaticDesign | None = None,
+) -> tuple[float | None, float, float]:
+    """The body's own roll, with no controller: every valve held at ``duty``, 2 s to settle on the belt, then the
+    torso's roll rate kicked by ``kick_rad_s``.
+
+    Returns the roll's period (s, twice the mean time between its sign changes; None if it does not swing back), its
+    largest excursion (deg) and how much of that is left in the last second. A body whose roll swings at a period of
+    its own is what the seed's account of the strong network's failure needs ("not able to synchronize ... with the
+    roll body oscillation").
+    """
+    env = gym.make("BioLoco/PneumaticQuadrupedBody-v0", belt_speed=belt_speed, design=design or PneumaticDesign())
+    body = env.unwrapped
+    assert isinstance(body, PneumaticQuadrupedBodyEnv)
+    env.reset(seed=0)
+    action = np.full(body.nu, 2.0 * duty - 1.0, dtype=np.float32)  # duty = (a + 1) / 2, one per muscle
+    for _ in range(int(2.0 / body.dt)):
+        env.step(action)
+    level = roll_angle(body.data.qpos[3:7])
+    body.data.qvel[3] += kick_rad_s  # the free joint's angular velocity about the torso's x axis
+    roll: list[float] = []
+    tick = body.tick
+
+    def recorded(ctrl: np.ndarray) -> None:
+        tick(ctrl)
+        roll.append(roll_angle(body.data.qpos[3:7]) - level)
+
+    body.tick = recorded  # type: ignore[method-assign]  # an instance attribute, for this run only
+    for _ in range(int(seconds / body.dt)):
+        env.step(action)
+    env.close()
+    angle = np.degrees(roll)
+    largest = float(np.abs(angle).max())
+    changes = np.flatnonzero(np.diff(np.sign(angle)) != 0)
+    period = 2.0 * float(np.diff(changes).mean()) * TICK_S if len(changes) > 2 else None
+    return period, largest, float(np.abs(angle[-int(1.0 / TICK_S) :]).max() / largest)
+
+
+def roll_angle(quat: np.ndarray) -> float:
+    """Roll (rad) of a (w, x, y, z) orientation about its x axis."""
+    w, x, y, z = quat
+    return float(np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)))
 
 
 def motoneurons_alone(drive: float = 1.9) -> None:
@@ -338,6 +387,12 @@ def main() -> None:
         f"torso centre between {height.min():.3f} and {height.max():.3f} m (standing {standing_torso_height():.3f} m); "
         f"heave frequency on the strings {float(run['heave_hz']):.2f} Hz against the CPG's {cycle_hz:.2f} Hz"
     )
+    print("the body's own roll (no controller, every valve at one duty, the roll rate kicked 0.5 rad/s):")
+    for belt in (0.0, 0.75):
+        for duty in (0.0, 0.5, 1.0):
+            period, largest, left = free_roll(duty, belt)
+            swing = "no swing back" if period is None else f"swings at {period:.2f} s"
+            print(f"  belt {belt} m/s, duty {duty}: rolls {largest:.2f} deg, {swing}, {left:.2f} of it left 3-4 s on")
     at_stop = np.mean(np.abs(joints) > 0.95 * float(run["joint_limit"]))
     print(
         f"joints at a stop (within 5 % of +-{np.degrees(float(run['joint_limit'])):.0f} deg): "

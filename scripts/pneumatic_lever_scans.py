@@ -1,6 +1,6 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
 fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet, gate_timing,
-loaded_stance, lateral_push, drive, seeds or feedback_gate.
+loaded_stance, lateral_push, drive, seeds, feedback_gate or roll_stiffness.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -78,6 +78,13 @@ at a time").
   writes it (the foot switch alone, ``feedback_gate="foot"``) against the lab code's gate (the foot switch while
   RG-E leads, the default), on the shipped body at the preset's w, 0.1 and 0.3 and on ``LOADED_STANCE_DESIGN`` (the
   seed's synergy): pace, cycle, roll period and stance share in RG-E over seeds 0-3, the strong network over 0-1.
+- ``roll_stiffness`` (not in ``all``; thirty-fifth session, ~3 minutes): the seed's account of the strong network's
+  failure needs a body whose roll swings at a period of its own. The shipped strings hold the torso at the middle of
+  each end and give no roll stiffness; split over two points of each end's top edge (corner strings,
+  :data:`SPREADS`) they do, growing with the spread squared. First the body's own roll (no controller, valves at 50 %,
+  kicked; ``scripts/pneumatic_diagnosis.py``'s ``free_roll``), then both networks with feedback over seeds 0-7 from
+  the in-phase and a perturbed CPG start: the pace by the issue's criterion and stride by stride (the gait label);
+  then, on the 0.5 spread, the tonic drive moving each network's cycle.
 - ``seeds`` (not in ``all``; twenty-fourth session, ~1.5 minutes): the pace test's run (weak network, 30 s) and the
   strong-network test's run (20 s) over seeds 0-11 (the tests run seed 0, or 0-3), on both bodies of ``drive``: how
   many pace without a fall, how far off the pace pattern, and the footfall cycles.
@@ -94,7 +101,7 @@ from pathlib import Path
 import numpy as np
 import pneumatic_body_search as search
 from pneumatic_alignment_search import BODY_X, NEAR_X_PACER, STRONG_PACERS, body_values
-from pneumatic_diagnosis import TICK_S, gate_at_extensor_end, record_ticks
+from pneumatic_diagnosis import TICK_S, free_roll, gate_at_extensor_end, record_ticks
 from pneumatic_synergy_search import BodyClaims, design_claims, feedback_values
 
 from bioloco_gym.analysis.criteria import PACE, is_pace
@@ -114,7 +121,8 @@ from bioloco_gym.claims.pneumatic import (
 from bioloco_gym.claims.two_level_cpg import period_ms
 from bioloco_gym.controllers.pneumatic import FEEDBACK_GATES, extensor_phase
 from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N
-from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign
+from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign, PneumaticTorso
+from bioloco_gym.presets import preset_named
 
 #: The quick bodies and the feedback gain each is run with (body X paced with the fill-in map at w 0.1 in a scratch
 #: run of the seventh session; NEAR_X_PACER carries its own drawn w).
@@ -667,6 +675,87 @@ def feedback_gate_scan() -> None:
             )
 
 
+#: The string spreads of the ``roll_stiffness`` scan (None: the shipped centre strings; else corner strings,
+#: ``PneumaticTorso(string_ends="corners", string_spread=...)``, whose roll stiffness grows with the spread squared).
+SPREADS: tuple[float | None, ...] = (None, 0.4, 0.5, 0.55, 0.6, 0.7)
+#: The CPG starts of the ``roll_stiffness`` scan: the paper's in-phase start and one off it by up to 1 mV.
+CPG_STARTS = ("in_phase", "perturbed")
+
+
+def spread_design(spread: float | None) -> PneumaticDesign:
+    """The shipped body with the ``roll_stiffness`` scan's strings."""
+    if spread is None:
+        return PneumaticDesign()
+    return replace(PneumaticDesign(), torso=PneumaticTorso(string_ends="corners", string_spread=spread))
+
+
+def steady_pace_run(
+    spread: float | None, coupling: str, drive: float, start: str, seed: int
+) -> tuple[bool, str, float]:
+    """One run of the ``roll_stiffness`` scan, feedback on the 0.75 m/s belt, 30 s: (pace by the issue's criterion
+    without a fall, the stride-by-stride label, footfall cycle s)."""
+    run, report = pneumatic_run(
+        seconds=30.0,
+        seed=seed,
+        feedback=True,
+        belt_speed=0.75,
+        coupling=coupling,
+        design=spread_design(spread),
+        cpg_init=start,
+        values=(("drive", drive),),
+    )
+    return bool(is_pace(report) and not run.fallen), report.label, float(report.period)
+
+
+def roll_stiffness_scan(seeds: range = range(8)) -> None:
+    """The ``roll_stiffness`` scan (see the module docstring)."""
+    print("the body's own roll, every valve at 50 %, the roll rate kicked 0.5 rad/s on the 0.75 m/s belt:")
+    for spread in SPREADS:
+        period, largest, left = free_roll(0.5, 0.75, design=spread_design(spread))
+        swing = "no swing back" if period is None else f"swings at {period:.2f} s"
+        print(f"  strings {spread or 'centre'}: rolls {largest:.2f} deg, {swing}, {left:.2f} of it left 3-4 s on")
+    preset_drive = preset_named("pneumatic_fukuoka2022_weak").values["drive"]
+    jobs = [
+        (sp, c, preset_drive, st, seed)
+        for sp in SPREADS
+        for c in ("weak", "strong")
+        for st in CPG_STARTS
+        for seed in seeds
+    ]
+    jobs += [
+        (0.5, c, d, "perturbed", seed)
+        for c, ds in (("weak", (1.7, 2.1)), ("strong", (2.1, 2.3, 2.5)))
+        for d in ds
+        for seed in seeds
+    ]
+    with ProcessPoolExecutor(2) as pool:
+        runs = dict(zip(jobs, pool.map(steady_pace_run, *zip(*jobs, strict=True)), strict=True))
+
+    def cell(rs: list[tuple[bool, str, float]]) -> str:
+        labels = [label for _, label, _ in rs]
+        others = ", ".join(f"{labels.count(label)} {label}" for label in sorted(set(labels) - {"pace"}))
+        cycle = float(np.median([c for _, _, c in rs]))
+        paced, steady = sum(p for p, _, _ in rs), labels.count("pace")
+        return f"pace {paced}/{len(rs)}, steady {steady}/{len(rs)} ({others or '-'}), {cycle:.3f} s"
+
+    print(
+        f"pace with feedback (0.75 m/s, 30 s, seeds {seeds.start}-{seeds.stop - 1}; by the issue's criterion, "
+        "then stride by stride):"
+    )
+    for spread in SPREADS:
+        for coupling in ("weak", "strong"):
+            cells = [cell([runs[(spread, coupling, preset_drive, st, s)] for s in seeds]) for st in CPG_STARTS]
+            print(
+                f"  strings {spread or 'centre'}, {coupling}: "
+                + "; ".join(f"{st} {c}" for st, c in zip(CPG_STARTS, cells, strict=True)),
+                flush=True,
+            )
+    print("corner strings 0.5, perturbed start, the tonic drive moving each network's cycle:")
+    for coupling, drives in (("weak", (1.7, preset_drive, 2.1)), ("strong", (preset_drive, 2.1, 2.3, 2.5))):
+        for d in drives:
+            print(f"  {coupling}, d {d}: {cell([runs[(0.5, coupling, d, 'perturbed', s)] for s in seeds])}", flush=True)
+
+
 #: The scans that are not one lever on every claim (not in ``all``), by name.
 NAMED_SCANS = {
     "lateral_push": lateral_push_scan,
@@ -679,6 +768,7 @@ NAMED_SCANS = {
     "drive": drive_scan,
     "seeds": seeds_scan,
     "feedback_gate": feedback_gate_scan,
+    "roll_stiffness": roll_stiffness_scan,
 }
 
 

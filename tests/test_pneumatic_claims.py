@@ -26,7 +26,7 @@ from bioloco_gym.claims.pneumatic import (
     roll_period_s,
     stance_share_in_extensor_phase,
 )
-from bioloco_gym.envs.pneumatic_model import FIRST_BODY_DESIGN, LOADED_STANCE_DESIGN, PneumaticDesign
+from bioloco_gym.envs.pneumatic_model import FIRST_BODY_DESIGN, LOADED_STANCE_DESIGN, PneumaticDesign, PneumaticTorso
 
 
 # ------------------------------------------------------------------------------------- without feedback
@@ -146,6 +146,33 @@ def test_with_feedback_the_cycle_lengthens_by_at_least_10_percent():
 def test_strong_coupling_does_not_hold_a_steady_pace():
     run, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong")
     assert run.fallen or not is_pace(report), report
+
+
+def steady_paces(coupling: str, design: PneumaticDesign) -> int:
+    """In how many of 16 pace runs (feedback, 0.75 m/s, 30 s; seeds 0-7 from the in-phase and a perturbed CPG start)
+    the strides hold the pace (gait label "pace": every leg within 0.125 cycles of the pattern, stride by stride)."""
+    labels = [
+        pneumatic_run(30.0, seed=seed, feedback=True, belt_speed=0.75, coupling=coupling, design=design, **start)[
+            1
+        ].label
+        for seed in range(8)
+        for start in ({}, {"cpg_init": "perturbed"})
+    ]
+    return labels.count("pace")
+
+
+def test_on_roll_stiff_strings_the_strong_network_loses_the_steady_pace_that_the_weak_one_holds():
+    # The seed's account of the strong network's failure is a body whose roll oscillation the legs it swings cannot
+    # follow. The shipped centre strings give the torso no roll stiffness; corner strings at spread 0.5 do (its kicked
+    # roll swings back at ~0.8 s; scripts/pneumatic_lever_scans.py roll_stiffness). On them the two networks part the
+    # paper's way stride by stride, though the strong one still paces on average and does not fall (the strict xfail
+    # above): weak 14 of 16 steady, strong 4 of 16 (thirty-fifth session). A narrow band (spread 0.4: both steady; 0.6:
+    # neither) and the cycle's doing as much as the coupling's (docs/pneumatic.md), so a variant, not the default.
+    corners = replace(PneumaticDesign(), torso=PneumaticTorso(string_ends="corners", string_spread=0.5))
+    weak, strong = steady_paces("weak", corners), steady_paces("strong", corners)
+    assert weak >= 11 and strong <= 7, (weak, strong)
+    # Mechanism off, the shipped strings: no part (weak 9, strong 11 of 16).
+    assert steady_paces("strong", PneumaticDesign()) >= steady_paces("weak", PneumaticDesign()) - 3
 
 
 # ------------------------------------------------------------------------------------ legs and their CPGs
