@@ -111,17 +111,19 @@ from bioloco_gym.analysis.plots import cycle_profiles
 from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.claims.pneumatic import (
     OWN_CYCLE_S,
+    corner_strings_design,
     lean_onto_stance,
     leg_load_correlation,
     lift_above_hanging_and_feet_share,
     pneumatic_run,
     roll_period_s,
     stance_share_in_extensor_phase,
+    steady_pace_run,
 )
 from bioloco_gym.claims.two_level_cpg import period_ms
 from bioloco_gym.controllers.pneumatic import FEEDBACK_GATES, extensor_phase
 from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N
-from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign, PneumaticTorso
+from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign
 from bioloco_gym.presets import preset_named
 
 #: The quick bodies and the feedback gain each is run with (body X paced with the fill-in map at w 0.1 in a scratch
@@ -682,36 +684,18 @@ SPREADS: tuple[float | None, ...] = (None, 0.4, 0.5, 0.55, 0.6, 0.7)
 CPG_STARTS = ("in_phase", "perturbed")
 
 
-def spread_design(spread: float | None) -> PneumaticDesign:
-    """The shipped body with the ``roll_stiffness`` scan's strings."""
-    if spread is None:
-        return PneumaticDesign()
-    return replace(PneumaticDesign(), torso=PneumaticTorso(string_ends="corners", string_spread=spread))
-
-
-def steady_pace_run(
+def roll_stiffness_run(
     spread: float | None, coupling: str, drive: float, start: str, seed: int
 ) -> tuple[bool, str, float]:
-    """One run of the ``roll_stiffness`` scan, feedback on the 0.75 m/s belt, 30 s: (pace by the issue's criterion
-    without a fall, the stride-by-stride label, footfall cycle s)."""
-    run, report = pneumatic_run(
-        seconds=30.0,
-        seed=seed,
-        feedback=True,
-        belt_speed=0.75,
-        coupling=coupling,
-        design=spread_design(spread),
-        cpg_init=start,
-        values=(("drive", drive),),
-    )
-    return bool(is_pace(report) and not run.fallen), report.label, float(report.period)
+    """One run of the ``roll_stiffness`` scan: :func:`~bioloco_gym.claims.pneumatic.steady_pace_run`."""
+    return steady_pace_run(corner_strings_design(spread), coupling, seed, start, drive)
 
 
 def roll_stiffness_scan(seeds: range = range(8)) -> None:
     """The ``roll_stiffness`` scan (see the module docstring)."""
     print("the body's own roll, every valve at 50 %, the roll rate kicked 0.5 rad/s on the 0.75 m/s belt:")
     for spread in SPREADS:
-        period, largest, left = free_roll(0.5, 0.75, design=spread_design(spread))
+        period, largest, left = free_roll(0.5, 0.75, design=corner_strings_design(spread))
         swing = "no swing back" if period is None else f"swings at {period:.2f} s"
         print(f"  strings {spread or 'centre'}: rolls {largest:.2f} deg, {swing}, {left:.2f} of it left 3-4 s on")
     preset_drive = preset_named("pneumatic_fukuoka2022_weak").values["drive"]
@@ -729,7 +713,7 @@ def roll_stiffness_scan(seeds: range = range(8)) -> None:
         for seed in seeds
     ]
     with ProcessPoolExecutor(2) as pool:
-        runs = dict(zip(jobs, pool.map(steady_pace_run, *zip(*jobs, strict=True)), strict=True))
+        runs = dict(zip(jobs, pool.map(roll_stiffness_run, *zip(*jobs, strict=True)), strict=True))
 
     def cell(rs: list[tuple[bool, str, float]]) -> str:
         labels = [label for _, label, _ in rs]

@@ -16,6 +16,7 @@ from bioloco_gym.claims.pneumatic import (
     OWN_CYCLE_S,
     PACE_SEEDS,
     body_roll_sd_deg,
+    corner_strings_design,
     cpg_cycle_s,
     lean_onto_stance,
     leg_load_correlation,
@@ -25,8 +26,9 @@ from bioloco_gym.claims.pneumatic import (
     pneumatic_run,
     roll_period_s,
     stance_share_in_extensor_phase,
+    steady_pace_run,
 )
-from bioloco_gym.envs.pneumatic_model import FIRST_BODY_DESIGN, LOADED_STANCE_DESIGN, PneumaticDesign, PneumaticTorso
+from bioloco_gym.envs.pneumatic_model import FIRST_BODY_DESIGN, LOADED_STANCE_DESIGN, PneumaticDesign
 
 
 # ------------------------------------------------------------------------------------- without feedback
@@ -149,16 +151,9 @@ def test_strong_coupling_does_not_hold_a_steady_pace():
 
 
 def steady_paces(coupling: str, design: PneumaticDesign) -> int:
-    """In how many of 16 pace runs (feedback, 0.75 m/s, 30 s; seeds 0-7 from the in-phase and a perturbed CPG start)
-    the strides hold the pace (gait label "pace": every leg within 0.125 cycles of the pattern, stride by stride)."""
-    labels = [
-        pneumatic_run(30.0, seed=seed, feedback=True, belt_speed=0.75, coupling=coupling, design=design, **start)[
-            1
-        ].label
-        for seed in range(8)
-        for start in ({}, {"cpg_init": "perturbed"})
-    ]
-    return labels.count("pace")
+    """In how many of 16 pace runs (seeds 0-7 from the in-phase and a perturbed CPG start) the strides hold the pace."""
+    runs = [steady_pace_run(design, coupling, seed, start) for seed in range(8) for start in ("in_phase", "perturbed")]
+    return sum(label == "pace" for _, label, _ in runs)
 
 
 def test_on_roll_stiff_strings_the_strong_network_loses_the_steady_pace_that_the_weak_one_holds():
@@ -168,7 +163,7 @@ def test_on_roll_stiff_strings_the_strong_network_loses_the_steady_pace_that_the
     # paper's way stride by stride, though the strong one still paces on average and does not fall (the strict xfail
     # above): weak 14 of 16 steady, strong 4 of 16 (thirty-fifth session). A narrow band (spread 0.4: both steady; 0.6:
     # neither) and the cycle's doing as much as the coupling's (docs/pneumatic.md), so a variant, not the default.
-    corners = replace(PneumaticDesign(), torso=PneumaticTorso(string_ends="corners", string_spread=0.5))
+    corners = corner_strings_design(0.5)
     weak, strong = steady_paces("weak", corners), steady_paces("strong", corners)
     assert weak >= 11 and strong <= 7, (weak, strong)
     # Mechanism off, the shipped strings: no part (weak 9, strong 11 of 16).

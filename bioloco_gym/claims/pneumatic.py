@@ -6,16 +6,17 @@ gait metrics from the foot switches over the last :data:`GAIT_WINDOW_S`; the CPG
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
 
-from bioloco_gym.analysis.criteria import LF, LH, RF, RH
+from bioloco_gym.analysis.criteria import LF, LH, RF, RH, is_pace
 from bioloco_gym.analysis.gait import GaitReport, gait_report
 from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.claims.runs import preset_run
 from bioloco_gym.controllers.pneumatic import extensor_phase
-from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign
+from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign, PneumaticTorso
 
 ENV_ID = "BioLoco/PneumaticQuadruped-v0"
 #: The CPG's own cycle at the preset drive, s (paper 0.47 s; the network alone: claims.two_level_cpg).
@@ -41,6 +42,34 @@ def pneumatic_run(seconds: float = 20.0, **kwargs: Any) -> tuple[Rollout, GaitRe
 def loaded_stance_run(seconds: float = 20.0, **kwargs: Any) -> tuple[Rollout, GaitReport]:
     """A run of the option body ``LOADED_STANCE_DESIGN`` with the seed's touch-down synergy, under the preset."""
     return pneumatic_run(seconds=seconds, design=LOADED_STANCE_DESIGN, motor_map="paper_touchdown", **kwargs)
+
+
+def corner_strings_design(spread: float | None) -> PneumaticDesign:
+    """The shipped body on corner strings: each end's string split over two points of its top edge.
+
+    ``spread``: how far out the points sit, as a share of the way to the corner (the roll stiffness grows with its
+    square); ``None``: the shipped centre strings.
+    """
+    if spread is None:
+        return PneumaticDesign()
+    return replace(PneumaticDesign(), torso=PneumaticTorso(string_ends="corners", string_spread=spread))
+
+
+def steady_pace_run(
+    design: PneumaticDesign, coupling: str, seed: int, cpg_init: str = "in_phase", drive: float | None = None
+) -> tuple[bool, str, float]:
+    """A pace run read two ways: (paces by the issue's criterion without a fall, the stride-by-stride label, cycle s).
+
+    Feedback on the 0.75 m/s belt, 30 s, ``drive`` None: the preset's. The label is "pace" where every stride holds
+    the pattern. The run of the roll-stiffness comparison (model card, "The body's own roll").
+    """
+    kwargs: dict[str, Any] = {} if cpg_init == "in_phase" else {"cpg_init": cpg_init}
+    if drive is not None:
+        kwargs["values"] = (("drive", drive),)
+    run, report = pneumatic_run(
+        30.0, seed=seed, feedback=True, belt_speed=0.75, coupling=coupling, design=design, **kwargs
+    )
+    return bool(is_pace(report) and not run.fallen), report.label, float(report.period)
 
 
 def leg_load_correlation(**kwargs: Any) -> list[float]:
