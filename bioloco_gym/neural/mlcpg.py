@@ -202,10 +202,11 @@ def mlcpg_step(
     slope = 2.0 * params.sigma
     steps = max(1, round(duration / params.dt))
     y = state.ravel().copy()
-    squashed, coupled = np.empty_like(y), np.empty_like(y)
+    squashed = np.empty_like(y)
     if use_compiled(backend, mlcpg_kernel.AVAILABLE):
         mlcpg_kernel.integrate(y, gain, decay, offset, slope, steps, squashed)
         return y.reshape(state.shape)
+    coupled = np.empty_like(y)
     for _ in range(steps):
         np.multiply(y, slope, out=squashed)
         np.tanh(squashed, out=squashed)

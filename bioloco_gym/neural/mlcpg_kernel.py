@@ -10,8 +10,9 @@ arithmetic, sets the price (about 45 us a tick, five ticks an env step). With nu
 with ``gain squashed`` summed over the presynaptic neurons in order. NumPy's ``matmul`` hands that product to BLAS,
 whose kernels sum in blocks and with fused multiply-adds, and NumPy's ``tanh`` is its own (AVX-512) loop where the
 CPU has it; so the two agree to rounding, not bit for bit (a test bounds the difference over a long run). The body
-sees no difference: the motoneurons read only which PF neurons are active (u > 1, eq. 15), and a potential that
-rounding could move across 1 is one the sensors are driving through it within a step.
+has not seen the difference in any run measured (its trajectory bit for bit the same; a test, and the claims'
+conditions up to 90 s): the motoneurons read only which PF neurons are active (u > 1, eq. 15), and a potential that
+rounding could move across 1 is one the sensors are driving through it.
 Without numba nothing here is compiled and :data:`AVAILABLE` is False.
 """
 
