@@ -16,7 +16,6 @@ from bioloco_gym.claims.pneumatic import (
     OWN_CYCLE_S,
     PACE_SEEDS,
     body_roll_sd_deg,
-    corner_strings_design,
     cpg_cycle_s,
     lean_onto_stance,
     leg_load_correlation,
@@ -28,7 +27,12 @@ from bioloco_gym.claims.pneumatic import (
     stance_share_in_extensor_phase,
     steady_pace_run,
 )
-from bioloco_gym.envs.pneumatic_model import FIRST_BODY_DESIGN, LOADED_STANCE_DESIGN, PneumaticDesign
+from bioloco_gym.envs.pneumatic_model import (
+    CORNER_STRINGS_DESIGN,
+    FIRST_BODY_DESIGN,
+    LOADED_STANCE_DESIGN,
+    PneumaticDesign,
+)
 
 
 # ------------------------------------------------------------------------------------- without feedback
@@ -158,13 +162,13 @@ def steady_paces(coupling: str, design: PneumaticDesign) -> int:
 
 def test_on_roll_stiff_strings_the_strong_network_loses_the_steady_pace_that_the_weak_one_holds():
     # The seed's account of the strong network's failure is a body whose roll oscillation the legs it swings cannot
-    # follow. The shipped centre strings give the torso no roll stiffness; corner strings at spread 0.5 do (its kicked
-    # roll swings back at ~0.8 s; scripts/pneumatic_lever_scans.py roll_stiffness). On them the two networks part the
-    # paper's way stride by stride, though the strong one still paces on average and does not fall (the strict xfail
-    # above): weak 14 of 16 steady, strong 4 of 16 (thirty-fifth session). A narrow band (spread 0.4: both steady; 0.6:
-    # neither) and the cycle's doing as much as the coupling's (docs/pneumatic.md), so a variant, not the default.
-    corners = corner_strings_design(0.5)
-    weak, strong = steady_paces("weak", corners), steady_paces("strong", corners)
+    # follow. The shipped centre strings give the torso no roll stiffness; corner strings at spread 0.5
+    # (CORNER_STRINGS_DESIGN, design="corner_strings") do: its kicked roll swings back at ~0.8 s
+    # (scripts/pneumatic_lever_scans.py roll_stiffness). On them the two networks part the paper's way stride by
+    # stride, though the strong one still paces on average and does not fall (the strict xfail above): weak 14 of 16
+    # steady, strong 4 of 16 (thirty-fifth session). A narrow band (spread 0.4: both steady; 0.6: neither) and the
+    # cycle's doing as much as the coupling's (docs/pneumatic.md), so a variant, not the default.
+    weak, strong = steady_paces("weak", CORNER_STRINGS_DESIGN), steady_paces("strong", CORNER_STRINGS_DESIGN)
     assert weak >= 11 and strong <= 7, (weak, strong)
     # Mechanism off, the shipped strings: no part (weak 9, strong 11 of 16).
     assert steady_paces("strong", PneumaticDesign()) >= steady_paces("weak", PneumaticDesign()) - 3

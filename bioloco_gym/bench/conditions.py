@@ -157,6 +157,17 @@ CONDITIONS: dict[str, list[Condition]] = {
             min_seconds=20.0,
         ),
     ]
+    # Both networks on roll-stiff strings (model card, "The body's own roll"): there the strides part the paper's way,
+    # the weak network's holding the pace and the strong one's not (no fall).
+    + [
+        Condition(
+            name=f"corner_strings/{name}",
+            kwargs={"feedback": True, "belt_speed": 0.75, "coupling": coupling, "design": "corner_strings"},
+            paper=paper,
+            min_seconds=20.0,
+        )
+        for name, coupling, paper in (("feedback_on", "weak", _PNEUMATIC_PACE), ("strong_coupling", "strong", {}))
+    ]
     # The option body whose feet stay loaded into the end of their extensor phase, with the seed's touch-down synergy
     # (model card, "Where the load falls in the extensor phase"): there the load feedback lengthens the cycle.
     + [

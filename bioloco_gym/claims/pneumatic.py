@@ -16,7 +16,7 @@ from bioloco_gym.analysis.gait import GaitReport, gait_report
 from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.claims.runs import preset_run
 from bioloco_gym.controllers.pneumatic import extensor_phase
-from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign, PneumaticTorso
+from bioloco_gym.envs.pneumatic_model import CORNER_STRINGS_DESIGN, LOADED_STANCE_DESIGN, PneumaticDesign
 
 ENV_ID = "BioLoco/PneumaticQuadruped-v0"
 #: The CPG's own cycle at the preset drive, s (paper 0.47 s; the network alone: claims.two_level_cpg).
@@ -52,7 +52,7 @@ def corner_strings_design(spread: float | None) -> PneumaticDesign:
     """
     if spread is None:
         return PneumaticDesign()
-    return replace(PneumaticDesign(), torso=PneumaticTorso(string_ends="corners", string_spread=spread))
+    return replace(CORNER_STRINGS_DESIGN, torso=replace(CORNER_STRINGS_DESIGN.torso, string_spread=spread))
 
 
 def steady_pace_run(

@@ -42,7 +42,8 @@ Arguments: ``terrain`` (``"treadmill"``, the only scene), ``belt_speed`` (m/s or
 pronk), ``suspended`` (strings shortened by 15 cm so the feet cannot touch), ``grf_noise_n``, ``design`` (a
 :class:`~bioloco_gym.envs.pneumatic_model.PneumaticDesign`: legs, joint stops, torso, strings and muscles for a study of
 the body, or the name of one in ``pneumatic_model.DESIGNS``: ``"default"``, the model card's, ``"loaded_stance"``
-(the option body whose feet stay loaded into the end of their extensor phase) or ``"first_body"``),
+(the option body whose feet stay loaded into the end of their extensor phase), ``"corner_strings"`` (the
+shipped body on roll-stiff strings) or ``"first_body"``),
 ``target_speed``, ``render_mode``, ``reset_noise_scale`` (a seeded start disturbance, see
 :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start), ``push`` (a force on the torso over a
 time window: :mod:`bioloco_gym.envs.push`), ``timestep_divisor`` (every body's).

@@ -260,11 +260,19 @@ LOADED_STANCE_DESIGN = PneumaticDesign(
     foot_contact=(0.02, 1.5),
 )
 
+#: The shipped body on roll-stiff strings (thirty-fifth session; model card, "The body's own roll"): each end's string
+#: split over two points of its top edge halfway out to the corner, which gives the torso a roll stiffness (its kicked
+#: roll swings back at ~0.8 s). On it the weak network holds a steady pace stride by stride and the strong one does
+#: not, the paper's contrast; but only in a narrow band of the spread (0.5-0.55), with no fall, and partly by the strong
+#: network's longer cycle. An option for studies, not the default: the seed has one string at each end.
+CORNER_STRINGS_DESIGN = PneumaticDesign(torso=PneumaticTorso(string_ends="corners", string_spread=0.5))
+
 #: The designs the ``design`` keyword takes by name (from a config file, a command line or a benchmark condition).
 DESIGNS: dict[str, PneumaticDesign] = {
     "default": PneumaticDesign(),
     "first_body": FIRST_BODY_DESIGN,
     "loaded_stance": LOADED_STANCE_DESIGN,
+    "corner_strings": CORNER_STRINGS_DESIGN,
 }
 
 
