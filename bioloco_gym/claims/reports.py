@@ -22,6 +22,7 @@ from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic, ubot
 from bioloco_gym.claims.runs import crossed, furthest_x, time_at_x
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, LilibotDesign
 from bioloco_gym.envs.mlcpg_body import SLOPE_COURSE
+from bioloco_gym.envs.pneumatic_model import CORNER_STRINGS_DESIGN, PneumaticDesign
 
 #: Payload centres along Lilibot's trunk (m; 0 the trunk's middle, the default; -0.022 over the trunk's centre of
 #: mass): the paper does not say where its 1.25 kg sat.
@@ -190,10 +191,11 @@ def _last_roll_deg(run: Rollout, seconds: float = 10.0) -> np.ndarray:
 
 
 def pneumatic_report() -> Iterator[str]:
-    """Seed 000's claims: the four section-3 conditions, the pace runs per seed, then the seed's touch-down synergy.
+    """Seed 000's claims: the section-3 conditions, the pace runs per seed, the touch-down synergy, the strings.
 
     The synergy lines (``motor_map="paper_touchdown"``): the load estimate, and the pace over a range of the fill-in
-    feedback gain w.
+    feedback gain w. The strings lines: both networks' pace, by the issue's criterion and stride by stride, on the
+    roll-stiff corner strings and on the shipped ones.
     """
     for name, kwargs in PNEUMATIC_CONDITIONS.items():
         run, g = pneumatic.pneumatic_run(**kwargs)
@@ -235,6 +237,19 @@ def pneumatic_report() -> Iterator[str]:
             f"paper_touchdown, w {gain}: pace in {paces} of {len(pneumatic.PACE_SEEDS)} seeds; footfall cycles "
             f"{np.round(cycles, 3)} s; roll peak-to-peak {np.round(rolls, 0)} deg, period {np.round(roll_periods, 2)} s"
         )
+    # Both networks on roll-stiff corner strings and on the shipped ones, stride by stride (model card, "The body's
+    # own roll"): 16 pace runs each, seeds 0-7 from the in-phase and a perturbed CPG start.
+    for name, design in (("corner strings", CORNER_STRINGS_DESIGN), ("shipped strings", PneumaticDesign())):
+        counts = []
+        for coupling in ("weak", "strong"):
+            runs = [
+                pneumatic.steady_pace_run(design, coupling, seed, start)
+                for seed in range(8)
+                for start in ("in_phase", "perturbed")
+            ]
+            paced, steady = sum(p for p, _, _ in runs), sum(label == "pace" for _, label, _ in runs)
+            counts.append(f"{coupling} network paces in {paced} of {len(runs)} runs, stride by stride in {steady}")
+        yield f"{name}, feedback, belt 0.75 m/s: " + "; ".join(counts)
 
 
 # ----------------------------------------------------------------------------------------------------- ML-CPG
