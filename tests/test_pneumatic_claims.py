@@ -22,10 +22,10 @@ from bioloco_gym.claims.pneumatic import (
     lift_above_hanging_and_feet_share,
     loaded_stance_run,
     neural_gait,
+    pace_counts,
     pneumatic_run,
     roll_period_s,
     stance_share_in_extensor_phase,
-    steady_pace_run,
 )
 from bioloco_gym.envs.pneumatic_model import (
     CORNER_STRINGS_DESIGN,
@@ -155,9 +155,8 @@ def test_strong_coupling_does_not_hold_a_steady_pace():
 
 
 def steady_paces(coupling: str, design: PneumaticDesign) -> int:
-    """In how many of 16 pace runs (seeds 0-7 from the in-phase and a perturbed CPG start) the strides hold the pace."""
-    runs = [steady_pace_run(design, coupling, seed, start) for seed in range(8) for start in ("in_phase", "perturbed")]
-    return sum(label == "pace" for _, label, _ in runs)
+    """In how many of the 16 pace runs (``claims.pneumatic.STRINGS_RUNS``) the strides hold the pace."""
+    return pace_counts(design, coupling)[1]
 
 
 def test_on_roll_stiff_strings_the_strong_network_loses_the_steady_pace_that_the_weak_one_holds():

@@ -72,6 +72,20 @@ def steady_pace_run(
     return bool(is_pace(report) and not run.fallen), report.label, float(report.period)
 
 
+#: The runs of the roll-stiffness comparison, (seed, CPG start): seeds 0-7, each from the in-phase and a perturbed
+#: CPG start.
+STRINGS_RUNS = tuple((seed, start) for seed in range(8) for start in ("in_phase", "perturbed"))
+
+
+def pace_counts(design: PneumaticDesign, coupling: str) -> tuple[int, int, int]:
+    """(Runs that pace by the issue's criterion, runs whose strides hold the pace, runs) over :data:`STRINGS_RUNS`.
+
+    Each run is :func:`steady_pace_run` of ``design`` and ``coupling``.
+    """
+    runs = [steady_pace_run(design, coupling, seed, start) for seed, start in STRINGS_RUNS]
+    return sum(paced for paced, _, _ in runs), sum(label == "pace" for _, label, _ in runs), len(runs)
+
+
 def leg_load_correlation(**kwargs: Any) -> list[float]:
     """Per leg, the correlation of the leg-load estimate with the foot force (the load-sensor run).
 

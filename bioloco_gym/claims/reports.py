@@ -242,13 +242,8 @@ def pneumatic_report() -> Iterator[str]:
     for name, design in (("corner strings", CORNER_STRINGS_DESIGN), ("shipped strings", PneumaticDesign())):
         counts = []
         for coupling in ("weak", "strong"):
-            runs = [
-                pneumatic.steady_pace_run(design, coupling, seed, start)
-                for seed in range(8)
-                for start in ("in_phase", "perturbed")
-            ]
-            paced, steady = sum(p for p, _, _ in runs), sum(label == "pace" for _, label, _ in runs)
-            counts.append(f"{coupling} network paces in {paced} of {len(runs)} runs, stride by stride in {steady}")
+            paced, steady, runs = pneumatic.pace_counts(design, coupling)
+            counts.append(f"{coupling} network paces in {paced} of {runs} runs, stride by stride in {steady}")
         yield f"{name}, feedback, belt 0.75 m/s: " + "; ".join(counts)
 
 
