@@ -38,6 +38,7 @@ from bioloco_gym.claims.pneumatic import (
 from bioloco_gym.claims.two_level_cpg import extensor_phase_ms, gated_feedback_run, period_ms
 from bioloco_gym.claims.two_level_cpg import network_run as network_alone
 from bioloco_gym.controllers.pneumatic import extensor_phase
+from bioloco_gym.envs.base import roll_pitch
 from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
 from bioloco_gym.envs.pneumatic_model import (
     FORE_LEG,
@@ -149,14 +150,14 @@ def free_roll(
     action = np.full(body.nu, 2.0 * duty - 1.0, dtype=np.float32)  # duty = (a + 1) / 2, one per muscle
     for _ in range(int(2.0 / body.dt)):
         env.step(action)
-    level = roll_angle(body.data.qpos[3:7])
+    level = roll_pitch(body.data.qpos[3:7])[0]
     body.data.qvel[3] += kick_rad_s  # the free joint's angular velocity about the torso's x axis
     roll: list[float] = []
     tick = body.tick
 
     def recorded(ctrl: np.ndarray) -> None:
         tick(ctrl)
-        roll.append(roll_angle(body.data.qpos[3:7]) - level)
+        roll.append(roll_pitch(body.data.qpos[3:7])[0] - level)
 
     body.tick = recorded  # type: ignore[method-assign]  # an instance attribute, for this run only
     for _ in range(int(seconds / body.dt)):
@@ -167,12 +168,6 @@ def free_roll(
     changes = np.flatnonzero(np.diff(np.sign(angle)) != 0)
     period = 2.0 * float(np.diff(changes).mean()) * TICK_S if len(changes) > 2 else None
     return period, largest, float(np.abs(angle[-int(1.0 / TICK_S) :]).max() / largest)
-
-
-def roll_angle(quat: np.ndarray) -> float:
-    """Roll (rad) of a (w, x, y, z) orientation about its x axis."""
-    w, x, y, z = quat
-    return float(np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)))
 
 
 def motoneurons_alone(drive: float = 1.9) -> None:
