@@ -113,7 +113,8 @@ def _heading_slugs(path: Path) -> set[str]:
 def test_the_readmes_section_links_point_at_its_headings():
     links = set(re.findall(r"\]\(#([^)]+)\)", (ROOT / "README.md").read_text()))
     assert len(links) >= 10  # the contents line is there
-    assert links <= _heading_slugs(ROOT / "README.md"), links - _heading_slugs(ROOT / "README.md")
+    slugs = _heading_slugs(ROOT / "README.md")
+    assert links <= slugs, links - slugs
 
 
 def test_the_documents_links_point_at_files_and_headings():
