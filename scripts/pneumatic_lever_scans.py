@@ -1,6 +1,6 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
 fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet, gate_timing,
-loaded_stance, lateral_push, drive, seeds, feedback_gate or roll_stiffness.
+loaded_stance, lateral_push, drive, seeds, feedback_gate, roll_stiffness or placed.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -88,6 +88,11 @@ at a time").
 - ``seeds`` (not in ``all``; twenty-fourth session, ~1.5 minutes): the pace test's run (weak network, 30 s) and the
   strong-network test's run (20 s) over seeds 0-11 (the tests run seed 0, or 0-3), on both bodies of ``drive``: how
   many pace without a fall, how far off the pace pattern, and the footfall cycles.
+- ``placed`` (not in ``all``; thirty-sixth session, ~40 s with the ``fast`` extra): the paper's protocol, "suspended
+  in the air at the beginning" and then "placed on the treadmill" (section 3.2; the env's ``placed_at``): the
+  ``roll_stiffness`` scan's pace runs, set down at 5 s, both networks, on the shipped centre strings and the 0.5
+  corner strings. The strong network's legs swing at a pace in the air (from the perturbed start) when it is set down,
+  as the paper's did: does the belt then break its pace up?
 """
 
 from __future__ import annotations
@@ -111,6 +116,7 @@ from bioloco_gym.analysis.plots import cycle_profiles
 from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.claims.pneumatic import (
     OWN_CYCLE_S,
+    PLACED_AT_S,
     corner_strings_design,
     lean_onto_stance,
     leg_load_correlation,
@@ -740,6 +746,32 @@ def roll_stiffness_scan(seeds: range = range(8)) -> None:
             print(f"  {coupling}, d {d}: {cell([runs[(0.5, coupling, d, 'perturbed', s)] for s in seeds])}", flush=True)
 
 
+def placed_run(spread: float | None, coupling: str, start: str, seed: int) -> tuple[bool, str, float]:
+    """One run of the ``placed`` scan: :func:`~bioloco_gym.claims.pneumatic.steady_pace_run`, set down at 5 s."""
+    return steady_pace_run(corner_strings_design(spread), coupling, seed, start, placed_at=PLACED_AT_S)
+
+
+def placed_scan(seeds: range = range(8)) -> None:
+    """The ``placed`` scan (see the module docstring)."""
+    jobs = [(sp, c, st, seed) for sp in (None, 0.5) for c in ("weak", "strong") for st in CPG_STARTS for seed in seeds]
+    with ProcessPoolExecutor(2) as pool:
+        runs = dict(zip(jobs, pool.map(placed_run, *zip(*jobs, strict=True)), strict=True))
+    print(
+        f"set down on the 0.75 m/s belt at {PLACED_AT_S:.0f} s, feedback on, 30 s on the belt, seeds "
+        f"{seeds.start}-{seeds.stop - 1} (pace by the issue's criterion / steady stride by stride, median cycle):"
+    )
+    for spread in (None, 0.5):
+        for coupling in ("weak", "strong"):
+            for st in CPG_STARTS:
+                rs = [runs[(spread, coupling, st, s)] for s in seeds]
+                print(
+                    f"  strings {spread or 'centre'}, {coupling}, {st}: {sum(p for p, _, _ in rs)} / "
+                    f"{sum(label == 'pace' for _, label, _ in rs)} of {len(rs)}, "
+                    f"{float(np.median([c for _, _, c in rs])):.3f} s",
+                    flush=True,
+                )
+
+
 #: The scans that are not one lever on every claim (not in ``all``), by name.
 NAMED_SCANS = {
     "lateral_push": lateral_push_scan,
@@ -753,6 +785,7 @@ NAMED_SCANS = {
     "seeds": seeds_scan,
     "feedback_gate": feedback_gate_scan,
     "roll_stiffness": roll_stiffness_scan,
+    "placed": placed_scan,
 }
 
 

@@ -17,12 +17,14 @@ from bioloco_gym.claims.pneumatic import (
     PACE_SEEDS,
     body_roll_sd_deg,
     cpg_cycle_s,
+    in_the_air,
     lean_onto_stance,
     leg_load_correlation,
     lift_above_hanging_and_feet_share,
     loaded_stance_run,
     neural_gait,
     pace_counts,
+    placed_run,
     pneumatic_run,
     roll_period_s,
     stance_share_in_extensor_phase,
@@ -94,6 +96,24 @@ def test_suspended_the_weak_network_swings_the_legs_in_phase_and_the_strong_one_
 
 
 @pytest.mark.parametrize("seed", PACE_SEEDS)
+def test_set_down_on_the_belt_the_legs_that_swung_in_phase_in_the_air_pace(seed):
+    # Section 3.2, the paper's protocol: "The four legs were swung in phase, similar to pronking in Section 3.1, when
+    # the robot was suspended in the air at the beginning because leg loading feedback was inactive. However, when the
+    # robot was placed on the treadmill, it steadily ran at a pace." Here it hangs on its harness for 5 s and is set
+    # down over 1 s (placed_at). Measured (seeds 0-3, last 10 s of 30 s on the 0.75 m/s belt): RF, LH, RH after LF
+    # 0.50, 0.92-0.95, 0.43-0.44, footfall cycle 0.479-0.487 s, the roll's period 0.476 s, no fall.
+    run, report = placed_run(feedback=True, seed=seed)
+    contacts, cpg = in_the_air(run)
+    assert not contacts.any() and np.ptp(cpg[:, :, 0], axis=1).max() < 1e-9  # in the air: no load, in phase
+    assert not run.fallen and is_pace(report), report
+    assert roll_period_s(run) == pytest.approx(report.period, rel=0.1)
+    # Mechanism off, the same protocol without the feedback: no pace (measured: the feet land together, every
+    # ~0.67 s, the CPGs in phase).
+    _, unfed = placed_run(feedback=False, seed=seed)
+    assert not is_pace(unfed), unfed
+
+
+@pytest.mark.parametrize("seed", PACE_SEEDS)
 def test_with_feedback_a_pace_emerges_and_holds_for_30_s(seed):
     # The paper's pace (section 3.2): ipsilateral legs within 0.12 cycles, left and right 0.5 +- 0.12 apart.
     run, report = pneumatic_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75)
@@ -147,10 +167,18 @@ def test_with_feedback_the_cycle_lengthens_by_at_least_10_percent():
     strict=True,
     reason="known gap (README, pneumatic quadruped): the strong network (alpha -0.1, beta +0.1) with feedback "
     "paces steadily here (phases 0.49, 0.91, 0.44; 0.548 s cycle; no fall in 20 s), where the paper's robot "
-    "could not run",
+    "could not run; also by the paper's protocol, set down on the belt while its CPGs pace in the air (0.49, 0.92, "
+    "0.42-0.44; 0.546-0.550 s in seeds 0-3)",
 )
-def test_strong_coupling_does_not_hold_a_steady_pace():
-    run, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong")
+@pytest.mark.parametrize("protocol", ["standing_start", "placed"])
+def test_strong_coupling_does_not_hold_a_steady_pace(protocol):
+    # Sections 3 and 3.2: "the robot swung its four legs at a pace while being suspended in the air. However, when it
+    # was put on the treadmill, running became unstable"; the robot fell. "placed": that protocol, the CPGs a little
+    # apart so that they pace in the air (cpg_init="perturbed"; from the exact start they stay in phase by symmetry).
+    if protocol == "placed":
+        run, report = placed_run(feedback=True, coupling="strong", cpg_init="perturbed")
+    else:
+        run, report = pneumatic_run(feedback=True, belt_speed=0.75, coupling="strong")
     assert run.fallen or not is_pace(report), report
 
 

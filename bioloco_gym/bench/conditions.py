@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from bioloco_gym.claims.dacbot import BELT_CHANGE
+from bioloco_gym.claims.pneumatic import PLACED_AT_S
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
 
@@ -155,6 +156,26 @@ CONDITIONS: dict[str, list[Condition]] = {
             name="strong_coupling",
             kwargs={"feedback": True, "belt_speed": 0.75, "coupling": "strong"},
             min_seconds=20.0,
+        ),
+        # The paper's protocol (section 3.2): in the air on a harness for PLACED_AT_S, where the weak network's legs
+        # swing in phase and the strong one's (from CPGs a little apart) at a pace, then set down on the belt
+        # (``placed_at``).
+        Condition(
+            name="placed_on_belt",
+            kwargs={"feedback": True, "belt_speed": 0.75, "placed_at": PLACED_AT_S},
+            paper=_PNEUMATIC_PACE,
+            min_seconds=25.0,
+        ),
+        Condition(
+            name="strong_coupling/placed_on_belt",
+            kwargs={
+                "feedback": True,
+                "belt_speed": 0.75,
+                "placed_at": PLACED_AT_S,
+                "coupling": "strong",
+                "cpg_init": "perturbed",
+            },
+            min_seconds=25.0,
         ),
     ]
     # Both networks on roll-stiff strings (model card, "The body's own roll"): there the strides part the paper's way,

@@ -27,6 +27,10 @@ PACE_SEEDS = (0, 1, 2, 3)
 #: every joint and torso velocity by up to 0.01 rad/s or m/s. The model is built left-right symmetric and, undisturbed,
 #: stays exactly so; a real robot is not (model card, "A disturbed start").
 DISTURBANCE = 0.01
+#: When the paper's protocol sets the robot down on the belt (``placed_at``), s: "suspended in the air at the
+#: beginning", long enough for the strong network to swing the legs at a pace there (it does within 2-4 s from a
+#: perturbed start), then "placed on the treadmill" (section 3.2).
+PLACED_AT_S = 5.0
 #: The gait analysis window at the end of a run, s.
 GAIT_WINDOW_S = 10.0
 #: What every claim run records beside the default series.
@@ -37,6 +41,24 @@ def pneumatic_run(seconds: float = 20.0, **kwargs: Any) -> tuple[Rollout, GaitRe
     """A run under the preset (``kwargs``: ``seed``, ``gym.make``) and its gait over the last :data:`GAIT_WINDOW_S`."""
     run = preset_run(ENV_ID, seconds, record=RECORD, **kwargs)
     return run, run.gait(window_s=GAIT_WINDOW_S)
+
+
+def placed_run(seconds: float = 30.0, **kwargs: Any) -> tuple[Rollout, GaitReport]:
+    """The paper's protocol (section 3.2): in the air on the harness, then set down on the belt, under the preset.
+
+    :data:`PLACED_AT_S` in the air, then ``seconds`` on the 0.75 m/s belt (``kwargs``: ``seed``, ``gym.make``).
+    """
+    return pneumatic_run(PLACED_AT_S + seconds, placed_at=PLACED_AT_S, belt_speed=0.75, **kwargs)
+
+
+def in_the_air(run: Rollout) -> tuple[np.ndarray, np.ndarray]:
+    """Of a :func:`placed_run`: the foot switches (samples, legs) and CPG outputs (steps, legs, ...) in the air."""
+    return run.contacts[: int(PLACED_AT_S / run.sample_dt)], run.cpg[: int(PLACED_AT_S / run.step_dt)]
+
+
+def cpg_gait_in_the_air(run: Rollout, seconds: float = 3.0) -> GaitReport:
+    """Of a :func:`placed_run`: the CPGs' own gait (read as by :func:`neural_gait`) over its last ``seconds`` aloft."""
+    return gait_report(extensor_phase(in_the_air(run)[1]), run.step_dt, window_s=seconds)
 
 
 def loaded_stance_run(seconds: float = 20.0, **kwargs: Any) -> tuple[Rollout, GaitReport]:
@@ -56,18 +78,27 @@ def corner_strings_design(spread: float | None) -> PneumaticDesign:
 
 
 def steady_pace_run(
-    design: PneumaticDesign, coupling: str, seed: int, cpg_init: str = "in_phase", drive: float | None = None
+    design: PneumaticDesign,
+    coupling: str,
+    seed: int,
+    cpg_init: str = "in_phase",
+    drive: float | None = None,
+    placed_at: float | None = None,
 ) -> tuple[bool, str, float]:
     """A pace run read two ways: (paces by the issue's criterion without a fall, the stride-by-stride label, cycle s).
 
-    Feedback on the 0.75 m/s belt, 30 s, ``drive`` None: the preset's. The label is "pace" where every stride holds
-    the pattern. The run of the roll-stiffness comparison (model card, "The body's own roll").
+    Feedback on the 0.75 m/s belt, 30 s on it, ``drive`` None: the preset's. ``placed_at`` (s): the robot starts in
+    the air and is set down on the belt then (the paper's protocol, :data:`PLACED_AT_S`), and the run is that much
+    longer. The label is "pace" where every stride holds the pattern. The run of the roll-stiffness comparison (model
+    card, "The body's own roll").
     """
     kwargs: dict[str, Any] = {} if cpg_init == "in_phase" else {"cpg_init": cpg_init}
     if drive is not None:
         kwargs["values"] = (("drive", drive),)
+    if placed_at is not None:
+        kwargs["placed_at"] = placed_at
     run, report = pneumatic_run(
-        30.0, seed=seed, feedback=True, belt_speed=0.75, coupling=coupling, design=design, **kwargs
+        30.0 + (placed_at or 0.0), seed=seed, feedback=True, belt_speed=0.75, coupling=coupling, design=design, **kwargs
     )
     return bool(is_pace(report) and not run.fallen), report.label, float(report.period)
 
@@ -77,12 +108,12 @@ def steady_pace_run(
 STRINGS_RUNS = tuple((seed, start) for seed in range(8) for start in ("in_phase", "perturbed"))
 
 
-def pace_counts(design: PneumaticDesign, coupling: str) -> tuple[int, int, int]:
+def pace_counts(design: PneumaticDesign, coupling: str, placed_at: float | None = None) -> tuple[int, int, int]:
     """(Runs that pace by the issue's criterion, runs whose strides hold the pace, runs) over :data:`STRINGS_RUNS`.
 
-    Each run is :func:`steady_pace_run` of ``design`` and ``coupling``.
+    Each run is :func:`steady_pace_run` of ``design``, ``coupling`` and ``placed_at``.
     """
-    runs = [steady_pace_run(design, coupling, seed, start) for seed, start in STRINGS_RUNS]
+    runs = [steady_pace_run(design, coupling, seed, start, placed_at=placed_at) for seed, start in STRINGS_RUNS]
     return sum(paced for paced, _, _ in runs), sum(label == "pace" for _, label, _ in runs), len(runs)
 
 

@@ -215,6 +215,20 @@ def pneumatic_report() -> Iterator[str]:
             f"roll period {pneumatic.roll_period_s(run):.3f} s, "
             f"peak-to-peak {np.ptp(_last_roll_deg(run)):.0f} deg; fell {run.fallen}"
         )
+    # The paper's protocol: in the air on the harness, then set down on the 0.75 m/s belt (the set-down test's runs,
+    # and the strong network's, its CPGs a little apart so that they pace in the air).
+    strong: dict[str, Any] = {"coupling": "strong", "cpg_init": "perturbed"}
+    for seed in pneumatic.PACE_SEEDS:
+        parts = []
+        for name, kwargs in (("weak", {}), ("strong", strong)):
+            run, g = pneumatic.placed_run(seed=seed, feedback=True, **kwargs)
+            touched = pneumatic.in_the_air(run)[0].any()
+            parts.append(
+                f"{name} network: in the air {'a foot touched' if touched else 'no foot touched'}, the CPGs "
+                f"{pneumatic.cpg_gait_in_the_air(run).label}; on the belt {g.label}, RF, LH, RH after LF "
+                f"{_fmt(g.relative_phase[1:])}, footfall cycle {g.period:.3f} s, pace {is_pace(g)}, fell {run.fallen}"
+            )
+        yield f"set down on the belt at {pneumatic.PLACED_AT_S:.0f} s, seed {seed}: " + "; ".join(parts)
     for motor_map in ("fill_in", "paper_touchdown"):
         correlation = np.round(pneumatic.leg_load_correlation(motor_map=motor_map), 2)
         yield f"{motor_map}: leg-load vs foot-force correlation per leg {correlation}"

@@ -32,24 +32,27 @@ Reward: the shared terms; ``forward_velocity`` is the speed over the belt. Power
 pneumatic work of pressurising the muscles, sum over muscles of V dp/dt while the pressure rises (V = 0.15 L, a
 30 mm x 0.25 m muscle), a lower bound on the compressor's work.
 
-Starting state: standing, all muscles vented, belt at rest (it ramps to its speed over 2 s); exactly left-right
-symmetric unless ``reset_noise_scale`` is set (model card, "A disturbed start"). Episode end: torso
-centre below 0.2 m or tilted over 45 degrees; unstable physics. Clocks: physics 1 ms (implicitfast); foot
-switches sampled every 2 ms; control tick 2 ms (the paper's sampling time); env step 25 ticks = 50 ms (one valve
-window).
+Starting state: standing (hanging on the harness with ``suspended`` or ``placed_at``), all muscles vented, belt at
+rest (it ramps to its speed over 2 s); exactly left-right symmetric unless ``reset_noise_scale`` is set (model card,
+"A disturbed start"). Episode end: torso centre below 0.2 m or tilted over 45 degrees; unstable physics. Clocks:
+physics 1 ms (implicitfast); foot switches sampled every 2 ms; control tick 2 ms (the paper's sampling time); env step
+25 ticks = 50 ms (one valve window).
 
 Arguments: ``terrain`` (``"treadmill"``, the only scene), ``belt_speed`` (m/s or keyframes; 1.0 = the paper's
-pronk), ``suspended`` (strings shortened by 15 cm so the feet cannot touch), ``grf_noise_n``, ``design`` (a
-:class:`~bioloco_gym.envs.pneumatic_model.PneumaticDesign`: legs, joint stops, torso, strings and muscles for a study of
-the body, or the name of one in ``pneumatic_model.DESIGNS``: ``"default"``, the model card's, ``"loaded_stance"``
-(the option body whose feet stay loaded into the end of their extensor phase), ``"corner_strings"`` (the
-shipped body on roll-stiff strings) or ``"first_body"``),
+pronk), ``suspended`` (hung 15 cm higher on a harness so the feet cannot touch), ``placed_at`` (s: the robot starts
+so and is set down on the running belt from then on, over 1 s, as the paper ran its experiments, section 3.2;
+:class:`~bioloco_gym.envs.harness.Harness`; None, the default: it starts standing on the belt), ``grf_noise_n``,
+``design`` (a :class:`~bioloco_gym.envs.pneumatic_model.PneumaticDesign`: legs, joint stops, torso, strings and
+muscles for a study of the body, or the name of one in ``pneumatic_model.DESIGNS``: ``"default"``, the model card's,
+``"loaded_stance"`` (the option body whose feet stay loaded into the end of their extensor phase),
+``"corner_strings"`` (the shipped body on roll-stiff strings) or ``"first_body"``),
 ``target_speed``, ``render_mode``, ``reset_noise_scale`` (a seeded start disturbance, see
 :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start), ``push`` (a force on the torso over a
 time window: :mod:`bioloco_gym.envs.push`), ``timestep_divisor`` (every body's).
 
 Version history: v0, first release; before the first tagged release its default body changed once (sixth
-session: the body search of the model card; the earlier body is ``pneumatic_model.FIRST_BODY_DESIGN``).
+session: the body search of the model card; the earlier body is ``pneumatic_model.FIRST_BODY_DESIGN``); the
+``placed_at`` keyword came in the thirty-sixth session (without it, the dynamics are as before).
 """
 
 from __future__ import annotations
@@ -61,8 +64,10 @@ import mujoco
 import numpy as np
 
 from bioloco_gym.envs.base import Clock, ForceSensingBodyEnv, load_scene, make_body, roll_pitch
+from bioloco_gym.envs.harness import Harness
 from bioloco_gym.envs.pneumatic_model import (
     DESIGNS,
+    HARNESS_TENDONS,
     LEG_NAMES,
     MUSCLE_NAMES,
     PneumaticDesign,
@@ -98,6 +103,7 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
         terrain: str = "treadmill",
         belt_speed: BeltSpeed = 1.0,
         suspended: bool = False,
+        placed_at: float | None = None,
         grf_noise_n: float = 1.0,
         design: PneumaticDesign | str | None = None,
         target_speed: float | None = None,
@@ -110,11 +116,19 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
         self.design = instance_or_default("design", design, PneumaticDesign, DESIGNS)
         self.belt = BeltSchedule(belt_speed)
         self.suspended = flag("suspended", suspended)
+        if placed_at is not None and self.suspended:
+            raise ValueError("placed_at sets a suspended robot down on the belt; give it without suspended=True")
         self.grf_noise_n = non_negative("grf_noise_n", grf_noise_n)
         model = load_scene(
             "pneumatic_quadruped",
             terrain,
-            robot_xml(fore=self.design.fore, hind=self.design.hind, torso=self.design.torso, suspended=self.suspended),
+            robot_xml(
+                fore=self.design.fore,
+                hind=self.design.hind,
+                torso=self.design.torso,
+                suspended=self.suspended,
+                placed=placed_at is not None,
+            ),
         )
         n_muscles = len(LEG_NAMES) * len(MUSCLE_NAMES)
         super().__init__(
@@ -128,6 +142,8 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
             push=push,
         )
         self.treadmill = Treadmill(model, self.belt)
+        # Set down on the belt at placed_at (section 3.2): in the air on the harness until then.
+        self.harness = None if placed_at is None else Harness(model, HARNESS_TENDONS, placed_at)
         self.muscle = self.design.muscle
 
         def sensor_adr(name: str) -> int:
@@ -217,6 +233,8 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
     # ----------------------------------------------------------------------------- task pieces
     def _before_substeps(self) -> None:
         self.treadmill.drive(self.data)
+        if self.harness is not None:
+            self.harness.lower(float(self.data.time))
 
     def _base_info(self, n: int) -> dict[str, Any]:
         info = super()._base_info(n)
@@ -228,6 +246,8 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
         return bool(self.data.xpos[self._torso, 2] < 0.2 or up_z < math.cos(math.radians(45.0)))
 
     def _reset_robot(self) -> None:
+        if self.harness is not None:
+            self.harness.reset()
         self.pressure[:] = 0.0
         self.tension[:] = 0.0
         self._fill_power[:] = 0.0

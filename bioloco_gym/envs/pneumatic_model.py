@@ -29,6 +29,10 @@ LEG_NAMES: tuple[str, ...] = ("LF", "RF", "LH", "RH")
 FOOT_RADIUS = 0.02
 #: Where the suspension strings hold the torso (:class:`PneumaticTorso`), the model card's first.
 STRING_ENDS = ("centre", "corners")
+#: How much higher than on its running strings the harness hangs the torso, m: the feet swing clear of the belt.
+HARNESS_LIFT = 0.15
+#: The harness's tendons (:func:`robot_xml` with ``suspended`` or ``placed``): four stiff strings on the torso's corners.
+HARNESS_TENDONS = tuple(f"harness_{end}_{side}" for end in ("front", "rear") for side in ("left", "right"))
 #: Muscles of a leg, in motoneuron order Mn1..Mn6 (controllers.md 1.4).
 MUSCLE_NAMES: tuple[str, ...] = (
     "prox_flexor",
@@ -358,6 +362,7 @@ def robot_xml(
     hind: PneumaticLeg = HIND_LEG,
     torso: PneumaticTorso | None = None,
     suspended: bool = False,
+    placed: bool = False,
 ) -> str:
     """The robot MJCF (torso, legs, muscles, foot switches, IMU, suspension strings; no treadmill).
 
@@ -365,8 +370,17 @@ def robot_xml(
         fore: Fore-leg description.
         hind: Hind-leg description.
         torso: Torso and suspension.
-        suspended: Shorten the strings so that the feet hang clear of the belt (the paper's "suspended in the air").
+        suspended: Hang the robot on the harness instead of its running strings, so that the feet swing clear of the
+            belt (the paper's "suspended in the air").
+        placed: Hang it on the harness *and* give it its running strings, slack while the harness lifts it: the
+            robot that the env sets down on the belt (``placed_at``; :class:`~bioloco_gym.envs.harness.Harness`
+            lowers the tendons :data:`HARNESS_TENDONS`).
+
+    Raises:
+        ValueError: if both ``suspended`` and ``placed`` are set.
     """
+    if suspended and placed:
+        raise ValueError("suspended and placed exclude each other: a suspended robot stays in the air")
     torso = torso or PneumaticTorso()
     lx, ly, lz = (0.5 * v for v in torso.size)
     z0 = standing_torso_height(fore, hind, torso)
@@ -390,33 +404,40 @@ def robot_xml(
     weight = 9.81 * (torso.mass + 2 * sum(fore.masses) + 2 * sum(hind.masses) + 0.08)
     ends = [("front", lx - 0.02, 0.0), ("rear", -(lx - 0.02), 0.0)]
     corners = [(f"{e}_{side}", x, y) for e, x, _ in ends for side, y in (("left", ly - 0.02), ("right", -(ly - 0.02)))]
-    lift, stiffness = 0.0, torso.string_stiffness
-    if torso.string_ends == "corners" and not suspended:
+    stiffness = torso.string_stiffness
+    if torso.string_ends == "corners":
         # Each end's string split over two points of its top edge, half the stiffness each: the same heave stiffness
         # and carried weight, plus a roll stiffness that grows with the square of their spread.
         ends = [(end, x, torso.string_spread * y) for end, x, y in corners]
         stiffness = 0.5 * torso.string_stiffness
-    if suspended:
-        # Lifted 15 cm so the feet swing in the air, on four stiff corner strings (a harness, 10x the running
-        # strings): with the feet off the belt nothing else would stop the swinging legs from rocking the torso
-        # about the line of two centre strings (measured: pitched 40 deg within 2 s on the running strings).
-        lift, stiffness, ends = 0.15, 10.0 * torso.string_stiffness, corners
-    stretch = weight / (len(ends) * stiffness)
     hang = torso.string_height + torso.string_sag  # anchor-to-torso distance when hanging on the strings
-    slack = hang - stretch - lift
-    strings = "\n".join(
-        f'    <spatial name="string_{end}" stiffness="{stiffness}" springlength="0 {slack:.4f}" '
-        f'width="0.003" rgba="0.9 0.9 0.2 1">\n      <site site="anchor_{end}"/>\n      <site site="torso_{end}"/>\n'
-        f"    </spatial>"
-        for end, _, _ in ends
-    )
-    anchors = "\n".join(
-        f'    <site name="anchor_{end}" pos="{sx:.3f} {sy:.3f} {z0 + lz + torso.string_height:.4f}" size="0.01"/>'
-        for end, sx, sy in ends
-    )
-    torso_sites = "\n".join(
-        f'      <site name="torso_{end}" pos="{sx:.3f} {sy:.3f} {lz:.3f}" size="0.01"/>' for end, sx, sy in ends
-    )
+    string_sets = []
+    if not suspended:
+        string_sets.append(("string", ends, stiffness, hang - weight / (len(ends) * stiffness)))
+    if suspended or placed:
+        # The harness: HARNESS_LIFT higher, on four stiff corner strings (10x the running strings): with the feet off
+        # the belt nothing else would stop the swinging legs from rocking the torso about the line of two centre
+        # strings (measured: pitched 40 deg within 2 s on the running strings). It alone carries the robot in the
+        # air; the running strings, if any, hang slack until the robot is set down.
+        harness_stiffness = 10.0 * torso.string_stiffness
+        string_sets.append(
+            ("harness", corners, harness_stiffness, hang - weight / (4 * harness_stiffness) - HARNESS_LIFT)
+        )
+    strings, anchors, torso_sites = [], [], []
+    for kind, points, k, slack in string_sets:
+        site = "" if kind == "string" else f"{kind}_"  # the running strings' sites keep their first names
+        for end, sx, sy in points:
+            strings.append(
+                f'    <spatial name="{kind}_{end}" stiffness="{k}" springlength="0 {slack:.4f}" width="0.003" '
+                f'rgba="0.9 0.9 0.2 1">\n      <site site="{site}anchor_{end}"/>\n'
+                f'      <site site="{site}torso_{end}"/>\n    </spatial>'
+            )
+            anchors.append(
+                f'    <site name="{site}anchor_{end}" pos="{sx:.3f} {sy:.3f} '
+                f'{z0 + lz + torso.string_height:.4f}" size="0.01"/>'
+            )
+            torso_sites.append(f'      <site name="{site}torso_{end}" pos="{sx:.3f} {sy:.3f} {lz:.3f}" size="0.01"/>')
+    lift = HARNESS_LIFT if suspended or placed else 0.0
     # A passive roll damper on the torso's free joint, after the 24 muscles (the body env's robot actuators): an
     # actuator whose force is bias only, -roll_damping x the roll rate (gear on the joint's local x rotation).
     roll_damper = (
@@ -428,20 +449,20 @@ def robot_xml(
     header = mjcf_header("pneumatic_quadruped", "bioloco_gym.envs.pneumatic_model.robot_xml()", foot_friction=1.0)
     return f"""{header}
   <worldbody>
-{anchors}
-    <body name="torso" pos="0 0 {z0 + 0.003 + (lift - torso.string_sag if suspended else 0.0):.4f}">
+{chr(10).join(anchors)}
+    <body name="torso" pos="0 0 {z0 + 0.003 + (lift - torso.string_sag if lift else 0.0):.4f}">
       <freejoint name="root"/>
       <geom name="torso" type="box" size="{lx} {ly} {lz}" mass="{torso.mass}" contype="2" conaffinity="1"
             rgba="0.3 0.5 0.3 1"/>
       <site name="imu" size="0.01"/>
-{torso_sites}
+{chr(10).join(torso_sites)}
       <camera name="track" mode="trackcom" pos="0.3 -1.4 0.5" xyaxes="1 0.2 0 0 0.3 1"/>
 {chr(10).join(legs_xml)}
     </body>
   </worldbody>
   <tendon>
 {chr(10).join(tendons)}
-{strings}
+{chr(10).join(strings)}
   </tendon>
   <actuator>
 {chr(10).join(actuators)}{roll_damper}
