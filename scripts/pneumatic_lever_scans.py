@@ -1,6 +1,6 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
 fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet, gate_timing,
-loaded_stance, lateral_push, drive, seeds, feedback_gate, roll_stiffness or placed.
+loaded_stance, lateral_push, drive, seeds, feedback_gate, roll_stiffness, placed or tow.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -93,6 +93,11 @@ at a time").
   ``roll_stiffness`` scan's pace runs, set down at 5 s, both networks, on the shipped centre strings and the 0.5
   corner strings. The strong network's legs swing at a pace in the air (from the perturbed start) when it is set down,
   as the paper's did: does the belt then break its pace up?
+- ``tow`` (not in ``all``; thirty-sixth session, ~1 minute with the ``fast`` extra): the paper ran its treadmill at the
+  robot's speed, and its strings only kept the robot straight. The strings' mean fore-aft pull on the torso
+  (``info["suspension_pull"]``, a share of the weight; ``claims.pneumatic.tow_share``) tells whether the legs keep up
+  with the belt or the strings tow the robot: the shipped body over belts of 0.3-1.0 m/s with and without feedback,
+  and with less joint damping (0.5, 0.3) at 0.4 and 0.75 m/s, seeds 0-1.
 """
 
 from __future__ import annotations
@@ -109,7 +114,7 @@ from pneumatic_alignment_search import BODY_X, NEAR_X_PACER, STRONG_PACERS, body
 from pneumatic_diagnosis import TICK_S, free_roll, gate_at_extensor_end, record_ticks
 from pneumatic_synergy_search import BodyClaims, design_claims, feedback_values
 
-from bioloco_gym.analysis.criteria import PACE, is_pace
+from bioloco_gym.analysis.criteria import PACE, is_pace, is_pronk
 from bioloco_gym.analysis.gait import GaitReport
 from bioloco_gym.analysis.oscillators import cycle_averages, true_runs
 from bioloco_gym.analysis.plots import cycle_profiles
@@ -125,6 +130,7 @@ from bioloco_gym.claims.pneumatic import (
     roll_period_s,
     stance_share_in_extensor_phase,
     steady_pace_run,
+    tow_share,
 )
 from bioloco_gym.claims.two_level_cpg import period_ms
 from bioloco_gym.controllers.pneumatic import FEEDBACK_GATES, extensor_phase
@@ -772,6 +778,35 @@ def placed_scan(seeds: range = range(8)) -> None:
                 )
 
 
+#: The belts of the ``tow`` scan, m/s.
+TOW_BELTS = (0.3, 0.4, 0.5, 0.6, 0.75, 1.0)
+
+
+def tow_run(belt: float, feedback: bool, seed: int, damping: float | None) -> tuple[float, str, float]:
+    """One run of the ``tow`` scan (30 s): the strings' mean fore-aft pull over the last 10 s (share of the weight),
+    the gait (pace or pronk by the issue's criterion, else the label) and the footfall cycle."""
+    design = PneumaticDesign() if damping is None else PneumaticDesign().with_legs(damping=damping)
+    run, report = pneumatic_run(30.0, seed=seed, feedback=feedback, belt_speed=belt, design=design)
+    gait = "pace" if is_pace(report) else "pronk" if is_pronk(report) else report.label
+    return tow_share(run), gait + (" (fell)" if run.fallen else ""), float(report.period)
+
+
+def tow_scan(seeds: range = range(2)) -> None:
+    """The ``tow`` scan (see the module docstring)."""
+    jobs: list[tuple[float, bool, int, float | None]] = [
+        (v, fb, s, None) for fb in (False, True) for v in TOW_BELTS for s in seeds
+    ]
+    jobs += [(v, True, s, c) for c in (0.5, 0.3) for v in (0.4, 0.75) for s in seeds]
+    with ProcessPoolExecutor(2) as pool:
+        runs = dict(zip(jobs, pool.map(tow_run, *zip(*jobs, strict=True)), strict=True))
+    print(
+        f"the strings' mean fore-aft pull (share of the weight, + forward), seeds {seeds.start}-{seeds.stop - 1}, 30 s:"
+    )
+    for (belt, feedback, seed, damping), (tow, gait, cycle) in runs.items():
+        body = "shipped body" if damping is None else f"damping {damping}"
+        print(f"  {body}, belt {belt} m/s, feedback {feedback}, seed {seed}: {tow:+.3f}, {gait}, {cycle:.3f} s")
+
+
 #: The scans that are not one lever on every claim (not in ``all``), by name.
 NAMED_SCANS = {
     "lateral_push": lateral_push_scan,
@@ -786,6 +821,7 @@ NAMED_SCANS = {
     "feedback_gate": feedback_gate_scan,
     "roll_stiffness": roll_stiffness_scan,
     "placed": placed_scan,
+    "tow": tow_scan,
 }
 
 

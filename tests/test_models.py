@@ -221,6 +221,18 @@ def test_on_its_strings_alone_the_pneumatic_torso_hangs_at_the_designs_hanging_h
     assert np.mean(heights) == pytest.approx(PneumaticDesign(torso=torso_design).hanging_height, abs=0.002)
 
 
+def test_hung_on_its_harness_the_pneumatic_robot_is_carried_by_the_suspension_pull():
+    # The body env's suspension_pull (info) sums each string's tension along itself: with the feet in the air it must
+    # carry the weight, and pull neither way along the belt. Valves half open, the legs still swinging a little.
+    import gymnasium as gym
+
+    env = gym.make("BioLoco/PneumaticQuadrupedBody-v0", suspended=True, belt_speed=0.0)
+    env.reset(seed=0)
+    pulls = [env.step(np.zeros(env.action_space.shape))[4]["suspension_pull"] for _ in range(200)]
+    mean, weight = np.mean(pulls[100:], axis=0), env.unwrapped.design.weight
+    assert mean[2] == pytest.approx(weight, rel=0.01) and abs(mean[0]) < 0.005 * weight, (mean, weight)
+
+
 def test_corner_strings_hold_the_hanging_torso_against_roll():
     # Rolled by 10 deg on its strings alone and let go, the torso hung at the centre of its ends swings back only
     # under the pendulum of the strings' attachment above its centre of mass; on corner strings the tension difference

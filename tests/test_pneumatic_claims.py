@@ -28,6 +28,7 @@ from bioloco_gym.claims.pneumatic import (
     pneumatic_run,
     roll_period_s,
     stance_share_in_extensor_phase,
+    tow_share,
 )
 from bioloco_gym.envs.pneumatic_model import (
     CORNER_STRINGS_DESIGN,
@@ -199,6 +200,25 @@ def test_on_roll_stiff_strings_the_strong_network_loses_the_steady_pace_that_the
     assert weak >= 11 and strong <= 7, (weak, strong)
     # Mechanism off, the shipped strings: no part (weak 9, strong 11 of 16).
     assert steady_paces("strong", PneumaticDesign()) >= steady_paces("weak", PneumaticDesign()) - 3
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (README, pneumatic quadruped): the robot does not keep up with its belt on its own legs: the "
+    "strings tow it forward with 0.107-0.123 of its weight while it paces on the 0.75 m/s belt (seeds 0-3) and 0.111 "
+    "while it pronks at 1.0 m/s (the loaded-stance body: 0.147-0.151). On belts of 0.3-0.4 m/s it outruns them, but "
+    "does not pace; the joint damping brakes the legs the belt sweeps back (damping 0.5 instead of 1.0: 0.02, no "
+    "pace; model card, 'Towed by its strings')",
+)
+@pytest.mark.parametrize("gait, feedback, belt_speed", [("pace", True, 0.75), ("pronk", False, 1.0)])
+def test_the_robot_keeps_up_with_the_belt_on_its_own_legs(gait, feedback, belt_speed):
+    # Sections 2.1, 3.1, 3.2: the treadmill's speed "can be manually controlled according to the robot's speed", the
+    # robot "steadily ran at a pace at a constant speed of 0.75 m/s" (a pronk at 1.0 m/s), and the strings "help the
+    # robot go almost straight": they hold it up, not along. A robot that runs at its belt's speed is pulled along by
+    # about nothing on average; 3 % of its weight (2.2 N) leaves room for an operator's imperfect match.
+    run, report = pneumatic_run(seconds=30.0, feedback=feedback, belt_speed=belt_speed)
+    assert (is_pace if gait == "pace" else is_pronk)(report), report
+    assert abs(tow_share(run)) < 0.03, tow_share(run)
 
 
 # ------------------------------------------------------------------------------------ legs and their CPGs

@@ -34,7 +34,7 @@ PLACED_AT_S = 5.0
 #: The gait analysis window at the end of a run, s.
 GAIT_WINDOW_S = 10.0
 #: What every claim run records beside the default series.
-RECORD = ("roll", "load_feedback", "torso_height", "foot_force")
+RECORD = ("roll", "load_feedback", "torso_height", "foot_force", "suspension_pull")
 
 
 def pneumatic_run(seconds: float = 20.0, **kwargs: Any) -> tuple[Rollout, GaitReport]:
@@ -182,6 +182,17 @@ def stance_share_in_extensor_phase(run: Rollout, seconds: float = 10.0) -> np.nd
     contact = _contacts_per_step(run)[-steps:]
     extensor = extensor_phase(run.cpg[-steps:])[:, :, None]
     return (contact & extensor).sum(axis=(0, 2)) / np.maximum(contact.sum(axis=(0, 2)), 1)
+
+
+def tow_share(run: Rollout, seconds: float = 10.0) -> float:
+    """The strings' mean fore-aft pull on the torso over the last ``seconds``, a share of the weight (+: forward).
+
+    Sections 2.1 and 3.2: the treadmill's speed was "manually controlled according to the robot's speed", and the
+    strings only "help the robot go almost straight". A robot that keeps up with its belt on its own legs is pulled
+    about nil along it; one that cannot is towed by its strings.
+    """
+    steps = int(seconds / run.step_dt)
+    return float(np.mean(run.infos["suspension_pull"][-steps:, 0]) / run.weight)
 
 
 def lift_above_hanging_and_feet_share(

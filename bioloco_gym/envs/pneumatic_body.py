@@ -26,7 +26,9 @@ length, the paper's estimate "from the extension of the two-joint muscle actuato
 under the foot with seeded Gaussian noise (``grf_noise_n``, 1 N), stance at >= 5 N (eq. A5).
 
 Also in ``info``: ``torso_height`` (m, the torso centre above the belt; for logging, as the paper logs body angles;
-compare ``design.hanging_height``, where the strings alone would hold it).
+compare ``design.hanging_height``, where the strings alone would hold it) and ``suspension_pull`` ((3,) N, world
+frame: what the strings pull on the torso; a robot that keeps up with its belt on its own legs is pulled up, not
+along).
 
 Reward: the shared terms; ``forward_velocity`` is the speed over the belt. Power (``info["power"]``): the
 pneumatic work of pressurising the muscles, sum over muscles of V dp/dt while the pressure rises (V = 0.15 L, a
@@ -167,6 +169,12 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
         self._quat_adr = slice(sensor_adr("imu_quat"), sensor_adr("imu_quat") + 4)
         self._gyro_adr = slice(sensor_adr("imu_gyro"), sensor_adr("imu_gyro") + 3)
         self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+        # The suspension: every string (and harness string) is a spatial tendon from its anchor site to its torso site.
+        strings = [i for i in range(model.ntendon) if model.tendon(i).name.startswith(("string_", "harness_"))]
+        self._string_ids = np.array(strings)
+        self._string_sites = np.array(
+            [model.wrap_objid[model.tendon_adr[i] : model.tendon_adr[i] + 2] for i in strings]
+        )
         self.weight = 9.81 * float(model.body_subtreemass[self._torso])
         self.pressure = np.zeros(n_muscles)
         self.tension = np.zeros(n_muscles)
@@ -210,6 +218,22 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
     def leg_load(self) -> np.ndarray:
         """(4,) tension of each leg's two-joint extensor (N): the paper's leg-load estimate."""
         return self.tension[self._load_muscle]
+
+    def suspension_pull(self) -> np.ndarray:
+        """(3,) the suspension strings' pull on the torso, N, world frame (x forward, z up).
+
+        Each string pulls along itself towards its anchor with its spring tension (tension only, MuJoCo's
+        ``springlength`` dead band). Not a robot sensor: the paper's strings only "help the robot go almost
+        straight" on a treadmill run at the robot's speed, so their mean fore-aft pull tells a robot that runs at
+        the belt's speed (about nil) from one the strings tow (model card, "Towed by its strings").
+        """
+        model, data = self.model, self.data
+        ids = self._string_ids
+        tension = model.tendon_stiffness[ids] * np.maximum(
+            data.ten_length[ids] - model.tendon_lengthspring[ids, 1], 0.0
+        )
+        along = data.site_xpos[self._string_sites[:, 0]] - data.site_xpos[self._string_sites[:, 1]]
+        return (tension / np.linalg.norm(along, axis=1)) @ along
 
     # ---------------------------------------------------------------------------------- sensing
     @property
@@ -260,6 +284,7 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
             "roll": roll,
             "pitch": pitch,
             "torso_height": float(self.data.xpos[self._torso, 2]),
+            "suspension_pull": self.suspension_pull(),
             "belt_speed": self.treadmill.speed(self.data),
         }
 

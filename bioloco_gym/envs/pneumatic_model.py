@@ -29,6 +29,8 @@ LEG_NAMES: tuple[str, ...] = ("LF", "RF", "LH", "RH")
 FOOT_RADIUS = 0.02
 #: Where the suspension strings hold the torso (:class:`PneumaticTorso`), the model card's first.
 STRING_ENDS = ("centre", "corners")
+#: Mass of each foot, kg (also with a sole: the sole changes only the contact).
+FOOT_MASS = 0.02
 #: How much higher than on its running strings the harness hangs the torso, m: the feet swing clear of the belt.
 HARNESS_LIFT = 0.15
 #: The harness's tendons (:func:`robot_xml` with ``suspended`` or ``placed``): four stiff strings on the torso's corners.
@@ -227,6 +229,11 @@ class PneumaticDesign:
         """
         return standing_torso_height(self.fore, self.hind, self.torso) - self.torso.string_sag
 
+    @property
+    def weight(self) -> float:
+        """The robot's weight, N (torso, links and feet; model card, "Masses and dimensions")."""
+        return robot_weight(self.fore, self.hind, self.torso)
+
     def with_legs(self, **changes: Any) -> PneumaticDesign:
         """This design with the same :class:`PneumaticLeg` fields changed in the fore and the hind legs."""
         return replace(self, fore=replace(self.fore, **changes), hind=replace(self.hind, **changes))
@@ -329,7 +336,7 @@ def _leg_xml(name: str, leg: PneumaticLeg, x: float, y: float, z: float) -> str:
         site = f'type="sphere" pos="{px:.5f} 0 {pz:.5f}" size="0.024"'
     foot += contact_solref_attributes(leg.foot_contact)
     parts.append(
-        f'{indent}<geom name="{name}_foot" class="foot" {foot} mass="0.02"/>\n'
+        f'{indent}<geom name="{name}_foot" class="foot" {foot} mass="{FOOT_MASS}"/>\n'
         f'{indent}<site name="{name}_foot_site" {site} rgba="0 0 0 0"/>'
     )
     for _ in leg.joints:
@@ -347,6 +354,11 @@ def standing_lengths(leg: PneumaticLeg) -> tuple[float, ...]:
     """Muscle length in the standing posture (the tendon's reference; tendon length adds sum(coef q))."""
     single_joint, two_joint = leg.muscle_lengths
     return tuple(single_joint if len(coefs) == 1 else two_joint for _, coefs in muscle_table(leg))
+
+
+def robot_weight(fore: PneumaticLeg, hind: PneumaticLeg, torso: PneumaticTorso) -> float:
+    """The weight of the robot of these legs and torso, N."""
+    return 9.81 * (torso.mass + 2 * (sum(fore.masses) + sum(hind.masses)) + 4 * FOOT_MASS)
 
 
 def standing_torso_height(
@@ -401,7 +413,7 @@ def robot_xml(
         sensors.append(f'    <touch name="{name}_foot_force" site="{name}_foot_site"/>')
     # Strings: from the torso's front and rear top to anchors straight above. Slack length chosen so that the
     # strings alone (no foot on the belt) hold the torso string_sag below its standing height.
-    weight = 9.81 * (torso.mass + 2 * sum(fore.masses) + 2 * sum(hind.masses) + 0.08)
+    weight = robot_weight(fore, hind, torso)
     ends = [("front", lx - 0.02, 0.0), ("rear", -(lx - 0.02), 0.0)]
     corners = [(f"{e}_{side}", x, y) for e, x, _ in ends for side, y in (("left", ly - 0.02), ("right", -(ly - 0.02)))]
     stiffness = torso.string_stiffness
