@@ -48,7 +48,7 @@ class Harness:
         if not ids or min(ids) < 0:
             raise ValueError(f"the model lacks harness tendons {list(tendon_names)!r}")
         self.model = model
-        self.start_s = non_negative("placed_at (s)", start_s)
+        self.start_s = non_negative("harness start_s", start_s)
         self.duration_s = number_in("harness duration_s", duration_s, 0.0, low_open=True)
         self.drop_m = number_in("harness drop_m", drop_m, 0.0, low_open=True)
         self._ids = np.array(ids)

@@ -42,8 +42,9 @@ physics 1 ms (implicitfast); foot switches sampled every 2 ms; control tick 2 ms
 
 Arguments: ``terrain`` (``"treadmill"``, the only scene), ``belt_speed`` (m/s or keyframes; 1.0 = the paper's
 pronk), ``suspended`` (hung 15 cm higher on a harness so the feet cannot touch), ``placed_at`` (s: the robot starts
-so and is set down on the running belt from then on, over 1 s, as the paper ran its experiments, section 3.2;
-:class:`~bioloco_gym.envs.harness.Harness`; None, the default: it starts standing on the belt), ``grf_noise_n``,
+on the harness and is set down on the running belt from then on, over 1 s, as the paper ran its experiments,
+section 3.2; :class:`~bioloco_gym.envs.harness.Harness`; None, the default: it starts standing on the belt),
+``grf_noise_n``,
 ``design`` (a :class:`~bioloco_gym.envs.pneumatic_model.PneumaticDesign`: legs, joint stops, torso, strings and
 muscles for a study of the body, or the name of one in ``pneumatic_model.DESIGNS``: ``"default"``, the model card's,
 ``"loaded_stance"`` (the option body whose feet stay loaded into the end of their extensor phase),
@@ -118,6 +119,7 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
         self.design = instance_or_default("design", design, PneumaticDesign, DESIGNS)
         self.belt = BeltSchedule(belt_speed)
         self.suspended = flag("suspended", suspended)
+        placed_at = None if placed_at is None else non_negative("placed_at (s)", placed_at)
         if placed_at is not None and self.suspended:
             raise ValueError("placed_at sets a suspended robot down on the belt; give it without suspended=True")
         self.grf_noise_n = non_negative("grf_noise_n", grf_noise_n)
