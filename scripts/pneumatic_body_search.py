@@ -11,11 +11,17 @@ network and the preset stay as they are; the body varies:
 2. for the bodies that come closest to a pronk, the test's pace run: feedback on, 0.75 m/s, 30 s, seeds 0 and 1.
 
 Numbers go on the model card (envs_assets/pneumatic_quadruped/README.md, "Body search").
+
+``python scripts/pneumatic_body_search.py keeps_up`` (thirty-sixth session, ~3 minutes with the ``fast`` extra): 400
+bodies drawn from the same ranges (seed 36), each with the pronk run and the pace run (seed 0), and whether the legs
+keep up with the belt in them: the strings' mean fore-aft pull (``claims.pneumatic.tow_share``) within 3 % of the
+weight, as on the paper's treadmill run at the robot's speed (model card, "Towed by its strings").
 """
 
 from __future__ import annotations
 
 import math
+import sys
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 
@@ -24,7 +30,7 @@ from body_search import Ranges, random_bodies
 
 from bioloco_gym.analysis.criteria import is_pace, is_pronk
 from bioloco_gym.analysis.gait import circular_distance
-from bioloco_gym.claims.pneumatic import OWN_CYCLE_S, pneumatic_run
+from bioloco_gym.claims.pneumatic import OWN_CYCLE_S, lift_above_hanging_and_feet_share, pneumatic_run, tow_share
 from bioloco_gym.envs.pneumatic_model import PneumaticDesign, PneumaticLeg
 
 #: Search ranges: (low, high, log-uniform) per parameter.
@@ -87,7 +93,60 @@ def pace_runs(p: dict[str, float]) -> int:
     return paced
 
 
+#: Within how much of the weight the strings' mean fore-aft pull counts as the legs keeping up with the belt.
+KEEPS_UP = 0.03
+
+
+def keeps_up_runs(p: dict[str, float]) -> dict[str, float | bool | str]:
+    """The pronk run and the pace run (seed 0) of one body, with the strings' tow in each (share of the weight)."""
+    design = design_from(p)
+    unfed, pronk = pneumatic_run(feedback=False, belt_speed=1.0, design=design)
+    fed, pace = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75, design=design)
+    return {
+        "pronk": bool(is_pronk(pronk) and not unfed.fallen),
+        "pace": bool(is_pace(pace) and not fed.fallen),
+        "pace_label": pace.label,
+        "fell": bool(unfed.fallen or fed.fallen),
+        "tow_pronk": tow_share(unfed),
+        "tow_pace": tow_share(fed),
+        "feet_share": lift_above_hanging_and_feet_share(fed, design)[1],
+    }
+
+
+def keeps_up_search(samples: int = 400) -> None:
+    """The ``keeps_up`` search (see the module docstring)."""
+    bodies = random_bodies(RANGES, samples, np.random.default_rng(36))
+    with ProcessPoolExecutor(2) as pool:
+        runs = list(pool.map(keeps_up_runs, bodies, chunksize=4))
+    standing = [r for r in runs if not r["fell"]]
+    pronk = [r for r in standing if r["pronk"]]
+    pace = [r for r in standing if r["pace"]]
+    both = [r for r in pace if r["pronk"]]
+
+    def keeping_up(rs: list[dict[str, float | bool | str]], key: str) -> int:
+        return sum(abs(float(r[key])) < KEEPS_UP for r in rs)
+
+    print(f"{samples} random bodies (seed 36): {len(standing)} run both runs without a fall")
+    print(f"  pronk without feedback (1.0 m/s): {len(pronk)}, the legs keeping up in {keeping_up(pronk, 'tow_pronk')}")
+    print(f"  pace with feedback (0.75 m/s): {len(pace)}, the legs keeping up in {keeping_up(pace, 'tow_pace')}")
+    print(
+        f"  both: {len(both)}, the legs keeping up in both runs in "
+        f"{sum(abs(float(r['tow_pronk'])) < KEEPS_UP and abs(float(r['tow_pace'])) < KEEPS_UP for r in both)}"
+    )
+    tows = ", ".join(f"{float(r['tow_pace']):+.3f}" for r in sorted(pace, key=lambda r: float(r["tow_pace"])))
+    print(f"  the pacers' tow (share of the weight): {tows}")
+    for r, body in zip(runs, bodies, strict=True):
+        if r in pace and abs(float(r["tow_pace"])) < KEEPS_UP:
+            values = ", ".join(f"{k} {v:.3g}" for k, v in body.items())
+            print(
+                f"  a pacer that keeps up: {values}; stride label {r['pace_label']}, feet {float(r['feet_share']):.2f}"
+            )
+
+
 def main() -> None:
+    if sys.argv[1:] == ["keeps_up"]:
+        keeps_up_search()
+        return
     rng = np.random.default_rng(0)
     bodies = random_bodies(RANGES, SAMPLES, rng)
     with ProcessPoolExecutor(2) as pool:
