@@ -115,6 +115,23 @@ def test_pneumatic_pace_roll_and_load_estimate():
     _in_readme(f"correlation with the foot force −{-min(load):.2f} to −{-max(load):.2f} per leg")
 
 
+def test_pneumatic_tow():
+    # The Known-gaps row of the strings' tow: the pace runs (seeds 0-3), the pronk run, the loaded-stance pace runs.
+    paced = sorted(
+        pneumatic.tow_share(pneumatic.pneumatic_run(30.0, seed=s, feedback=True, belt_speed=0.75)[0])
+        for s in pneumatic.PACE_SEEDS
+    )
+    pronk = pneumatic.tow_share(pneumatic.pneumatic_run(30.0, feedback=False, belt_speed=1.0)[0])
+    loaded = sorted(
+        pneumatic.tow_share(pneumatic.loaded_stance_run(30.0, seed=s, feedback=True, belt_speed=0.75)[0])
+        for s in pneumatic.PACE_SEEDS
+    )
+    _in_readme(
+        f"their mean fore-aft pull is {paced[0]:.3f}-{paced[-1]:.3f} of the weight while it paces at 0.75 m/s, "
+        f"{pronk:.3f} while it pronks at 1.0 m/s (option body {loaded[0]:.3f}-{loaded[-1]:.3f})"
+    )
+
+
 def test_mlcpg_flat_speed_range():
     speeds = [mlcpg.speed(mlcpg.mlcpg_run(seed)[0]) for seed in range(4)]
     _in_readme(f"**{min(speeds):.3f}-{max(speeds):.3f} m/s**, 60 s, seeds 0-3")

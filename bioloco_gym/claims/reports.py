@@ -213,8 +213,19 @@ def pneumatic_report() -> Iterator[str]:
             f"pace run, seed {seed}: RF, LH, RH after LF {_fmt(g.relative_phase[1:])}; "
             f"footfall cycle {g.period:.3f} s; CPG cycle {pneumatic.cpg_cycle_s(run):.3f} s; "
             f"roll period {pneumatic.roll_period_s(run):.3f} s, "
-            f"peak-to-peak {np.ptp(_last_roll_deg(run)):.0f} deg; fell {run.fallen}"
+            f"peak-to-peak {np.ptp(_last_roll_deg(run)):.0f} deg; the strings' tow {pneumatic.tow_share(run):+.3f} "
+            f"of the weight; fell {run.fallen}"
         )
+    # The tow test's other runs: the pronk (30 s, 1.0 m/s) and the loaded-stance option body's pace runs.
+    unfed, _ = pneumatic.pneumatic_run(seconds=30.0, feedback=False, belt_speed=1.0)
+    loaded = [
+        pneumatic.tow_share(pneumatic.loaded_stance_run(seconds=30.0, seed=seed, feedback=True, belt_speed=0.75)[0])
+        for seed in pneumatic.PACE_SEEDS
+    ]
+    yield (
+        f"the strings' tow (share of the weight, + forward): pronking at 1.0 m/s {pneumatic.tow_share(unfed):+.3f}; "
+        f"the loaded-stance body pacing at 0.75 m/s {_fmt(loaded, digits=3)}"
+    )
     # The paper's protocol: in the air on the harness, then set down on the 0.75 m/s belt (the set-down test's runs,
     # and the strong network's, its CPGs a little apart so that they pace in the air).
     strong: dict[str, Any] = {"coupling": "strong", "cpg_init": "perturbed"}
