@@ -1,6 +1,7 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
 fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet, gate_timing,
-loaded_stance, lateral_push, drive, seeds, feedback_gate, roll_stiffness, placed or tow.
+loaded_stance, lateral_push, drive, seeds, feedback_gate, roll_stiffness, placed, tow or
+trolley.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -98,6 +99,11 @@ at a time").
   (``info["suspension_pull"]``, a share of the weight; ``claims.pneumatic.tow_share``) tells whether the legs keep up
   with the belt or the strings tow the robot: the shipped body over belts of 0.3-1.0 m/s with and without feedback,
   and with less joint damping (0.5, 0.3) at 0.4 and 0.75 m/s, seeds 0-1.
+- ``trolley`` (not in ``all``; thirty-sixth session, ~1 minute with the ``fast`` extra): the strings' anchors on a
+  trolley that follows the torso fore-aft (``PneumaticTorso.anchors_follow``), so that the strings cannot tow and the
+  robot runs at its own speed over the belt, as on the paper's treadmill run at the robot's speed: the pronk run and
+  the pace run of the shipped body, the corner strings and ``LOADED_STANCE_DESIGN`` (the seed's synergy), seeds 0-3,
+  with fixed anchors and on the trolley.
 """
 
 from __future__ import annotations
@@ -135,7 +141,7 @@ from bioloco_gym.claims.pneumatic import (
 from bioloco_gym.claims.two_level_cpg import period_ms
 from bioloco_gym.controllers.pneumatic import FEEDBACK_GATES, extensor_phase
 from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N
-from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN, PneumaticDesign
+from bioloco_gym.envs.pneumatic_model import CORNER_STRINGS_DESIGN, LOADED_STANCE_DESIGN, PneumaticDesign
 from bioloco_gym.presets import preset_named
 
 #: The quick bodies and the feedback gain each is run with (body X paced with the fill-in map at w 0.1 in a scratch
@@ -807,6 +813,47 @@ def tow_scan(seeds: range = range(2)) -> None:
         print(f"  {body}, belt {belt} m/s, feedback {feedback}, seed {seed}: {tow:+.3f}, {gait}, {cycle:.3f} s")
 
 
+def on_a_trolley(design: PneumaticDesign) -> PneumaticDesign:
+    """``design`` with its string anchors on a trolley that follows the torso (no tow; the robot at its own speed)."""
+    return replace(design, torso=replace(design.torso, anchors_follow=True))
+
+
+#: The bodies of the ``trolley`` scan: (body, motor map).
+TROLLEY_BODIES = {
+    "shipped body": (PneumaticDesign(), "fill_in"),
+    "corner strings 0.5": (CORNER_STRINGS_DESIGN, "fill_in"),
+    "loaded_stance": (LOADED_STANCE_DESIGN, "paper_touchdown"),
+}
+
+
+def trolley_run(body: str, trolley: bool, feedback: bool, seed: int) -> str:
+    """One run of the ``trolley`` scan (30 s; the pronk run's 1.0 m/s belt without feedback, the pace run's 0.75
+    m/s with it): the gait by the issue's criteria, the stride label, the speed over the belt, the tow, the weight
+    on the feet."""
+    design, motor_map = TROLLEY_BODIES[body]
+    design = on_a_trolley(design) if trolley else design
+    belt = 0.75 if feedback else 1.0
+    run, report = pneumatic_run(30.0, seed=seed, feedback=feedback, belt_speed=belt, design=design, motor_map=motor_map)
+    gait = "pace" if is_pace(report) else "pronk" if is_pronk(report) else "-"
+    speed = float(np.mean(run.x_velocity[-int(10.0 / run.step_dt) :]))
+    feet = lift_above_hanging_and_feet_share(run, design)[1]
+    fell = ", fell" if run.fallen else ""
+    return (
+        f"{gait} ({report.label}), {speed:.2f} m/s over the belt, tow {tow_share(run):+.3f}, feet {feet:.2f}, "
+        f"cycle {report.period:.3f} s{fell}"
+    )
+
+
+def trolley_scan(seeds: range = range(4)) -> None:
+    """The ``trolley`` scan (see the module docstring)."""
+    jobs = [(b, t, fb, s) for b in TROLLEY_BODIES for t in (False, True) for fb in (False, True) for s in seeds]
+    with ProcessPoolExecutor(2) as pool:
+        runs = list(pool.map(trolley_run, *zip(*jobs, strict=True)))
+    for (body, trolley, feedback, seed), line in zip(jobs, runs, strict=True):
+        strings = "anchors on a trolley" if trolley else "fixed anchors"
+        print(f"  {body}, {strings}, feedback {feedback}, seed {seed}: {line}", flush=True)
+
+
 #: The scans that are not one lever on every claim (not in ``all``), by name.
 NAMED_SCANS = {
     "lateral_push": lateral_push_scan,
@@ -822,6 +869,7 @@ NAMED_SCANS = {
     "roll_stiffness": roll_stiffness_scan,
     "placed": placed_scan,
     "tow": tow_scan,
+    "trolley": trolley_scan,
 }
 
 

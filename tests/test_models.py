@@ -233,6 +233,21 @@ def test_hung_on_its_harness_the_pneumatic_robot_is_carried_by_the_suspension_pu
     assert mean[2] == pytest.approx(weight, rel=0.01) and abs(mean[0]) < 0.005 * weight, (mean, weight)
 
 
+def test_on_a_trolley_the_strings_hold_the_robot_up_and_not_along():
+    # PneumaticTorso.anchors_follow: the anchors ride a trolley over the torso, as if the belt ran at the robot's own
+    # speed. Fixed anchors tow the pacing robot forward with ~11 % of its weight (model card, "Towed by its strings");
+    # on the trolley the fore-aft pull is nil and the strings still carry weight.
+    from bioloco_gym.claims.pneumatic import pneumatic_run, tow_share
+    from bioloco_gym.envs.pneumatic_model import PneumaticDesign
+
+    base = PneumaticDesign()
+    trolley = replace(base, torso=replace(base.torso, anchors_follow=True))
+    towed, _ = pneumatic_run(seconds=20.0, feedback=True, belt_speed=0.75)
+    carried, _ = pneumatic_run(seconds=20.0, feedback=True, belt_speed=0.75, design=trolley)
+    assert tow_share(towed) > 0.05 and abs(tow_share(carried)) < 0.005, (tow_share(towed), tow_share(carried))
+    assert np.mean(carried.infos["suspension_pull"][-200:, 2]) > 0.3 * carried.weight
+
+
 def test_corner_strings_hold_the_hanging_torso_against_roll():
     # Rolled by 10 deg on its strings alone and let go, the torso hung at the centre of its ends swings back only
     # under the pendulum of the strings' attachment above its centre of mass; on corner strings the tension difference

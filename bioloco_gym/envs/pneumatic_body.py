@@ -73,6 +73,7 @@ from bioloco_gym.envs.pneumatic_model import (
     HARNESS_TENDONS,
     LEG_NAMES,
     MUSCLE_NAMES,
+    TROLLEY,
     PneumaticDesign,
     muscle_rest_lengths,
     robot_xml,
@@ -177,6 +178,9 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
         self._string_sites = np.array(
             [model.wrap_objid[model.tendon_adr[i] : model.tendon_adr[i] + 2] for i in strings]
         )
+        # Anchors on a trolley that follows the torso fore-aft (PneumaticTorso.anchors_follow): its mocap index.
+        trolley = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, TROLLEY)
+        self._trolley = None if trolley < 0 else int(model.body_mocapid[trolley])
         self.weight = 9.81 * float(model.body_subtreemass[self._torso])
         self.pressure = np.zeros(n_muscles)
         self.tension = np.zeros(n_muscles)
@@ -261,6 +265,8 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
         self.treadmill.drive(self.data)
         if self.harness is not None:
             self.harness.lower(float(self.data.time))
+        if self._trolley is not None:
+            self.data.mocap_pos[self._trolley, 0] = self.data.xpos[self._torso, 0]
 
     def _base_info(self, n: int) -> dict[str, Any]:
         info = super()._base_info(n)
@@ -274,6 +280,8 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
     def _reset_robot(self) -> None:
         if self.harness is not None:
             self.harness.reset()
+        if self._trolley is not None:
+            self.data.mocap_pos[self._trolley, 0] = self.data.qpos[0]  # over the torso's start
         self.pressure[:] = 0.0
         self.tension[:] = 0.0
         self._fill_power[:] = 0.0

@@ -22,7 +22,7 @@ from typing import Any
 
 from bioloco_gym.envs.mjcf import check_contact_solref, contact_solref_attributes, mjcf_header
 from bioloco_gym.envs.pneumatics import MuscleParams
-from bioloco_gym.validation import non_negative, require_choice
+from bioloco_gym.validation import flag, non_negative, require_choice
 
 LEG_NAMES: tuple[str, ...] = ("LF", "RF", "LH", "RH")
 #: Radius of the spherical feet (m).
@@ -33,6 +33,8 @@ STRING_ENDS = ("centre", "corners")
 FOOT_MASS = 0.02
 #: How much higher than on its running strings the harness hangs the torso, m: the feet swing clear of the belt.
 HARNESS_LIFT = 0.15
+#: The mocap body that carries the string anchors when they follow the torso (``PneumaticTorso.anchors_follow``).
+TROLLEY = "string_trolley"
 #: The harness's tendons (:func:`robot_xml` with ``suspended`` or ``placed``): four stiff strings on the torso's corners.
 HARNESS_TENDONS = tuple(f"harness_{end}_{side}" for end in ("front", "rear") for side in ("left", "right"))
 #: Muscles of a leg, in motoneuron order Mn1..Mn6 (controllers.md 1.4).
@@ -179,6 +181,10 @@ class PneumaticTorso:
             a stand-in for what the seed's setup adds and the model otherwise lacks, the tubes tethering the robot
             and the string a person holds (model card, "A disturbed start"). Passive: no sensor, nothing the
             controller reads.
+        anchors_follow: Hang the strings from a trolley that follows the torso fore-aft (default False: anchors fixed
+            above the belt). The strings then pull up and never along, and the robot runs at its own speed over the
+            belt: a treadmill run exactly at the robot's speed, as the paper's operator ran it (section 2.1), seen
+            from the robot (model card, "Towed by its strings").
     """
 
     size: tuple[float, float, float] = (0.52, 0.28, 0.08)
@@ -189,8 +195,10 @@ class PneumaticTorso:
     string_ends: str = "centre"
     string_spread: float = 1.0
     roll_damping: float = 0.0
+    anchors_follow: bool = False
 
     def __post_init__(self) -> None:
+        flag("anchors_follow", self.anchors_follow)
         if self.mass <= 0 or min(self.size) <= 0 or self.string_stiffness <= 0 or self.string_height <= 0:
             raise ValueError("the torso needs a positive mass, size, string stiffness and string height")
         if self.string_sag < 0:
@@ -450,6 +458,11 @@ def robot_xml(
             )
             torso_sites.append(f'      <site name="{site}torso_{end}" pos="{sx:.3f} {sy:.3f} {lz:.3f}" size="0.01"/>')
     lift = HARNESS_LIFT if suspended or placed else 0.0
+    anchor_sites = "\n".join(anchors)
+    if torso.anchors_follow:
+        # The anchors on a mocap body that the body env moves with the torso's x every sample (the trolley).
+        indented = "\n".join("  " + a for a in anchors)
+        anchor_sites = f'    <body name="{TROLLEY}" mocap="true" pos="0 0 0">\n{indented}\n    </body>'
     # A passive roll damper on the torso's free joint, after the 24 muscles (the body env's robot actuators): an
     # actuator whose force is bias only, -roll_damping x the roll rate (gear on the joint's local x rotation).
     roll_damper = (
@@ -461,7 +474,7 @@ def robot_xml(
     header = mjcf_header("pneumatic_quadruped", "bioloco_gym.envs.pneumatic_model.robot_xml()", foot_friction=1.0)
     return f"""{header}
   <worldbody>
-{chr(10).join(anchors)}
+{anchor_sites}
     <body name="torso" pos="0 0 {z0 + 0.003 + (lift - torso.string_sag if lift else 0.0):.4f}">
       <freejoint name="root"/>
       <geom name="torso" type="box" size="{lx} {ly} {lz}" mass="{torso.mass}" contype="2" conaffinity="1"
