@@ -22,3 +22,8 @@ def random_bodies(ranges: Ranges, count: int, rng: np.random.Generator) -> list[
             body[name] = float(10 ** rng.uniform(np.log10(lo), np.log10(hi)) if log else rng.uniform(lo, hi))
         bodies.append(body)
     return bodies
+
+
+def within(values: dict[str, float], fraction: float) -> Ranges:
+    """Uniform ranges within +-``fraction`` of each of ``values``."""
+    return {k: ((1.0 - fraction) * v, (1.0 + fraction) * v, False) for k, v in values.items()}

@@ -40,7 +40,7 @@ from typing import Any
 
 import numpy as np
 import pneumatic_body_search as search
-from body_search import Ranges, random_bodies
+from body_search import Ranges, random_bodies, within
 from pneumatic_synergy_search import BodyClaims, feedback_values, preset_w_claims, pronks_at_own_cycle
 
 from bioloco_gym.analysis.criteria import is_pace, is_pronk
@@ -58,11 +58,6 @@ CONTROL: Ranges = {"w": (0.02, 0.3, True), "synergy": (0.0, 1.0, False)}
 #: The load sigmoid's gain k_f, drawn only by the regions that name it (the others keep the preset's 0.05, at which
 #: the sigmoid saturates; model card, "Feedback gain").
 GRADED: Ranges = {"k_f": (0.002, 0.01, True)}
-
-
-def within(values: dict[str, float], fraction: float) -> Ranges:
-    """Uniform ranges within +-``fraction`` of each of ``values``."""
-    return {k: ((1.0 - fraction) * v, (1.0 + fraction) * v, False) for k, v in values.items()}
 
 
 def drawn_motor_map(p: dict[str, float]) -> str:

@@ -16,6 +16,13 @@ Numbers go on the model card (envs_assets/pneumatic_quadruped/README.md, "Body s
 bodies drawn from the same ranges (seed 36), each with the pronk run and the pace run (seed 0), and whether the legs
 keep up with the belt in them: the strings' mean fore-aft pull (``claims.pneumatic.tow_share``) within 3 % of the
 weight, as on the paper's treadmill run at the robot's speed (model card, "Towed by its strings").
+
+``python scripts/pneumatic_body_search.py tow_free`` (thirty-sixth session, ~6 minutes with the ``fast`` extra): the
+search on strings that cannot tow (``PneumaticTorso.anchors_follow``: the robot runs at its own speed over the belt),
+with the two-joint muscles' middle-arm ratio and the motor map drawn too. First 400 bodies from the wide ranges (seed
+37); then 150 bodies within +-30 % of each body that paces forward faster than 0.4 m/s, its values rounded to three
+decimals (seeds 40, 41, ...). The
+fastest of the second stage that paces stride by stride, rounded, is ``pneumatic_model.TOW_FREE_DESIGN``.
 """
 
 from __future__ import annotations
@@ -26,7 +33,7 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 
 import numpy as np
-from body_search import Ranges, random_bodies
+from body_search import Ranges, random_bodies, within
 
 from bioloco_gym.analysis.criteria import is_pace, is_pronk
 from bioloco_gym.analysis.gait import circular_distance
@@ -143,9 +150,68 @@ def keeps_up_search(samples: int = 400) -> None:
             )
 
 
+#: The ``tow_free`` search's ranges: the body search's, the two-joint middle-arm ratio and the motor map (``synergy``
+#: >= 0.5: the seed's touch-down synergy).
+TOW_FREE_RANGES: Ranges = {**RANGES, "biarticular_middle_ratio": (0.2, 1.0, False), "synergy": (0.0, 1.0, False)}
+#: How fast over the belt (m/s) a tow-free pacer must run to seed the second stage.
+FORWARD = 0.4
+
+
+def tow_free_runs(p: dict[str, float]) -> dict[str, float | bool | str]:
+    """The pronk run and the pace run (seed 0) of one body on strings that cannot tow: gaits, speed over the belt."""
+    design = design_from(p)
+    design = replace(design, torso=replace(design.torso, anchors_follow=True))
+    motor_map = "paper_touchdown" if p["synergy"] >= 0.5 else "fill_in"
+    unfed, pronk = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
+    fed, pace = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75, design=design, motor_map=motor_map)
+    last = int(10.0 / fed.step_dt)
+    return {
+        "pronk": bool(is_pronk(pronk) and not unfed.fallen),
+        "pace": bool(is_pace(pace) and not fed.fallen),
+        "pace_label": pace.label,
+        "fell": bool(unfed.fallen or fed.fallen),
+        "speed": float(np.mean(fed.x_velocity[-last:])),
+    }
+
+
+def tow_free_search() -> None:
+    """The ``tow_free`` search (see the module docstring)."""
+    with ProcessPoolExecutor(2) as pool:
+        wide = random_bodies(TOW_FREE_RANGES, 400, np.random.default_rng(37))
+        runs = list(pool.map(tow_free_runs, wide, chunksize=4))
+        standing = [r for r in runs if not r["fell"]]
+        print(
+            f"400 bodies on strings that cannot tow (seed 37): {len(standing)} stand, "
+            f"{sum(bool(r['pronk']) for r in standing)} pronk, {sum(bool(r['pace']) for r in standing)} pace, "
+            f"{sum(bool(r['pronk'] and r['pace']) for r in standing)} both"
+        )
+        forward = [b for b, r in zip(wide, runs, strict=True) if r["pace"] and float(r["speed"]) > FORWARD]
+        near: list[dict[str, float]] = []
+        for i, found in enumerate(forward):
+            body = {k: round(v, 3) for k, v in found.items()}  # as the first stage printed them
+            drawn = random_bodies(
+                within({k: v for k, v in body.items() if k != "synergy"}, 0.3), 150, np.random.default_rng(40 + i)
+            )
+            near += [{**b, "synergy": body["synergy"]} for b in drawn]
+        near_runs = list(pool.map(tow_free_runs, near, chunksize=4))
+    steady = [(b, r) for b, r in zip(near, near_runs, strict=True) if r["pace"] and r["pace_label"] == "pace"]
+    print(
+        f"{len(forward)} pace forward faster than {FORWARD} m/s; {len(near)} bodies within +-30 % of them: "
+        f"{sum(bool(r['pace']) for r in near_runs)} pace, {len(steady)} stride by stride, "
+        f"{sum(bool(r['pronk']) for r in near_runs)} pronk, "
+        f"{sum(bool(r['pronk'] and r['pace']) for r in near_runs)} both"
+    )
+    body, run = max(steady, key=lambda item: float(item[1]["speed"]))
+    values = ", ".join(f"{k} {v:.4g}" for k, v in body.items())
+    print(f"the fastest steady pacer ({float(run['speed']):.2f} m/s): {values}")
+
+
 def main() -> None:
     if sys.argv[1:] == ["keeps_up"]:
         keeps_up_search()
+        return
+    if sys.argv[1:] == ["tow_free"]:
+        tow_free_search()
         return
     rng = np.random.default_rng(0)
     bodies = random_bodies(RANGES, SAMPLES, rng)

@@ -34,6 +34,7 @@ from bioloco_gym.envs.pneumatic_model import (
     CORNER_STRINGS_DESIGN,
     FIRST_BODY_DESIGN,
     LOADED_STANCE_DESIGN,
+    TOW_FREE_DESIGN,
     PneumaticDesign,
 )
 
@@ -219,6 +220,21 @@ def test_the_robot_keeps_up_with_the_belt_on_its_own_legs(gait, feedback, belt_s
     run, report = pneumatic_run(seconds=30.0, feedback=feedback, belt_speed=belt_speed)
     assert (is_pace if gait == "pace" else is_pronk)(report), report
     assert abs(tow_share(run)) < 0.03, tow_share(run)
+
+
+def test_on_a_belt_at_its_own_speed_the_weak_network_paces_and_the_strong_one_does_not():
+    # Sections 2.1 and 3: on the paper's treadmill, run at the robot's speed, the weak network paced and the strong
+    # one could not. TOW_FREE_DESIGN runs so: its strings ride a trolley over the torso (no tow) and its legs, found by
+    # a search of tow-free bodies for a forward pace (scripts/pneumatic_body_search.py tow_free; the strong network was
+    # not a criterion), carry it along at 0.86-0.88 m/s. Measured over seeds 0-7 x the in-phase and a perturbed CPG
+    # start (30 s, feedback): the weak network paces by the criterion in 16 of 16 runs (stride by stride 12),
+    # the strong one in 1 of 16, no fall (the paper's robot fell). Its pronk does not hold (hind feet 0.2 cycles late).
+    weak, _, runs = pace_counts(TOW_FREE_DESIGN, "weak")
+    strong, _, _ = pace_counts(TOW_FREE_DESIGN, "strong")
+    assert weak >= 14 and strong <= 3, (weak, strong, runs)
+    # Mechanism off, the weak network without its feedback: no pace (the CPGs stay in phase).
+    _, unfed = pneumatic_run(seconds=30.0, feedback=False, belt_speed=0.75, design=TOW_FREE_DESIGN)
+    assert not is_pace(unfed), unfed
 
 
 # ------------------------------------------------------------------------------------ legs and their CPGs

@@ -189,6 +189,17 @@ CONDITIONS: dict[str, list[Condition]] = {
         )
         for name, coupling, paper in (("feedback_on", "weak", _PNEUMATIC_PACE), ("strong_coupling", "strong", {}))
     ]
+    # Both networks on the body that runs at its own speed on strings that cannot tow (model card, "Towed by its
+    # strings"): the weak network paces, the strong one does not.
+    + [
+        Condition(
+            name=f"tow_free/{name}",
+            kwargs={"feedback": True, "belt_speed": 0.75, "coupling": coupling, "design": "tow_free"},
+            paper=paper,
+            min_seconds=20.0,
+        )
+        for name, coupling, paper in (("feedback_on", "weak", _PNEUMATIC_PACE), ("strong_coupling", "strong", {}))
+    ]
     # The option body whose feet stay loaded into the end of their extensor phase, with the seed's touch-down synergy
     # (model card, "Where the load falls in the extensor phase"): there the load feedback lengthens the cycle.
     + [

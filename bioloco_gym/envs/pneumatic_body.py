@@ -48,7 +48,8 @@ section 3.2; :class:`~bioloco_gym.envs.harness.Harness`; None, the default: it s
 ``design`` (a :class:`~bioloco_gym.envs.pneumatic_model.PneumaticDesign`: legs, joint stops, torso, strings and
 muscles for a study of the body, or the name of one in ``pneumatic_model.DESIGNS``: ``"default"``, the model card's,
 ``"loaded_stance"`` (the option body whose feet stay loaded into the end of their extensor phase),
-``"corner_strings"`` (the shipped body on roll-stiff strings) or ``"first_body"``),
+``"corner_strings"`` (the shipped body on roll-stiff strings), ``"tow_free"`` (legs that run at their own speed on
+strings that cannot tow) or ``"first_body"``),
 ``target_speed``, ``render_mode``, ``reset_noise_scale`` (a seeded start disturbance, see
 :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start), ``push`` (a force on the torso over a
 time window: :mod:`bioloco_gym.envs.push`), ``timestep_divisor`` (every body's).

@@ -287,11 +287,30 @@ LOADED_STANCE_DESIGN = PneumaticDesign(
 CORNER_STRINGS_DESIGN = PneumaticDesign(torso=PneumaticTorso(string_ends="corners", string_spread=0.5))
 
 #: The designs the ``design`` keyword takes by name (from a config file, a command line or a benchmark condition).
+#: A body whose legs carry it along the belt at their own speed (thirty-sixth session; model card, "Towed by its
+#: strings"): the string anchors on a trolley over the torso (``anchors_follow``, no tow: a belt run at the robot's
+#: speed, as the paper's was), legs found by a random search of tow-free bodies for a pace that runs forward
+#: (``scripts/pneumatic_body_search.py tow_free``): arms 9.8 mm, damping 0.475, stops 0.04 s, +-41.6 deg, two-joint
+#: middle arm ratio 0.2, strings 254 N/m relaxed 112 mm below standing, valves 26 ms. With feedback the weak network
+#: paces at 0.86-0.88 m/s over the belt and the strong network does not hold the pace; without feedback the hind feet
+#: land 0.2 cycles after the fore feet, no pronk. An option for studies, not the default (model card).
+TOW_FREE_DESIGN = PneumaticDesign(
+    torso=PneumaticTorso(string_stiffness=254.0, string_sag=0.112, anchors_follow=True),
+    muscle=MuscleParams(fill_tau_s=0.026),
+).with_legs(
+    moment_arm=0.0098,
+    damping=0.475,
+    stop_time_constant=0.04,
+    joint_range=math.radians(41.6),
+    biarticular_middle_ratio=0.2,
+)
+
 DESIGNS: dict[str, PneumaticDesign] = {
     "default": PneumaticDesign(),
     "first_body": FIRST_BODY_DESIGN,
     "loaded_stance": LOADED_STANCE_DESIGN,
     "corner_strings": CORNER_STRINGS_DESIGN,
+    "tow_free": TOW_FREE_DESIGN,
 }
 
 
