@@ -178,26 +178,17 @@ CONDITIONS: dict[str, list[Condition]] = {
             min_seconds=25.0,
         ),
     ]
-    # Both networks on roll-stiff strings (model card, "The body's own roll"): there the strides part the paper's way,
-    # the weak network's holding the pace and the strong one's not (no fall).
+    # Both networks on the two option bodies where their strides part the paper's way, the weak network's holding the
+    # pace and the strong one's not (no fall): roll-stiff strings (model card, "The body's own roll") and legs that run
+    # at their own speed on strings that cannot tow (model card, "Towed by its strings").
     + [
         Condition(
-            name=f"corner_strings/{name}",
-            kwargs={"feedback": True, "belt_speed": 0.75, "coupling": coupling, "design": "corner_strings"},
+            name=f"{design}/{name}",
+            kwargs={"feedback": True, "belt_speed": 0.75, "coupling": coupling, "design": design},
             paper=paper,
             min_seconds=20.0,
         )
-        for name, coupling, paper in (("feedback_on", "weak", _PNEUMATIC_PACE), ("strong_coupling", "strong", {}))
-    ]
-    # Both networks on the body that runs at its own speed on strings that cannot tow (model card, "Towed by its
-    # strings"): the weak network paces, the strong one does not.
-    + [
-        Condition(
-            name=f"tow_free/{name}",
-            kwargs={"feedback": True, "belt_speed": 0.75, "coupling": coupling, "design": "tow_free"},
-            paper=paper,
-            min_seconds=20.0,
-        )
+        for design in ("corner_strings", "tow_free")
         for name, coupling, paper in (("feedback_on", "weak", _PNEUMATIC_PACE), ("strong_coupling", "strong", {}))
     ]
     # The option body whose feet stay loaded into the end of their extensor phase, with the seed's touch-down synergy
