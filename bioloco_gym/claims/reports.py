@@ -22,7 +22,7 @@ from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic, ubot
 from bioloco_gym.claims.runs import crossed, furthest_x, time_at_x
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, LilibotDesign
 from bioloco_gym.envs.mlcpg_body import SLOPE_COURSE
-from bioloco_gym.envs.pneumatic_model import CORNER_STRINGS_DESIGN, PneumaticDesign
+from bioloco_gym.envs.pneumatic_model import CORNER_STRINGS_DESIGN, TOW_FREE_DESIGN, PneumaticDesign
 
 #: Payload centres along Lilibot's trunk (m; 0 the trunk's middle, the default; -0.022 over the trunk's centre of
 #: mass): the paper does not say where its 1.25 kg sat.
@@ -195,7 +195,7 @@ def pneumatic_report() -> Iterator[str]:
 
     The synergy lines (``motor_map="paper_touchdown"``): the load estimate, and the pace over a range of the fill-in
     feedback gain w. The strings lines: both networks' pace, by the issue's criterion and stride by stride, on the
-    roll-stiff corner strings and on the shipped ones.
+    roll-stiff corner strings, on the shipped ones and on the tow-free option body.
     """
     for name, kwargs in PNEUMATIC_CONDITIONS.items():
         run, g = pneumatic.pneumatic_run(**kwargs)
@@ -262,9 +262,15 @@ def pneumatic_report() -> Iterator[str]:
             f"paper_touchdown, w {gain}: pace in {paces} of {len(pneumatic.PACE_SEEDS)} seeds; footfall cycles "
             f"{np.round(cycles, 3)} s; roll peak-to-peak {np.round(rolls, 0)} deg, period {np.round(roll_periods, 2)} s"
         )
-    # Both networks on roll-stiff corner strings and on the shipped ones, stride by stride (model card, "The body's
-    # own roll"): 16 pace runs each, seeds 0-7 from the in-phase and a perturbed CPG start.
-    for name, design in (("corner strings", CORNER_STRINGS_DESIGN), ("shipped strings", PneumaticDesign())):
+    # Both networks on roll-stiff corner strings, on the shipped ones and on the tow-free option body, stride by stride
+    # (model card, "The body's own roll", "Towed by its strings"): 16 pace runs each, seeds 0-7 from the in-phase and
+    # a perturbed CPG start.
+    bodies = (
+        ("corner strings", CORNER_STRINGS_DESIGN),
+        ("shipped strings", PneumaticDesign()),
+        ("tow-free option body", TOW_FREE_DESIGN),
+    )
+    for name, design in bodies:
         counts = []
         for coupling in ("weak", "strong"):
             paced, steady, runs = pneumatic.pace_counts(design, coupling)
