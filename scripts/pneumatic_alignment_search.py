@@ -60,11 +60,6 @@ CONTROL: Ranges = {"w": (0.02, 0.3, True), "synergy": (0.0, 1.0, False)}
 GRADED: Ranges = {"k_f": (0.002, 0.01, True)}
 
 
-def drawn_motor_map(p: dict[str, float]) -> str:
-    """The motor map a drawn parameter set names (a region that draws no ``synergy`` keeps the fill-in)."""
-    return "paper_touchdown" if p.get("synergy", 0.0) >= 0.5 else "fill_in"
-
-
 def body_values(p: dict[str, float]) -> dict[str, float]:
     """The body's values of a drawn parameter set (without w, k_f and the motor map)."""
     return {k: v for k, v in p.items() if k not in CONTROL and k not in GRADED}
@@ -221,7 +216,7 @@ REGIONS["near_body_x_fore_hind"] = (
 
 def claims(p: dict[str, float]) -> dict[str, Any]:
     """The pronk run and the seed-0 pace run of one body (and its w and motor map)."""
-    motor_map = drawn_motor_map(p)
+    motor_map = search.drawn_motor_map(p)
     design = search.design_from(body_values(p))
     run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
     out: dict[str, Any] = {
@@ -251,7 +246,7 @@ def claims(p: dict[str, float]) -> dict[str, Any]:
 
 def seeds_and_strong_network(p: dict[str, float]) -> BodyClaims:
     """``pneumatic_synergy_search.preset_w_claims`` for a drawn body with its own w and motor map."""
-    return preset_w_claims(body_values(p), p["w"], drawn_motor_map(p), p.get("k_f"))
+    return preset_w_claims(body_values(p), p["w"], search.drawn_motor_map(p), p.get("k_f"))
 
 
 def probe_run(moment_arm: float, w: float | None, seed: int) -> str:

@@ -104,11 +104,14 @@ def pace_runs(p: dict[str, float]) -> int:
 KEEPS_UP = 0.03
 
 
-def keeps_up_runs(p: dict[str, float]) -> dict[str, float | bool | str]:
-    """The pronk run and the pace run (seed 0) of one body, with the strings' tow in each (share of the weight)."""
-    design = design_from(p)
-    unfed, pronk = pneumatic_run(feedback=False, belt_speed=1.0, design=design)
-    fed, pace = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75, design=design)
+def pronk_and_pace(design: PneumaticDesign, motor_map: str = "fill_in") -> dict[str, float | bool | str]:
+    """One body's pronk run (no feedback, 1.0 m/s, 20 s) and pace run (feedback, 0.75 m/s, 30 s), seed 0.
+
+    The gaits by the issue's criteria (no fall), the pace run's stride label, and per run the strings' tow (share of
+    the weight), with the pace run's speed over the belt and weight on the feet over its last 10 s.
+    """
+    unfed, pronk = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
+    fed, pace = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75, design=design, motor_map=motor_map)
     return {
         "pronk": bool(is_pronk(pronk) and not unfed.fallen),
         "pace": bool(is_pace(pace) and not fed.fallen),
@@ -117,7 +120,18 @@ def keeps_up_runs(p: dict[str, float]) -> dict[str, float | bool | str]:
         "tow_pronk": tow_share(unfed),
         "tow_pace": tow_share(fed),
         "feet_share": lift_above_hanging_and_feet_share(fed, design)[1],
+        "speed": float(np.mean(fed.x_velocity[-int(10.0 / fed.step_dt) :])),
     }
+
+
+def drawn_motor_map(p: dict[str, float]) -> str:
+    """The motor map a drawn parameter set names (a search that draws no ``synergy`` keeps the fill-in)."""
+    return "paper_touchdown" if p.get("synergy", 0.0) >= 0.5 else "fill_in"
+
+
+def keeps_up_runs(p: dict[str, float]) -> dict[str, float | bool | str]:
+    """:func:`pronk_and_pace` of one body of the ``keeps_up`` search."""
+    return pronk_and_pace(design_from(p))
 
 
 def keeps_up_search(samples: int = 400) -> None:
@@ -158,20 +172,9 @@ FORWARD = 0.4
 
 
 def tow_free_runs(p: dict[str, float]) -> dict[str, float | bool | str]:
-    """The pronk run and the pace run (seed 0) of one body on strings that cannot tow: gaits, speed over the belt."""
+    """:func:`pronk_and_pace` of one body of the ``tow_free`` search, on strings that cannot tow."""
     design = design_from(p)
-    design = replace(design, torso=replace(design.torso, anchors_follow=True))
-    motor_map = "paper_touchdown" if p["synergy"] >= 0.5 else "fill_in"
-    unfed, pronk = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
-    fed, pace = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75, design=design, motor_map=motor_map)
-    last = int(10.0 / fed.step_dt)
-    return {
-        "pronk": bool(is_pronk(pronk) and not unfed.fallen),
-        "pace": bool(is_pace(pace) and not fed.fallen),
-        "pace_label": pace.label,
-        "fell": bool(unfed.fallen or fed.fallen),
-        "speed": float(np.mean(fed.x_velocity[-last:])),
-    }
+    return pronk_and_pace(replace(design, torso=replace(design.torso, anchors_follow=True)), drawn_motor_map(p))
 
 
 def tow_free_search() -> None:
