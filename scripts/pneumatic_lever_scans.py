@@ -1,7 +1,7 @@
 """One lever at a time: python scripts/pneumatic_lever_scans.py [valves|damping|biarticular|shipped_fore_angles|
 fore_angles|strings|strong_legs|muscle_length|all], feedback_gain, load_gain, lean, feet, gate_timing,
-loaded_stance, lateral_push, drive, seeds, feedback_gate, roll_stiffness, placed, tow or
-trolley.
+loaded_stance, lateral_push, drive, seeds, feedback_gate, roll_stiffness, placed, tow,
+trolley or tow_free_gain.
 
 About 2-6 minutes per scan on 2 cores (``all``: ~33). The random searches (``scripts/pneumatic_alignment_search.py``)
 change seven or more values at once; these scans move one lever at a time from a named body and run every claim of
@@ -104,12 +104,21 @@ at a time").
   robot runs at its own speed over the belt, as on the paper's treadmill run at the robot's speed: the pronk run and
   the pace run of the shipped body, the corner strings and ``LOADED_STANCE_DESIGN`` (the seed's synergy), seeds 0-3,
   with fixed anchors and on the trolley.
+- ``tow_free_gain`` (not in ``all``; thirty-seventh session, ~40 s with the ``fast`` extra): the feedback gain w
+  (:data:`TOW_FREE_GAINS`) on ``TOW_FREE_DESIGN``, the option body whose legs keep up with the belt on their own: the
+  weak network with feedback on the 0.75 m/s belt, 30 s, seeds 0-3, and the same runs without feedback. Per w the
+  pace (issue's criterion, stride label), the footfall and CPG cycles, the stance share in RG-E, the torso's height
+  above its hanging height, the feet's share of the weight and falls. On the shipped body no w lengthens the cycle
+  (``feedback_gain``), because its feet are off the belt when a load would hold the extensor phase; on these legs
+  they stand in it. The seed: a too large w held "the legs toward which the body inclined ... in the stance phases too
+  long, resulting in the robot failing in the locomotion".
 """
 
 from __future__ import annotations
 
 import math
 import sys
+from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from pathlib import Path
@@ -129,6 +138,7 @@ from bioloco_gym.claims.pneumatic import (
     OWN_CYCLE_S,
     PLACED_AT_S,
     corner_strings_design,
+    cpg_cycle_s,
     lean_onto_stance,
     leg_load_correlation,
     lift_above_hanging_and_feet_share,
@@ -141,7 +151,12 @@ from bioloco_gym.claims.pneumatic import (
 from bioloco_gym.claims.two_level_cpg import period_ms
 from bioloco_gym.controllers.pneumatic import FEEDBACK_GATES, extensor_phase
 from bioloco_gym.envs.pneumatic_body import STANCE_FORCE_N
-from bioloco_gym.envs.pneumatic_model import CORNER_STRINGS_DESIGN, LOADED_STANCE_DESIGN, PneumaticDesign
+from bioloco_gym.envs.pneumatic_model import (
+    CORNER_STRINGS_DESIGN,
+    LOADED_STANCE_DESIGN,
+    TOW_FREE_DESIGN,
+    PneumaticDesign,
+)
 from bioloco_gym.presets import preset_named
 
 #: The quick bodies and the feedback gain each is run with (body X paced with the fill-in map at w 0.1 in a scratch
@@ -854,6 +869,55 @@ def trolley_scan(seeds: range = range(4)) -> None:
         print(f"  {body}, {strings}, feedback {feedback}, seed {seed}: {line}", flush=True)
 
 
+#: Feedback gains of the ``tow_free_gain`` scan (``None``: the same run without feedback; the preset: 0.03).
+TOW_FREE_GAINS = (None, 0.01, 0.02, 0.03, 0.04, 0.05, 0.1, 0.2, 0.3, 0.5)
+
+
+def tow_free_gain_run(w: float | None, seed: int) -> tuple[bool, str, float, float, np.ndarray, float, float, bool]:
+    """One run of the ``tow_free_gain`` scan: (paces by the criterion without a fall, stride label, footfall cycle s,
+    CPG cycle s, stance share in RG-E per leg, torso above its hanging height m, feet's share of the weight, fell)."""
+    gain = {} if w is None else {"values": (("feedback_gain", w),)}
+    run, report = pneumatic_run(
+        30.0, seed=seed, feedback=w is not None, belt_speed=0.75, design=TOW_FREE_DESIGN, **gain
+    )
+    lift, feet = lift_above_hanging_and_feet_share(run, TOW_FREE_DESIGN)
+    return (
+        bool(is_pace(report) and not run.fallen),
+        report.label,
+        float(report.period),
+        cpg_cycle_s(run),
+        stance_share_in_extensor_phase(run),
+        lift,
+        feet,
+        run.fallen,
+    )
+
+
+def tow_free_gain_scan(seeds: range = range(4)) -> None:
+    """The ``tow_free_gain`` scan (see the module docstring)."""
+    jobs = [(w, s) for w in TOW_FREE_GAINS for s in seeds]
+    with ProcessPoolExecutor(2) as pool:
+        runs = dict(zip(jobs, pool.map(tow_free_gain_run, *zip(*jobs, strict=True)), strict=True))
+    print(f"TOW_FREE_DESIGN, weak network, 0.75 m/s belt, 30 s, seeds {seeds.start}-{seeds.stop - 1}:")
+    for w in TOW_FREE_GAINS:
+        rs = [runs[(w, s)] for s in seeds]
+        stance = np.array([r[4] for r in rs])
+        fore, hind = span(stance[:, :2].ravel(), digits=2), span(stance[:, 2:].ravel(), digits=2)
+        print(
+            f"  {'no feedback' if w is None else f'w {w}'}: pace {sum(r[0] for r in rs)} of {len(rs)} "
+            f"(stride by stride {sum(r[1] == 'pace' for r in rs)}), footfall cycle {span([r[2] for r in rs])} s, "
+            f"CPG cycle {span([r[3] for r in rs])} s (x{span([r[3] / OWN_CYCLE_S for r in rs], digits=2)}), stance "
+            f"in RG-E fore {fore} hind {hind}, torso {span([r[5] for r in rs], 1000.0, 0)} mm above hanging, feet "
+            f"{span([r[6] for r in rs], digits=2)} of the weight, falls {sum(r[7] for r in rs)}",
+            flush=True,
+        )
+
+
+def span(values: Sequence[float] | np.ndarray, scale: float = 1.0, digits: int = 3) -> str:
+    """\"low-high\" of ``values`` times ``scale``, to ``digits`` decimals."""
+    return f"{scale * min(values):.{digits}f}-{scale * max(values):.{digits}f}"
+
+
 #: The scans that are not one lever on every claim (not in ``all``), by name.
 NAMED_SCANS = {
     "lateral_push": lateral_push_scan,
@@ -870,6 +934,7 @@ NAMED_SCANS = {
     "placed": placed_scan,
     "tow": tow_scan,
     "trolley": trolley_scan,
+    "tow_free_gain": tow_free_gain_scan,
 }
 
 
