@@ -23,6 +23,12 @@ with the two-joint muscles' middle-arm ratio and the motor map drawn too. First 
 37); then 150 bodies within +-30 % of each body that paces forward faster than 0.4 m/s, its values rounded to three
 decimals (seeds 40, 41, ...). The
 fastest of the second stage that paces stride by stride, rounded, is ``pneumatic_model.TOW_FREE_DESIGN``.
+
+``python scripts/pneumatic_body_search.py tow_free_gain`` (thirty-seventh session, ~3.5 minutes with the ``fast``
+extra): on ``TOW_FREE_DESIGN`` a feedback gain large enough to lengthen the CPG cycle loses the pace
+(``scripts/pneumatic_lever_scans.py tow_free_gain``). Is there a body near it where both hold? 400 bodies within
++-30 % of it, on the trolley, with the hind legs' damping and arm over the fore legs' and the gain w drawn too (seed
+70): the pace run (seed 0); for each that paces with the CPG cycle >= 10 % over its own, the pronk run.
 """
 
 from __future__ import annotations
@@ -37,7 +43,13 @@ from body_search import Ranges, random_bodies, within
 
 from bioloco_gym.analysis.criteria import is_pace, is_pronk
 from bioloco_gym.analysis.gait import circular_distance
-from bioloco_gym.claims.pneumatic import OWN_CYCLE_S, lift_above_hanging_and_feet_share, pneumatic_run, tow_share
+from bioloco_gym.claims.pneumatic import (
+    OWN_CYCLE_S,
+    cpg_cycle_s,
+    lift_above_hanging_and_feet_share,
+    pneumatic_run,
+    tow_share,
+)
 from bioloco_gym.envs.pneumatic_model import PneumaticDesign, PneumaticLeg
 
 #: Search ranges: (low, high, log-uniform) per parameter.
@@ -173,8 +185,7 @@ FORWARD = 0.4
 
 def tow_free_runs(p: dict[str, float]) -> dict[str, float | bool | str]:
     """:func:`pronk_and_pace` of one body of the ``tow_free`` search, on strings that cannot tow."""
-    design = design_from(p)
-    return pronk_and_pace(replace(design, torso=replace(design.torso, anchors_follow=True)), drawn_motor_map(p))
+    return pronk_and_pace(on_the_trolley(p), drawn_motor_map(p))
 
 
 def tow_free_search() -> None:
@@ -209,7 +220,92 @@ def tow_free_search() -> None:
     print(f"the fastest steady pacer ({float(run['speed']):.2f} m/s): {values}")
 
 
+#: The option body's values, as :func:`design_from` reads them (on the trolley: :func:`tow_free_runs`).
+TOW_FREE_VALUES = {
+    "moment_arm": 0.0098,
+    "damping": 0.475,
+    "stop_time_constant": 0.04,
+    "joint_range_deg": 41.6,
+    "string_stiffness": 254.0,
+    "string_sag": 0.112,
+    "fill_tau_s": 0.026,
+    "biarticular_middle_ratio": 0.2,
+}
+#: The ``tow_free_gain`` search's ranges: +-30 % of the option body, the hind legs' damping and arm ratios and w.
+TOW_FREE_GAIN_RANGES: Ranges = {
+    **within(TOW_FREE_VALUES, 0.3),
+    "hind_damping_ratio": (0.6, 1.3, False),
+    "hind_arm_ratio": (0.8, 1.3, False),
+    "w": (0.04, 0.6, True),
+}
+
+
+def on_the_trolley(p: dict[str, float]) -> PneumaticDesign:
+    """The body of ``p`` (:func:`design_from`) with its strings on the trolley (they cannot tow)."""
+    design = design_from(p)
+    return replace(design, torso=replace(design.torso, anchors_follow=True))
+
+
+def gain_pace_run(p: dict[str, float]) -> dict[str, float | bool | str]:
+    """The pace run (feedback at ``p["w"]``, 0.75 m/s, 30 s, seed 0) of one ``tow_free_gain`` body on the trolley."""
+    body = {k: v for k, v in p.items() if k != "w"}
+    run, report = pneumatic_run(
+        seconds=30.0,
+        feedback=True,
+        belt_speed=0.75,
+        design=on_the_trolley(body),
+        values=(("feedback_gain", p["w"]),),
+    )
+    return {
+        "pace": bool(is_pace(report) and not run.fallen),
+        "label": report.label,
+        "fell": run.fallen,
+        "cpg": cpg_cycle_s(run) / OWN_CYCLE_S,
+        "speed": float(np.mean(run.x_velocity[-int(10.0 / run.step_dt) :])),
+    }
+
+
+def gain_pronk_run(p: dict[str, float]) -> tuple[bool, float]:
+    """The pronk run (no feedback, 1.0 m/s, 20 s) of one ``tow_free_gain`` body: (pronks, footfall / CPG cycle)."""
+    run, report = pneumatic_run(
+        feedback=False, belt_speed=1.0, design=on_the_trolley({k: v for k, v in p.items() if k != "w"})
+    )
+    return bool(is_pronk(report) and not run.fallen), report.period / OWN_CYCLE_S
+
+
+def tow_free_gain_search(samples: int = 400) -> None:
+    """The ``tow_free_gain`` search (see the module docstring)."""
+    bodies = random_bodies(TOW_FREE_GAIN_RANGES, samples, np.random.default_rng(70))
+    with ProcessPoolExecutor(2) as pool:
+        runs = list(pool.map(gain_pace_run, bodies, chunksize=4))
+        longer = [b for b, r in zip(bodies, runs, strict=True) if r["pace"] and float(r["cpg"]) >= 1.1]
+        pronks = list(pool.map(gain_pronk_run, longer))
+    steady = sum(bool(r["pace"]) and r["label"] == "pace" for r in runs)
+    print(
+        f"{samples} bodies near TOW_FREE_DESIGN with w drawn (seed 70): {sum(not r['fell'] for r in runs)} stand, "
+        f"{sum(bool(r['pace']) for r in runs)} pace, {steady} stride by stride, {len(longer)} pace with the CPG cycle "
+        f">= 10 % over its own"
+    )
+    for low, high in ((0.04, 0.08), (0.08, 0.15), (0.15, 0.3), (0.3, 0.6)):
+        rs = [r for b, r in zip(bodies, runs, strict=True) if low <= b["w"] < high and not r["fell"]]
+        cycles = [float(r["cpg"]) for r in rs if math.isfinite(float(r["cpg"]))]  # nan: no CPG rhythm to time
+        print(
+            f"  w {low}-{high}: {len(rs)} stand, {sum(bool(r['pace']) for r in rs)} pace, CPG cycle "
+            f"x{np.median(cycles):.2f} (median; x{min(cycles):.2f}-{max(cycles):.2f}; "
+            f"{len(rs) - len(cycles)} without one)"
+        )
+    for body, (pronk, cycle) in zip(longer, pronks, strict=True):
+        run = runs[bodies.index(body)]
+        print(
+            f"  a pacer with a longer cycle: w {body['w']:.3f}, CPG cycle x{float(run['cpg']):.2f}, stride label "
+            f"{run['label']}, {float(run['speed']):.2f} m/s; without feedback pronk {pronk} (footfalls x{cycle:.2f})"
+        )
+
+
 def main() -> None:
+    if sys.argv[1:] == ["tow_free_gain"]:
+        tow_free_gain_search()
+        return
     if sys.argv[1:] == ["keeps_up"]:
         keeps_up_search()
         return

@@ -15,6 +15,7 @@ from bioloco_gym.claims.pneumatic import (
     DISTURBANCE,
     OWN_CYCLE_S,
     PACE_SEEDS,
+    TOO_LARGE_GAIN,
     body_roll_sd_deg,
     cpg_cycle_s,
     in_the_air,
@@ -28,6 +29,7 @@ from bioloco_gym.claims.pneumatic import (
     pneumatic_run,
     roll_period_s,
     stance_share_in_extensor_phase,
+    tow_free_pace_run,
     tow_share,
 )
 from bioloco_gym.envs.pneumatic_model import (
@@ -246,16 +248,14 @@ def test_on_a_belt_at_its_own_speed_too_large_a_feedback_gain_holds_the_leaning_
     # 0.89-0.96 (hind), the CPG cycle x1.14-1.54 of its own, the body leaning over onto its standing legs (roll sd
     # 9-15 deg, lean 0.44-0.68), and no pace; no fall. On the shipped body no w does this ("Feedback gain" on the model
     # card): its feet are off the belt when a load could hold the phase.
-    run, report = pneumatic_run(
-        30.0, seed=seed, feedback=True, belt_speed=0.75, design=TOW_FREE_DESIGN, values=(("feedback_gain", 0.3),)
-    )
+    run, report = tow_free_pace_run(seed, TOO_LARGE_GAIN)
     assert np.all(stance_share_in_extensor_phase(run) > 0.65), stance_share_in_extensor_phase(run)
     assert cpg_cycle_s(run) >= 1.1 * OWN_CYCLE_S, cpg_cycle_s(run)
     assert body_roll_sd_deg(run) > 5.0 and lean_onto_stance(run) > 0.3, (body_roll_sd_deg(run), lean_onto_stance(run))
     assert not is_pace(report), report
     # Mechanism off, the preset's gain on the same body and seed: a pace, the body near level (roll sd 1.5-1.9 deg),
     # the fore feet standing less than half their stance in RG-E.
-    preset, paced = pneumatic_run(30.0, seed=seed, feedback=True, belt_speed=0.75, design=TOW_FREE_DESIGN)
+    preset, paced = tow_free_pace_run(seed)
     assert is_pace(paced) and body_roll_sd_deg(preset) < 3.0, (paced, body_roll_sd_deg(preset))
     assert np.all(stance_share_in_extensor_phase(preset)[:2] < 0.5), stance_share_in_extensor_phase(preset)
 

@@ -132,6 +132,20 @@ def test_pneumatic_tow():
     )
 
 
+def test_pneumatic_too_large_gain():
+    # The claims row "too large a feedback gain": the tow-free option body at w 0.3 and at the preset's w, seeds 0-3.
+    runs = [pneumatic.tow_free_pace_run(s, pneumatic.TOO_LARGE_GAIN)[0] for s in pneumatic.PACE_SEEDS]
+    stance = [share for r in runs for share in pneumatic.stance_share_in_extensor_phase(r)]
+    cycles = [pneumatic.cpg_cycle_s(r) / pneumatic.OWN_CYCLE_S for r in runs]
+    rolls = [pneumatic.body_roll_sd_deg(r) for r in runs]
+    preset = [pneumatic.body_roll_sd_deg(pneumatic.tow_free_pace_run(s)[0]) for s in pneumatic.PACE_SEEDS]
+    _in_readme(
+        f"every leg stands {min(stance):.2f}-{max(stance):.2f} of its stance in RG-E, the CPG cycle "
+        f"×{min(cycles):.2f}-{max(cycles):.2f}, the body leans over onto its standing legs (roll sd "
+        f"{min(rolls):.0f}-{max(rolls):.0f}° against {min(preset):.1f}-{max(preset):.1f}° at the preset's w)"
+    )
+
+
 def test_mlcpg_flat_speed_range():
     speeds = [mlcpg.speed(mlcpg.mlcpg_run(seed)[0]) for seed in range(4)]
     _in_readme(f"**{min(speeds):.3f}-{max(speeds):.3f} m/s**, 60 s, seeds 0-3")

@@ -16,7 +16,12 @@ from bioloco_gym.analysis.gait import GaitReport, gait_report
 from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.claims.runs import preset_run
 from bioloco_gym.controllers.pneumatic import extensor_phase
-from bioloco_gym.envs.pneumatic_model import CORNER_STRINGS_DESIGN, LOADED_STANCE_DESIGN, PneumaticDesign
+from bioloco_gym.envs.pneumatic_model import (
+    CORNER_STRINGS_DESIGN,
+    LOADED_STANCE_DESIGN,
+    TOW_FREE_DESIGN,
+    PneumaticDesign,
+)
 
 ENV_ID = "BioLoco/PneumaticQuadruped-v0"
 #: The CPG's own cycle at the preset drive, s (paper 0.47 s; the network alone: claims.two_level_cpg).
@@ -64,6 +69,20 @@ def cpg_gait_in_the_air(run: Rollout, seconds: float = 3.0) -> GaitReport:
 def loaded_stance_run(seconds: float = 20.0, **kwargs: Any) -> tuple[Rollout, GaitReport]:
     """A run of the option body ``LOADED_STANCE_DESIGN`` with the seed's touch-down synergy, under the preset."""
     return pneumatic_run(seconds=seconds, design=LOADED_STANCE_DESIGN, motor_map="paper_touchdown", **kwargs)
+
+
+#: A feedback gain "excessively increased" (section 3), x10 the preset's, on the tow-free option body: there it holds
+#: the stance of the legs the body leans onto too long (model card, "Towed by its strings").
+TOO_LARGE_GAIN = 0.3
+
+
+def tow_free_pace_run(seed: int, feedback_gain: float | None = None) -> tuple[Rollout, GaitReport]:
+    """The tow-free option body's pace run: ``TOW_FREE_DESIGN``, feedback, 0.75 m/s, 30 s, under the preset.
+
+    ``feedback_gain``: replaces the preset's w where given.
+    """
+    values = () if feedback_gain is None else (("feedback_gain", feedback_gain),)
+    return pneumatic_run(30.0, seed=seed, feedback=True, belt_speed=0.75, design=TOW_FREE_DESIGN, values=values)
 
 
 def corner_strings_design(spread: float | None) -> PneumaticDesign:

@@ -276,6 +276,20 @@ def pneumatic_report() -> Iterator[str]:
             paced, steady, runs = pneumatic.pace_counts(design, coupling)
             counts.append(f"{coupling} network paces in {paced} of {runs} runs, stride by stride in {steady}")
         yield f"{name}, feedback, belt 0.75 m/s: " + "; ".join(counts)
+    # Too large a feedback gain on the tow-free option body (section 3), against the preset's (the claim test's runs).
+    for w in (None, pneumatic.TOO_LARGE_GAIN):
+        tow_free = [pneumatic.tow_free_pace_run(seed, w) for seed in pneumatic.PACE_SEEDS]
+        paced = sum(is_pace(g) and not run.fallen for run, g in tow_free)
+        fore, hind = np.split(np.array([pneumatic.stance_share_in_extensor_phase(run) for run, _ in tow_free]), 2, 1)
+        cpg_cycles = _fmt([pneumatic.cpg_cycle_s(run) for run, _ in tow_free], digits=3)
+        roll_sds = _fmt([pneumatic.body_roll_sd_deg(run) for run, _ in tow_free], digits=1)
+        leans = _fmt([pneumatic.lean_onto_stance(run) for run, _ in tow_free])
+        yield (
+            f"tow-free option body, w {'of the preset' if w is None else w}: pace in {paced} of {len(tow_free)} "
+            f"seeds; stance in RG-E fore {fore.min():.2f}-{fore.max():.2f}, hind {hind.min():.2f}-{hind.max():.2f}; "
+            f"CPG cycle {cpg_cycles} s; roll sd {roll_sds} deg; lean onto the stance {leans}; fell "
+            f"{sum(run.fallen for run, _ in tow_free)}"
+        )
 
 
 # ----------------------------------------------------------------------------------------------------- ML-CPG
