@@ -4,6 +4,7 @@ import json
 import os
 import subprocess
 import sys
+from dataclasses import replace
 
 import gymnasium as gym
 import numpy as np
@@ -119,6 +120,31 @@ def test_sweep_axes_parse_and_bad_ones_are_clear_errors(tmp_path):
     with pytest.raises(ValueError, match="seed"):
         bench_sweep(env_id, [("drive", (1.9,))], tmp_path, seeds=[], workers=1, progress=False)
     assert not list(tmp_path.iterdir())  # nothing ran, nothing written
+
+
+def test_a_bench_conditions_overrides_replace_the_presets_values_in_its_runs(tmp_path, monkeypatch):
+    # tow_free/too_large_gain runs the preset with the feedback gain x10 (Condition.overrides): its tasks carry the
+    # override and their runs differ from the same body's under the preset as published.
+    from bioloco_gym.bench import gaits
+
+    tasks: list = []
+
+    class Built(Exception):
+        """Raised once the tasks are built, before anything runs."""
+
+    def capture(batch, *args, **kwargs):
+        tasks.extend(batch)
+        raise Built
+
+    monkeypatch.setattr(gaits, "run_tasks", capture)
+    with pytest.raises(Built):
+        gaits.bench_gaits(tmp_path, env_ids=["BioLoco/PneumaticQuadruped-v0"], seeds=[0], progress=False)
+    by_name = {t.condition: t for t in tasks}
+    assert by_name["tow_free/too_large_gain"].overrides == (("feedback_gain", 0.3),)
+    assert by_name["tow_free/feedback_on"].overrides == ()
+    overridden = replace(by_name["tow_free/too_large_gain"], seconds=3.0, plot_dir=None)
+    plain = replace(overridden, overrides=())
+    assert gaits.run_task(overridden)["speed"] != gaits.run_task(plain)["speed"]
 
 
 def test_bench_summary_says_when_the_seeds_gave_one_run():

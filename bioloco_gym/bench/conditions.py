@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from bioloco_gym.claims.dacbot import BELT_CHANGE
-from bioloco_gym.claims.pneumatic import PLACED_AT_S
+from bioloco_gym.claims.pneumatic import PLACED_AT_S, TOO_LARGE_GAIN
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
 
 
@@ -21,12 +21,15 @@ class Condition:
             ``specific_resistance``, ...), with ``source``.
         min_seconds: Shortest run the condition needs (a slow gait, a rhythm to learn, a fault to inject);
             the benchmark runs ``max(seconds, min_seconds)``.
+        overrides: (parameter, physical value) pairs that replace the preset's in this condition
+            (``hand_tuned(env, overrides)``): a claim about a parameter the action sets, such as the feedback gain.
     """
 
     name: str
     kwargs: dict[str, Any]
     paper: dict[str, Any] = field(default_factory=dict)
     min_seconds: float = 0.0
+    overrides: tuple[tuple[str, float], ...] = ()
 
 
 #: Lilibot (seed 004): specific resistance over 1 m per orientation (section 3.1), trot within 8 s (Fig. 9).
@@ -190,6 +193,17 @@ CONDITIONS: dict[str, list[Condition]] = {
         )
         for design in ("corner_strings", "tow_free")
         for name, coupling, paper in (("feedback_on", "weak", _PNEUMATIC_PACE), ("strong_coupling", "strong", {}))
+    ]
+    # Too large a feedback gain on the tow-free legs, whose feet stand in their extensor phase (section 3: the legs
+    # toward which the body inclined stayed in stance too long and the robot failed; model card, "Towed by its
+    # strings").
+    + [
+        Condition(
+            name="tow_free/too_large_gain",
+            kwargs={"feedback": True, "belt_speed": 0.75, "design": "tow_free"},
+            min_seconds=20.0,
+            overrides=(("feedback_gain", TOO_LARGE_GAIN),),
+        )
     ]
     # The option body whose feet stay loaded into the end of their extensor phase, with the seed's touch-down synergy
     # (model card, "Where the load falls in the extensor phase"): there the load feedback lengthens the cycle.

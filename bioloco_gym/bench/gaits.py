@@ -172,6 +172,7 @@ def bench_gaits(
             seed,
             max(seconds, c.min_seconds),
             str(out) if seed == seeds[0] else None,
+            c.overrides,
         )
         for env_id in env_ids
         for c in conditions_for(env_id)
