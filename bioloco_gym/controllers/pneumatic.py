@@ -164,13 +164,23 @@ class PneumaticQuadrupedController(ControllerWrapper):
         self._feedback[:] = 0.0
         self._tick_in_step = 0
 
-    def leg_feedback(self, load_gain: float) -> np.ndarray:
-        """(legs,) eq. A5, on while the stance gate :attr:`feedback_gate` is open."""
+    def leg_feedback(self, load_gain: float, out: np.ndarray | None = None) -> np.ndarray:
+        """(legs,) eq. A5, on while the stance gate :attr:`feedback_gate` is open.
+
+        ``out``: a (legs,) float array to write into and return (the control tick passes its own, so that the 2 ms
+        tick allocates nothing for the sigmoid); None, a new one.
+        """
         stance = self.quadruped.foot_contact()  # foot switch >= 5 N
         if self.feedback_gate == "foot_and_extensor":
             stance &= extensor_phase(self._network.outputs[:, _RG])
-        sigmoid = 1.0 / (1.0 + np.exp(-(self.quadruped.leg_load - LOAD_CENTRE_N) * load_gain))
-        return np.where(stance, sigmoid, 0.0)
+        sigmoid = np.empty(stance.shape) if out is None else out
+        # 1 / (1 + exp(-(load - 5) k_f)), step by step in place: the same operations, so the same bits.
+        np.subtract(self.quadruped.leg_load, LOAD_CENTRE_N, out=sigmoid)
+        np.multiply(sigmoid, -load_gain, out=sigmoid)
+        np.exp(sigmoid, out=sigmoid)
+        np.add(sigmoid, 1.0, out=sigmoid)
+        np.divide(1.0, sigmoid, out=sigmoid)
+        return np.multiply(sigmoid, stance, out=sigmoid)  # 0 off the gate, the sigmoid itself on it
 
     def _configure_network(self, drive: float, gain: float, alpha: float, beta: float) -> None:
         # Only when the parameters change (a learned policy changes them per step, the presets never).
@@ -183,7 +193,7 @@ class PneumaticQuadrupedController(ControllerWrapper):
     def control_tick(self, values: np.ndarray) -> np.ndarray:
         drive, gain, alpha, beta, load_gain = values.tolist()
         self._configure_network(drive, gain if self.feedback else 0.0, alpha, beta)
-        self._feedback = self.leg_feedback(float(load_gain))
+        self.leg_feedback(float(load_gain), out=self._feedback)
         self._network.step(self._feedback, self._cpg_steps)
         outputs = self._network.outputs
         # The valve duty of a 50 ms window is set at its start from the motoneurons' f(V) (section 2.3.2).
