@@ -183,6 +183,12 @@ TOW_FREE_RANGES: Ranges = {**RANGES, "biarticular_middle_ratio": (0.2, 1.0, Fals
 FORWARD = 0.4
 
 
+def on_the_trolley(p: dict[str, float]) -> PneumaticDesign:
+    """The body of ``p`` (:func:`design_from`) with its strings on the trolley (they cannot tow)."""
+    design = design_from(p)
+    return replace(design, torso=replace(design.torso, anchors_follow=True))
+
+
 def tow_free_runs(p: dict[str, float]) -> dict[str, float | bool | str]:
     """:func:`pronk_and_pace` of one body of the ``tow_free`` search, on strings that cannot tow."""
     return pronk_and_pace(on_the_trolley(p), drawn_motor_map(p))
@@ -238,12 +244,6 @@ TOW_FREE_GAIN_RANGES: Ranges = {
     "hind_arm_ratio": (0.8, 1.3, False),
     "w": (0.04, 0.6, True),
 }
-
-
-def on_the_trolley(p: dict[str, float]) -> PneumaticDesign:
-    """The body of ``p`` (:func:`design_from`) with its strings on the trolley (they cannot tow)."""
-    design = design_from(p)
-    return replace(design, torso=replace(design.torso, anchors_follow=True))
 
 
 def gain_pace_run(p: dict[str, float]) -> dict[str, float | bool | str]:

@@ -122,6 +122,7 @@ from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import pneumatic_body_search as search
@@ -146,6 +147,7 @@ from bioloco_gym.claims.pneumatic import (
     roll_period_s,
     stance_share_in_extensor_phase,
     steady_pace_run,
+    tow_free_pace_run,
     tow_share,
 )
 from bioloco_gym.claims.two_level_cpg import period_ms
@@ -873,24 +875,42 @@ def trolley_scan(seeds: range = range(4)) -> None:
 TOW_FREE_GAINS = (None, 0.01, 0.02, 0.03, 0.04, 0.05, 0.1, 0.2, 0.3, 0.5)
 
 
-def tow_free_gain_run(w: float | None, seed: int) -> tuple[bool, str, float, float, np.ndarray, float, float, bool]:
-    """One run of the ``tow_free_gain`` scan: (paces by the criterion without a fall, stride label, footfall cycle s,
-    CPG cycle s, stance share in RG-E per leg, torso above its hanging height m, feet's share of the weight, fell)."""
-    gain = {} if w is None else {"values": (("feedback_gain", w),)}
-    run, report = pneumatic_run(
-        30.0, seed=seed, feedback=w is not None, belt_speed=0.75, design=TOW_FREE_DESIGN, **gain
-    )
+class GainRun(NamedTuple):
+    """One run of the ``tow_free_gain`` scan."""
+
+    paced: bool  # by the issue's criterion, without a fall
+    label: str  # stride by stride
+    footfall_cycle_s: float
+    cpg_cycle_s: float
+    stance_in_rg_e: np.ndarray  # (legs,) share of each foot's stance
+    lift_m: float  # torso above its hanging height
+    feet_share: float  # of the weight
+    fell: bool
+
+
+def tow_free_gain_run(w: float | None, seed: int) -> GainRun:
+    """The tow-free option body's pace run (``claims.pneumatic.tow_free_pace_run``) at feedback gain ``w``; ``None``:
+    the same run without feedback."""
+    if w is None:
+        run, report = pneumatic_run(30.0, seed=seed, feedback=False, belt_speed=0.75, design=TOW_FREE_DESIGN)
+    else:
+        run, report = tow_free_pace_run(seed, w)
     lift, feet = lift_above_hanging_and_feet_share(run, TOW_FREE_DESIGN)
-    return (
-        bool(is_pace(report) and not run.fallen),
-        report.label,
-        float(report.period),
-        cpg_cycle_s(run),
-        stance_share_in_extensor_phase(run),
-        lift,
-        feet,
-        run.fallen,
+    return GainRun(
+        paced=bool(is_pace(report) and not run.fallen),
+        label=report.label,
+        footfall_cycle_s=float(report.period),
+        cpg_cycle_s=cpg_cycle_s(run),
+        stance_in_rg_e=stance_share_in_extensor_phase(run),
+        lift_m=lift,
+        feet_share=feet,
+        fell=run.fallen,
     )
+
+
+def span(values: Sequence[float] | np.ndarray, scale: float = 1.0, digits: int = 3) -> str:
+    """\"low-high\" of ``values`` times ``scale``, to ``digits`` decimals."""
+    return f"{scale * min(values):.{digits}f}-{scale * max(values):.{digits}f}"
 
 
 def tow_free_gain_scan(seeds: range = range(4)) -> None:
@@ -901,21 +921,18 @@ def tow_free_gain_scan(seeds: range = range(4)) -> None:
     print(f"TOW_FREE_DESIGN, weak network, 0.75 m/s belt, 30 s, seeds {seeds.start}-{seeds.stop - 1}:")
     for w in TOW_FREE_GAINS:
         rs = [runs[(w, s)] for s in seeds]
-        stance = np.array([r[4] for r in rs])
+        stance = np.array([r.stance_in_rg_e for r in rs])
         fore, hind = span(stance[:, :2].ravel(), digits=2), span(stance[:, 2:].ravel(), digits=2)
+        cpg = [r.cpg_cycle_s for r in rs]
+        lift, feet = span([r.lift_m for r in rs], 1000.0, 0), span([r.feet_share for r in rs], digits=2)
         print(
-            f"  {'no feedback' if w is None else f'w {w}'}: pace {sum(r[0] for r in rs)} of {len(rs)} "
-            f"(stride by stride {sum(r[1] == 'pace' for r in rs)}), footfall cycle {span([r[2] for r in rs])} s, "
-            f"CPG cycle {span([r[3] for r in rs])} s (x{span([r[3] / OWN_CYCLE_S for r in rs], digits=2)}), stance "
-            f"in RG-E fore {fore} hind {hind}, torso {span([r[5] for r in rs], 1000.0, 0)} mm above hanging, feet "
-            f"{span([r[6] for r in rs], digits=2)} of the weight, falls {sum(r[7] for r in rs)}",
+            f"  {'no feedback' if w is None else f'w {w}'}: pace {sum(r.paced for r in rs)} of {len(rs)} "
+            f"(stride by stride {sum(r.label == 'pace' for r in rs)}), footfall cycle "
+            f"{span([r.footfall_cycle_s for r in rs])} s, CPG cycle {span(cpg)} s "
+            f"(x{span([c / OWN_CYCLE_S for c in cpg], digits=2)}), stance in RG-E fore {fore} hind {hind}, torso "
+            f"{lift} mm above hanging, feet {feet} of the weight, falls {sum(r.fell for r in rs)}",
             flush=True,
         )
-
-
-def span(values: Sequence[float] | np.ndarray, scale: float = 1.0, digits: int = 3) -> str:
-    """\"low-high\" of ``values`` times ``scale``, to ``digits`` decimals."""
-    return f"{scale * min(values):.{digits}f}-{scale * max(values):.{digits}f}"
 
 
 #: The scans that are not one lever on every claim (not in ``all``), by name.
