@@ -278,8 +278,8 @@ def tow_free_gain_search(samples: int = 400) -> None:
     bodies = random_bodies(TOW_FREE_GAIN_RANGES, samples, np.random.default_rng(70))
     with ProcessPoolExecutor(2) as pool:
         runs = list(pool.map(gain_pace_run, bodies, chunksize=4))
-        longer = [b for b, r in zip(bodies, runs, strict=True) if r["pace"] and float(r["cpg"]) >= 1.1]
-        pronks = list(pool.map(gain_pronk_run, longer))
+        longer = [(b, r) for b, r in zip(bodies, runs, strict=True) if r["pace"] and float(r["cpg"]) >= 1.1]
+        pronks = list(pool.map(gain_pronk_run, [b for b, _ in longer]))
     steady = sum(bool(r["pace"]) and r["label"] == "pace" for r in runs)
     print(
         f"{samples} bodies near TOW_FREE_DESIGN with w drawn (seed 70): {sum(not r['fell'] for r in runs)} stand, "
@@ -294,8 +294,7 @@ def tow_free_gain_search(samples: int = 400) -> None:
             f"x{np.median(cycles):.2f} (median; x{min(cycles):.2f}-{max(cycles):.2f}; "
             f"{len(rs) - len(cycles)} without one)"
         )
-    for body, (pronk, cycle) in zip(longer, pronks, strict=True):
-        run = runs[bodies.index(body)]
+    for (body, run), (pronk, cycle) in zip(longer, pronks, strict=True):
         print(
             f"  a pacer with a longer cycle: w {body['w']:.3f}, CPG cycle x{float(run['cpg']):.2f}, stride label "
             f"{run['label']}, {float(run['speed']):.2f} m/s; without feedback pronk {pronk} (footfalls x{cycle:.2f})"
