@@ -50,7 +50,7 @@ from bioloco_gym.claims.pneumatic import (
     pneumatic_run,
     tow_share,
 )
-from bioloco_gym.envs.pneumatic_model import PneumaticDesign, PneumaticLeg
+from bioloco_gym.envs.pneumatic_model import TOW_FREE_DESIGN, PneumaticDesign, PneumaticLeg
 
 #: Search ranges: (low, high, log-uniform) per parameter.
 RANGES: Ranges = {
@@ -93,6 +93,22 @@ def design_from(p: dict[str, float]) -> PneumaticDesign:
         torso=replace(base.torso, string_stiffness=p["string_stiffness"], string_sag=p["string_sag"]),
         muscle=replace(base.muscle, fill_tau_s=p["fill_tau_s"]),
     )
+
+
+def search_values(design: PneumaticDesign) -> dict[str, float]:
+    """The seven required values of :func:`design_from` that give ``design`` (its fore legs' where fore and hind
+    differ), plus its two-joint middle-arm ratio: the inverse of :func:`design_from` for a body it can build."""
+    leg = design.fore
+    return {
+        "moment_arm": leg.moment_arm,
+        "damping": leg.damping,
+        "stop_time_constant": leg.stop_time_constant,
+        "joint_range_deg": math.degrees(leg.joint_range),
+        "string_stiffness": design.torso.string_stiffness,
+        "string_sag": design.torso.string_sag,
+        "fill_tau_s": design.muscle.fill_tau_s,
+        "biarticular_middle_ratio": leg.biarticular_middle_ratio,
+    }
 
 
 def pronk_run(p: dict[str, float], motor_map: str = "fill_in") -> tuple[float, float, bool]:
@@ -226,17 +242,8 @@ def tow_free_search() -> None:
     print(f"the fastest steady pacer ({float(run['speed']):.2f} m/s): {values}")
 
 
-#: The option body's values, as :func:`design_from` reads them (on the trolley: :func:`tow_free_runs`).
-TOW_FREE_VALUES = {
-    "moment_arm": 0.0098,
-    "damping": 0.475,
-    "stop_time_constant": 0.04,
-    "joint_range_deg": 41.6,
-    "string_stiffness": 254.0,
-    "string_sag": 0.112,
-    "fill_tau_s": 0.026,
-    "biarticular_middle_ratio": 0.2,
-}
+#: The option body's values, as :func:`design_from` reads them (on the trolley: :func:`on_the_trolley`).
+TOW_FREE_VALUES = search_values(TOW_FREE_DESIGN)
 #: The ``tow_free_gain`` search's ranges: +-30 % of the option body, the hind legs' damping and arm ratios and w.
 TOW_FREE_GAIN_RANGES: Ranges = {
     **within(TOW_FREE_VALUES, 0.3),
@@ -247,13 +254,13 @@ TOW_FREE_GAIN_RANGES: Ranges = {
 
 
 def gain_pace_run(p: dict[str, float]) -> dict[str, float | bool | str]:
-    """The pace run (feedback at ``p["w"]``, 0.75 m/s, 30 s, seed 0) of one ``tow_free_gain`` body on the trolley."""
-    body = {k: v for k, v in p.items() if k != "w"}
+    """The pace run (feedback at ``p["w"]``, 0.75 m/s, 30 s, seed 0) of one ``tow_free_gain`` body on the trolley
+    (:func:`design_from` reads the body's values and leaves ``w``)."""
     run, report = pneumatic_run(
         seconds=30.0,
         feedback=True,
         belt_speed=0.75,
-        design=on_the_trolley(body),
+        design=on_the_trolley(p),
         values=(("feedback_gain", p["w"]),),
     )
     return {
@@ -267,9 +274,7 @@ def gain_pace_run(p: dict[str, float]) -> dict[str, float | bool | str]:
 
 def gain_pronk_run(p: dict[str, float]) -> tuple[bool, float]:
     """The pronk run (no feedback, 1.0 m/s, 20 s) of one ``tow_free_gain`` body: (pronks, footfall / CPG cycle)."""
-    run, report = pneumatic_run(
-        feedback=False, belt_speed=1.0, design=on_the_trolley({k: v for k, v in p.items() if k != "w"})
-    )
+    run, report = pneumatic_run(feedback=False, belt_speed=1.0, design=on_the_trolley(p))
     return bool(is_pronk(report) and not run.fallen), report.period / OWN_CYCLE_S
 
 
