@@ -6,7 +6,13 @@ import pytest
 from bioloco_gym.analysis.criteria import PRONK, TROT, alternates, is_pace, is_pronk, is_trot
 from bioloco_gym.analysis.energy import specific_resistance
 from bioloco_gym.analysis.gait import GaitReport, circular_distance, gait_report, leading_touchdowns, touchdowns
-from bioloco_gym.analysis.oscillators import cycle_averages, oscillator_phases, phase_differences, true_runs
+from bioloco_gym.analysis.oscillators import (
+    cycle_averages,
+    oscillator_phases,
+    phase_differences,
+    phase_locking,
+    true_runs,
+)
 
 DT = 0.005
 PERIOD = 1.0
@@ -199,6 +205,21 @@ def test_cycle_averages_lock_a_signal_to_its_cycle():
     profile = cycle_averages(signal, start, bins=4)
     np.testing.assert_allclose(profile, [[0, 1, 0, 0], [0, 0, 0, 1]])
     assert np.isnan(cycle_averages(signal[:30], start[:30], bins=4)).all()  # no whole cycle
+
+
+def test_phase_locking_says_where_in_the_cycle_events_fall_and_how_tightly():
+    # Cycles of uneven length; an event a quarter of the way into each, one before the first start (left out).
+    starts = np.cumsum([0.0, 0.5, 0.45, 0.55, 0.5, 0.48, 0.52])
+    quarter = np.concatenate([[-0.1], starts[:-1] + 0.25 * np.diff(starts)])
+    mean, sd = phase_locking(quarter, starts)
+    assert mean == pytest.approx(0.25) and sd < 1e-6
+    # Events that wrap round the cycle's start (0.95, 0.05) average to its start, not to its middle.
+    mean, sd = phase_locking(starts[:-1] + np.tile([0.95, 0.05], 3) * np.diff(starts), starts)
+    assert min(mean, 1.0 - mean) < 1e-6 and sd == pytest.approx(0.05, abs=0.01)
+    # Events that drift through the cycle are not locked to it.
+    drifting = np.random.default_rng(0).uniform(0.0, starts[-1], 200)
+    assert phase_locking(drifting, starts)[1] > 0.3
+    assert np.isnan(phase_locking(quarter[:2], starts)).all()  # one event in a whole cycle
 
 
 def _report_with(relative_phase, label="irregular"):

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from bioloco_gym.analysis.criteria import is_pace, is_pronk
+from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.claims.pneumatic import (
     DISTURBANCE,
     OWN_CYCLE_S,
@@ -29,6 +30,7 @@ from bioloco_gym.claims.pneumatic import (
     pneumatic_run,
     roll_period_s,
     stance_share_in_extensor_phase,
+    touchdowns_in_extensor_cycle,
     tow_free_pace_run,
     tow_share,
 )
@@ -275,6 +277,27 @@ def test_the_feet_are_on_the_belt_in_the_extensor_phase(feedback, belt_speed):
     # RG-E leads) can only lengthen a stance that falls there.
     run, _ = pneumatic_run(seconds=30.0, feedback=feedback, belt_speed=belt_speed)
     assert np.all(stance_share_in_extensor_phase(run) > 0.5), stance_share_in_extensor_phase(run)
+
+
+def test_touchdowns_are_read_as_phases_of_each_legs_own_cpg_cycle():
+    # A synthetic record: CPG cycles of 10 env steps (0.5 s), RG-E leading in the first half of each; foot switches at
+    # 500 Hz. Legs 0-2 land 2.5 steps (0.25 cycles) after their RG-E onset, leg 1's CPG 0.3 cycles late and leg 2
+    # jittered by up to +-0.05 cycles; leg 3 lands at random.
+    steps, per_step, rng = 400, 25, np.random.default_rng(1)
+    shift = np.array([0, 3, 0, 0])
+    t = np.arange(steps)[:, None] - shift
+    rg_e = (t % 10 < 5).astype(float)
+    cpg = np.stack([1.0 - rg_e, rg_e], axis=-1)
+    contacts = np.zeros((steps * per_step, 4), bool)
+    for k in range(1, steps // 10 - 1):
+        for leg, jitter in ((0, 0.0), (1, 0.0), (2, rng.uniform(-0.5, 0.5)), (3, rng.uniform(-5.0, 5.0))):
+            landed = int((10 * k + shift[leg] + 2.5 + jitter) * per_step)
+            contacts[landed : landed + 4 * per_step, leg] = True
+    run = Rollout(contacts, 0.002, 0.05, np.zeros(steps), np.zeros(steps), cpg, False, False, 73.0)
+    locking = touchdowns_in_extensor_cycle(run, seconds=15.0)
+    np.testing.assert_allclose(locking[:3, 0], 0.25, atol=0.02)
+    assert locking[0, 1] < 0.01 and locking[1, 1] < 0.01, locking
+    assert 0.01 < locking[2, 1] < 0.05 and locking[3, 1] > 0.2, locking
 
 
 # ---------------------------------------------------------------------------------- the legs carry the body

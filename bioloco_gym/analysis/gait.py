@@ -121,14 +121,16 @@ def leading_touchdowns(contacts: np.ndarray, leg_forward: np.ndarray) -> list[np
     return [events[forward[events, leg]] for leg, events in enumerate(touchdowns(contacts))]
 
 
-def _circ_mean(x: np.ndarray) -> float:
+def circular_mean(x: np.ndarray) -> float:
+    """Mean of phases (cycles) on the circle, in [0, 1); NaN for none."""
     if len(x) == 0:
         return float("nan")
     z = np.exp(2j * np.pi * np.asarray(x)).mean()
     return float(np.mod(np.angle(z) / (2 * np.pi), 1.0))
 
 
-def _circ_std(x: np.ndarray) -> float:
+def circular_sd(x: np.ndarray) -> float:
+    """Circular standard deviation of phases (cycles): sqrt(-2 ln R) / 2 pi, R the mean resultant length."""
     if len(x) == 0:
         return float("nan")
     r = min(abs(np.exp(2j * np.pi * np.asarray(x)).mean()), 1.0)
@@ -189,7 +191,7 @@ def converged_time(times: np.ndarray, phases: np.ndarray, tolerance: float = 0.1
     """
     if len(times) < min_strides:
         return None
-    final = np.array([_circ_mean(p[~np.isnan(p)]) for p in phases[-min_strides:].T])
+    final = np.array([circular_mean(p[~np.isnan(p)]) for p in phases[-min_strides:].T])
     within = np.all(circular_distance(phases, final) <= tolerance, axis=1)  # NaN compares False
     tail = len(within)
     while tail > 0 and within[tail - 1]:
@@ -238,7 +240,7 @@ def gait_report(
         if stepping[leg] and stepping[0]:
             p = window_phases[:, leg]
             p = p[~np.isnan(p)]
-            rel[leg], spread[leg] = _circ_mean(p), _circ_std(p)
+            rel[leg], spread[leg] = circular_mean(p), circular_sd(p)
     label = classify(rel, tolerance) if n_legs in (2, 4) else "irregular"
     if label != "irregular" and np.nanmax(spread) > tolerance:
         label = "irregular"  # the mean matches a template but the strides do not hold it

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from bioloco_gym.analysis.gait import circular_mean, circular_sd
+
 
 def oscillator_phases(outputs: np.ndarray) -> np.ndarray:
     """Phase (cycles in [0, 1)) of two-neuron oscillators from their outputs.
@@ -88,3 +90,22 @@ def cycle_averages(signal: np.ndarray, cycle_start: np.ndarray, bins: int = 20) 
             np.add.at(counts, part, 1.0)
         out[col] = sums / np.maximum(counts, 1.0)
     return out
+
+
+def phase_locking(events: np.ndarray, cycle_starts: np.ndarray) -> tuple[float, float]:
+    """Where in an oscillator's cycle a series of events falls, and how tightly: (circular mean, circular sd), cycles.
+
+    Each event at time t between two cycle starts c_k <= t < c_{k+1} has the phase (t - c_k) / (c_{k+1} - c_k);
+    events before the first or from the last start on are left out. A sd near 0 means the events lock to the
+    oscillator (e.g. a foot landing at the same point of its CPG's cycle every stride); a sd of ~0.3 or more, that
+    they drift through it. Times in any one unit (seconds, or row indices of the same series). NaN, NaN with
+    fewer than two events in whole cycles.
+    """
+    events, starts = np.asarray(events, dtype=float), np.asarray(cycle_starts, dtype=float)
+    k = np.searchsorted(starts, events, side="right") - 1
+    inside = (k >= 0) & (k < len(starts) - 1)
+    if np.count_nonzero(inside) < 2:
+        return float("nan"), float("nan")
+    k = k[inside]
+    phases = (events[inside] - starts[k]) / (starts[k + 1] - starts[k])
+    return circular_mean(phases), circular_sd(phases)

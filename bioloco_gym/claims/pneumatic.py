@@ -12,7 +12,8 @@ from typing import Any
 import numpy as np
 
 from bioloco_gym.analysis.criteria import LF, LH, RF, RH, is_pace
-from bioloco_gym.analysis.gait import GaitReport, gait_report
+from bioloco_gym.analysis.gait import GaitReport, debounce, gait_report, touchdowns
+from bioloco_gym.analysis.oscillators import phase_locking
 from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.claims.runs import preset_run
 from bioloco_gym.controllers.pneumatic import extensor_phase
@@ -201,6 +202,27 @@ def stance_share_in_extensor_phase(run: Rollout, seconds: float = 10.0) -> np.nd
     contact = _contacts_per_step(run)[-steps:]
     extensor = extensor_phase(run.cpg[-steps:])[:, :, None]
     return (contact & extensor).sum(axis=(0, 2)) / np.maximum(contact.sum(axis=(0, 2)), 1)
+
+
+def touchdowns_in_extensor_cycle(run: Rollout, seconds: float = 10.0) -> np.ndarray:
+    """(legs, 2) Where in its own CPG's cycle each foot lands, and how tightly: circular mean and sd, cycles.
+
+    Over the last ``seconds``: each touchdown of the debounced foot switch, as a phase of the cycle from one RG-E
+    onset (f(RG-E) rising above f(RG-F)) to the next (:func:`~bioloco_gym.analysis.oscillators.phase_locking`). The
+    seed's legs touch down "after a short time delay" behind their PF_td burst at the RG-E onset (Figs. 8, 10), every
+    stride alike: a small mean, a small sd. The CPG is recorded once an env step (50 ms, ~0.1 of its cycle), which
+    puts a floor of ~0.03 cycles under the sd. NaN for a foot that does not land twice in whole cycles.
+    """
+    steps = int(seconds / run.step_dt)
+    extensor = extensor_phase(run.cpg[-steps:])
+    rows = int(round(steps * run.step_dt / run.sample_dt))
+    fill_gap_s, min_stance_s = run.debounce
+    contacts = debounce(run.contacts[-rows:], run.sample_dt, fill_gap_s=fill_gap_s, min_stance_s=min_stance_s)
+    out = np.full((extensor.shape[1], 2), np.nan)
+    for leg, landed in enumerate(touchdowns(contacts)):
+        onsets = np.flatnonzero(~extensor[:-1, leg] & extensor[1:, leg]) + 1
+        out[leg] = phase_locking(landed * run.sample_dt, onsets * run.step_dt)
+    return out
 
 
 def tow_share(run: Rollout, seconds: float = 10.0) -> float:
