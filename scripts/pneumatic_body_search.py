@@ -45,9 +45,11 @@ from bioloco_gym.analysis.criteria import is_pace, is_pronk
 from bioloco_gym.analysis.gait import circular_distance
 from bioloco_gym.claims.pneumatic import (
     OWN_CYCLE_S,
+    SWING_CLEARANCE_M,
     cpg_cycle_s,
     lift_above_hanging_and_feet_share,
     pneumatic_run,
+    swing_height,
     tow_share,
 )
 from bioloco_gym.envs.pneumatic_model import TOW_FREE_DESIGN, PneumaticDesign, PneumaticLeg
@@ -140,6 +142,7 @@ def pronk_and_pace(design: PneumaticDesign, motor_map: str = "fill_in") -> dict[
     """
     unfed, pronk = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
     fed, pace = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75, design=design, motor_map=motor_map)
+    swing_pronk, swing_pace = swing_height(unfed), swing_height(fed)
     return {
         "pronk": bool(is_pronk(pronk) and not unfed.fallen),
         "pace": bool(is_pace(pace) and not fed.fallen),
@@ -149,6 +152,11 @@ def pronk_and_pace(design: PneumaticDesign, motor_map: str = "fill_in") -> dict[
         "tow_pace": tow_share(fed),
         "feet_share": lift_above_hanging_and_feet_share(fed, design)[1],
         "speed": float(np.mean(fed.x_velocity[-int(10.0 / fed.step_dt) :])),
+        # The lowest swing of a fore and of a hind foot in each run (NaN: a leg without a CPG rhythm to time).
+        "fore_swing_pronk": float(np.min(swing_pronk[:2])),
+        "hind_swing_pronk": float(np.min(swing_pronk[2:])),
+        "fore_swing_pace": float(np.min(swing_pace[:2])),
+        "hind_swing_pace": float(np.min(swing_pace[2:])),
     }
 
 
@@ -242,6 +250,47 @@ def tow_free_search() -> None:
     print(f"the fastest steady pacer ({float(run['speed']):.2f} m/s): {values}")
 
 
+def swings(run: dict[str, float | bool | str], gait: str) -> bool:
+    """Whether every foot of a :func:`pronk_and_pace` run (``gait``: "pronk" or "pace") swings clear of the belt."""
+    return min(float(run[f"fore_swing_{gait}"]), float(run[f"hind_swing_{gait}"])) > SWING_CLEARANCE_M
+
+
+def tow_free_swing_search() -> None:
+    """The ``tow_free_swing`` search (see the module docstring)."""
+
+    def counts(runs: list[dict[str, float | bool | str]]) -> str:
+        standing = [r for r in runs if not r["fell"]]
+        pace = [r for r in standing if r["pace"]]
+        pace_swinging = [r for r in pace if swings(r, "pace")]
+        pronk_swinging = [r for r in standing if r["pronk"] and swings(r, "pronk")]
+        return (
+            f"{len(standing)} stand; {len(pace)} pace, {sum(swings(r, 'pace') for r in pace)} of them with every foot "
+            f"swinging ({sum(r['pace_label'] == 'pace' for r in pace_swinging)} stride by stride, "
+            f"{sum(float(r['speed']) > FORWARD for r in pace_swinging)} forward faster than {FORWARD} m/s); "
+            f"{sum(bool(r['pronk']) for r in standing)} pronk, {len(pronk_swinging)} with every foot swinging; "
+            f"both with every foot swinging {sum(swings(r, 'pace') for r in pronk_swinging if r['pace'])}"
+        )
+
+    with ProcessPoolExecutor(2) as pool:
+        wide = random_bodies(TOW_FREE_RANGES, 400, np.random.default_rng(37))
+        runs = list(pool.map(tow_free_runs, wide, chunksize=4))
+        print(f"400 bodies on strings that cannot tow (seed 37, the tow_free search's): {counts(runs)}")
+        fore = [float(r["fore_swing_pace"]) for r in runs if r["pace"] and not r["fell"]]
+        print(f"  the pacers' fore feet swing {min(fore) * 1000:.1f}-{max(fore) * 1000:.1f} mm (lowest fore foot)")
+        forward = [b for b, r in zip(wide, runs, strict=True) if r["pace"] and float(r["speed"]) > FORWARD]
+        for i, found in enumerate(forward):  # the tow_free search's second stage, read for the swing too
+            body = {k: round(v, 3) for k, v in found.items()}
+            drawn = random_bodies(
+                within({k: v for k, v in body.items() if k != "synergy"}, 0.3), 150, np.random.default_rng(40 + i)
+            )
+            near = list(pool.map(tow_free_runs, [{**b, "synergy": body["synergy"]} for b in drawn], chunksize=4))
+            fore = [float(r["fore_swing_pace"]) for r in near if r["pace"] and not r["fell"]]
+            print(
+                f"  150 bodies within +-30 % of forward pacer {i + 1} (seed {40 + i}): {counts(near)}; their pacers' "
+                f"fore feet swing {min(fore) * 1000:.1f}-{max(fore) * 1000:.1f} mm"
+            )
+
+
 #: The option body's values, as :func:`design_from` reads them (on the trolley: :func:`on_the_trolley`).
 TOW_FREE_VALUES = search_values(TOW_FREE_DESIGN)
 #: The ``tow_free_gain`` search's ranges: +-30 % of the option body, the hind legs' damping and arm ratios and w.
@@ -307,6 +356,9 @@ def tow_free_gain_search(samples: int = 400) -> None:
 
 
 def main() -> None:
+    if sys.argv[1:] == ["tow_free_swing"]:
+        tow_free_swing_search()
+        return
     if sys.argv[1:] == ["tow_free_gain"]:
         tow_free_gain_search()
         return

@@ -233,6 +233,32 @@ def test_hung_on_its_harness_the_pneumatic_robot_is_carried_by_the_suspension_pu
     assert mean[2] == pytest.approx(weight, rel=0.01) and abs(mean[0]) < 0.005 * weight, (mean, weight)
 
 
+def test_the_pneumatic_body_reports_each_foots_height_over_the_belt():
+    # info["foot_height"]: each foot's lowest point over the belt's top (z = 0). Standing, the feet rest on it (the soft
+    # contact lets them sink a few mm); on the harness (suspended) they hang clear, ~7 cm up; a sole's lowest
+    # point is its lower end cap, so on a rolled torso it reads below the sole's centre by its half-length's drop.
+    import gymnasium as gym
+
+    from bioloco_gym.envs.pneumatic_model import LOADED_STANCE_DESIGN
+
+    def heights(**kwargs) -> np.ndarray:
+        env = gym.make("BioLoco/PneumaticQuadrupedBody-v0", belt_speed=0.0, **kwargs)
+        env.reset(seed=0)
+        return np.array([env.step(np.zeros(env.action_space.shape))[4]["foot_height"] for _ in range(20)])[-1]
+
+    standing, hung = heights(), heights(suspended=True)
+    assert np.all(np.abs(standing) < 0.005) and np.all(hung > 0.05), (standing, hung)
+    env = gym.make("BioLoco/PneumaticQuadrupedBody-v0", design=LOADED_STANCE_DESIGN, suspended=True)
+    env.reset(seed=0)
+    body = env.unwrapped
+    mujoco.mju_axisAngle2Quat(body.data.qpos[3:7], np.array([1.0, 0.0, 0.0]), np.radians(10.0))
+    mujoco.mj_kinematics(body.model, body.data)
+    half = LOADED_STANCE_DESIGN.fore.foot_width / 2
+    # The rolled sole tilts with the torso (pitch joints only): its lowest point is half sin(10 deg) below its centre.
+    lowest = body.data.geom_xpos[body._feet, 2] - body._foot_radius - half * np.sin(np.radians(10.0))
+    np.testing.assert_allclose(body.foot_height(), lowest, atol=1e-6)
+
+
 def test_on_a_trolley_the_strings_hold_the_robot_up_and_not_along():
     # PneumaticTorso.anchors_follow: the anchors ride a trolley over the torso, as if the belt ran at the robot's own
     # speed. Fixed anchors tow the pacing robot forward with ~11 % of its weight (model card, "Towed by its strings");

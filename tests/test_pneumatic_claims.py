@@ -16,6 +16,7 @@ from bioloco_gym.claims.pneumatic import (
     DISTURBANCE,
     OWN_CYCLE_S,
     PACE_SEEDS,
+    SWING_CLEARANCE_M,
     TOO_LARGE_GAIN,
     body_roll_sd_deg,
     cpg_cycle_s,
@@ -30,6 +31,7 @@ from bioloco_gym.claims.pneumatic import (
     pneumatic_run,
     roll_period_s,
     stance_share_in_extensor_phase,
+    swing_height,
     touchdowns_in_extensor_cycle,
     tow_free_pace_run,
     tow_share,
@@ -226,6 +228,13 @@ def test_the_robot_keeps_up_with_the_belt_on_its_own_legs(gait, feedback, belt_s
     assert abs(tow_share(run)) < 0.03, tow_share(run)
 
 
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (README, pneumatic quadruped): the tow-free option body's fore feet drag through their swing "
+    "(they rise 0.3-0.7 mm over the belt, the hind feet 37-46 mm; weak network, seeds 0-7 x two CPG starts), so its "
+    "pace is the hind legs' with the fore switches reading the dragged feet's skips; by the criterion the weak network "
+    "paces in 16 of 16 runs and the strong one in 1 of 16 (model card, 'Towed by its strings')",
+)
 def test_on_a_belt_at_its_own_speed_the_weak_network_paces_and_the_strong_one_does_not():
     # Sections 2.1 and 3: on the paper's treadmill, run at the robot's speed, the weak network paced and the strong
     # one could not. TOW_FREE_DESIGN runs so: its strings ride a trolley over the torso (no tow) and its legs, found by
@@ -233,6 +242,10 @@ def test_on_a_belt_at_its_own_speed_the_weak_network_paces_and_the_strong_one_do
     # not a criterion), carry it along at 0.86-0.88 m/s. Measured over seeds 0-7 x the in-phase and a perturbed CPG
     # start (30 s, feedback): the weak network paces by the issue's criterion in 16 of 16 runs (stride by stride 12),
     # the strong one in 1 of 16, no fall (the paper's robot fell). Its pronk does not hold (hind feet 0.2 cycles late).
+    # A pace is four legs stepping: every foot must swing clear of the belt (Fig. 4's lift-off and swing), or the
+    # criterion reads a dragged foot's skips on its switch as footfalls.
+    run, _ = tow_free_pace_run(0)
+    assert np.all(swing_height(run) > SWING_CLEARANCE_M), swing_height(run)
     weak, _, runs = pace_counts(TOW_FREE_DESIGN, "weak")
     strong, _, _ = pace_counts(TOW_FREE_DESIGN, "strong")
     assert weak >= 14 and strong <= 3, (weak, strong, runs)
@@ -241,6 +254,13 @@ def test_on_a_belt_at_its_own_speed_the_weak_network_paces_and_the_strong_one_do
     assert not is_pace(unfed), unfed
 
 
+@pytest.mark.xfail(
+    strict=True,
+    reason="known gap (README, pneumatic quadruped): on the tow-free option body the preset's pace, the mechanism-off "
+    "twin, is the hind legs' alone: the fore feet drag through their swing (0.4-0.7 mm over the belt); at w 0.3 they "
+    "rise 4-9 mm, the hind legs stand 0.89-0.96 of their stance in RG-E, the CPG cycle x1.14-1.54, the body leans over "
+    "(roll sd 9-15 deg) and there is no pace (model card, 'Towed by its strings')",
+)
 @pytest.mark.parametrize("seed", PACE_SEEDS)
 def test_on_a_belt_at_its_own_speed_too_large_a_feedback_gain_holds_the_leaning_side_in_stance_too_long(seed):
     # Section 3: "When the gain of leg loading feedback (w_i in Equation (A3)) was excessively increased, the legs
@@ -258,6 +278,7 @@ def test_on_a_belt_at_its_own_speed_too_large_a_feedback_gain_holds_the_leaning_
     # Mechanism off, the preset's gain on the same body and seed: a pace, the body near level (roll sd 1.5-1.9 deg),
     # the fore feet standing less than half their stance in RG-E.
     preset, paced = tow_free_pace_run(seed)
+    assert np.all(swing_height(preset) > SWING_CLEARANCE_M), swing_height(preset)  # a pace of four stepping legs
     assert is_pace(paced) and body_roll_sd_deg(preset) < 3.0, (paced, body_roll_sd_deg(preset))
     assert np.all(stance_share_in_extensor_phase(preset)[:2] < 0.5), stance_share_in_extensor_phase(preset)
 
@@ -277,6 +298,19 @@ def test_the_feet_are_on_the_belt_in_the_extensor_phase(feedback, belt_speed):
     # RG-E leads) can only lengthen a stance that falls there.
     run, _ = pneumatic_run(seconds=30.0, feedback=feedback, belt_speed=belt_speed)
     assert np.all(stance_share_in_extensor_phase(run) > 0.5), stance_share_in_extensor_phase(run)
+
+
+@pytest.mark.parametrize("feedback, belt_speed, seconds", [(False, 1.0, 20.0), (True, 0.75, 30.0)])
+def test_every_leg_swings_its_foot_clear_of_the_belt(feedback, belt_speed, seconds):
+    # Fig. 4 and section 3: each leg touches down, stands, lifts off and swings; the gait criteria read footfalls from
+    # the foot switches, which only mean steps where a foot leaves the belt between them. Measured (seeds 0-3): every
+    # foot rises 41-78 mm (fore) and 7-29 mm (hind; the pronk's hind feet least, 7 mm) in each CPG cycle.
+    run, _ = pneumatic_run(seconds=seconds, feedback=feedback, belt_speed=belt_speed)
+    assert np.all(swing_height(run) > SWING_CLEARANCE_M), swing_height(run)
+    # The measure tells a dragged foot apart: the tow-free option body's fore feet skim the belt (0.4-0.7 mm) while its
+    # hind feet swing (40-44 mm).
+    dragged, _ = tow_free_pace_run(0)
+    assert np.all(swing_height(dragged)[:2] < SWING_CLEARANCE_M) and np.all(swing_height(dragged)[2:] > 0.02)
 
 
 def test_touchdowns_are_read_as_phases_of_each_legs_own_cpg_cycle():

@@ -40,7 +40,7 @@ PLACED_AT_S = 5.0
 #: The gait analysis window at the end of a run, s.
 GAIT_WINDOW_S = 10.0
 #: What every claim run records beside the default series.
-RECORD = ("roll", "load_feedback", "torso_height", "foot_force", "suspension_pull")
+RECORD = ("roll", "load_feedback", "torso_height", "foot_force", "suspension_pull", "foot_height")
 
 
 def pneumatic_run(seconds: float = 20.0, **kwargs: Any) -> tuple[Rollout, GaitReport]:
@@ -222,6 +222,30 @@ def touchdowns_in_extensor_cycle(run: Rollout, seconds: float = 10.0) -> np.ndar
     for leg, landed in enumerate(touchdowns(contacts)):
         onsets = np.flatnonzero(~extensor[:-1, leg] & extensor[1:, leg]) + 1
         out[leg] = phase_locking(landed * run.sample_dt, onsets * run.step_dt)
+    return out
+
+
+#: How high a foot must rise over the belt in its CPG's cycle (:func:`swing_height`) to count as swinging, m: the
+#: shipped body's feet rise 7-78 mm (the pronk's hind feet least), the tow-free option body's fore feet 0.3-1.5 mm,
+#: dragged through their swing (model card, "Towed by its strings").
+SWING_CLEARANCE_M = 0.005
+
+
+def swing_height(run: Rollout, seconds: float = 10.0) -> np.ndarray:
+    """(legs,) How high each foot lifts: its highest point over the belt in each of its CPG's cycles, median, m.
+
+    Over the last ``seconds``, in each cycle from one RG-E onset to the next, the highest that the foot's lowest point
+    (``info["foot_height"]``, once an env step) rises. A leg that swings lifts its foot clear of the belt every cycle
+    (the seed's lift-off and swing phases, Fig. 4); one whose foot only skims the belt (a few mm) drags it through its
+    swing, and its foot switch then reads the dragged foot's skips as footfalls. NaN for a leg without two onsets.
+    """
+    steps = int(seconds / run.step_dt)
+    height, extensor = run.infos["foot_height"][-steps:], extensor_phase(run.cpg[-steps:])
+    out = np.full(height.shape[1], np.nan)
+    for leg in range(height.shape[1]):
+        onsets = np.flatnonzero(~extensor[:-1, leg] & extensor[1:, leg]) + 1
+        if len(onsets) >= 2:
+            out[leg] = np.median([height[a:b, leg].max() for a, b in zip(onsets[:-1], onsets[1:], strict=True)])
     return out
 
 

@@ -214,7 +214,8 @@ def pneumatic_report() -> Iterator[str]:
             f"footfall cycle {g.period:.3f} s; CPG cycle {pneumatic.cpg_cycle_s(run):.3f} s; "
             f"roll period {pneumatic.roll_period_s(run):.3f} s, "
             f"peak-to-peak {np.ptp(_last_roll_deg(run)):.0f} deg; the strings' tow {pneumatic.tow_share(run):+.3f} "
-            f"of the weight; fell {run.fallen}"
+            f"of the weight; the feet rise {_fmt(1000 * pneumatic.swing_height(run), digits=1)} mm in a cycle; "
+            f"fell {run.fallen}"
         )
     # The tow test's other runs: the pronk (30 s, 1.0 m/s) and the loaded-stance option body's pace runs.
     unfed, _ = pneumatic.pneumatic_run(seconds=30.0, feedback=False, belt_speed=1.0)
@@ -284,11 +285,13 @@ def pneumatic_report() -> Iterator[str]:
         cpg_cycles = _fmt([pneumatic.cpg_cycle_s(run) for run, _ in tow_free], digits=3)
         roll_sds = _fmt([pneumatic.body_roll_sd_deg(run) for run, _ in tow_free], digits=1)
         leans = _fmt([pneumatic.lean_onto_stance(run) for run, _ in tow_free])
+        fore_up, hind_up = np.split(1000 * np.array([pneumatic.swing_height(run) for run, _ in tow_free]), 2, 1)
         yield (
             f"tow-free option body, w {'of the preset' if w is None else w}: pace in {paced} of {len(tow_free)} "
             f"seeds; stance in RG-E fore {fore.min():.2f}-{fore.max():.2f}, hind {hind.min():.2f}-{hind.max():.2f}; "
-            f"CPG cycle {cpg_cycles} s; roll sd {roll_sds} deg; lean onto the stance {leans}; fell "
-            f"{sum(run.fallen for run, _ in tow_free)}"
+            f"CPG cycle {cpg_cycles} s; roll sd {roll_sds} deg; lean onto the stance {leans}; the feet rise fore "
+            f"{fore_up.min():.1f}-{fore_up.max():.1f}, hind {hind_up.min():.1f}-{hind_up.max():.1f} mm in a cycle; "
+            f"fell {sum(run.fallen for run, _ in tow_free)}"
         )
 
 

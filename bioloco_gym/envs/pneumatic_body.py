@@ -28,7 +28,7 @@ under the foot with seeded Gaussian noise (``grf_noise_n``, 1 N), stance at >= 5
 Also in ``info``: ``torso_height`` (m, the torso centre above the belt; for logging, as the paper logs body angles;
 compare ``design.hanging_height``, where the strings alone would hold it) and ``suspension_pull`` ((3,) N, world
 frame: what the strings pull on the torso; a robot that keeps up with its belt on its own legs is pulled up, not
-along).
+along) and ``foot_height`` ((4,) m, each foot's lowest point above the belt: whether a swing clears it).
 
 Reward: the shared terms; ``forward_velocity`` is the speed over the belt. Power (``info["power"]``): the
 pneumatic work of pressurising the muscles, sum over muscles of V dp/dt while the pressure rises (V = 0.15 L, a
@@ -173,6 +173,11 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
         self._quat_adr = slice(sensor_adr("imu_quat"), sensor_adr("imu_quat") + 4)
         self._gyro_adr = slice(sensor_adr("imu_gyro"), sensor_adr("imu_gyro") + 3)
         self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+        # The feet, for their height over the belt: a sphere, or a sideways capsule (a sole) of half-length size[1].
+        self._feet = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, f"{leg}_foot") for leg in LEG_NAMES])
+        is_capsule = model.geom_type[self._feet] == mujoco.mjtGeom.mjGEOM_CAPSULE
+        self._foot_radius = model.geom_size[self._feet, 0].copy()
+        self._foot_half_length = np.where(is_capsule, model.geom_size[self._feet, 1], 0.0)
         # The suspension: every string (and harness string) is a spatial tendon from its anchor site to its torso site.
         strings = [i for i in range(model.ntendon) if model.tendon(i).name.startswith(("string_", "harness_"))]
         self._string_ids = np.array(strings)
@@ -242,6 +247,17 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
         along = data.site_xpos[self._string_sites[:, 0]] - data.site_xpos[self._string_sites[:, 1]]
         return (tension / np.linalg.norm(along, axis=1)) @ along
 
+    def foot_height(self) -> np.ndarray:
+        """(legs,) each foot's lowest point above the belt's surface, m (negative: pressed into it).
+
+        Not a robot sensor (the paper logs joint and body angles): how high a foot lifts in its swing, e.g. whether
+        it clears the belt or drags over it. The belt's top is at z = 0; a sole's lowest point is the lower of its
+        end caps.
+        """
+        data = self.data
+        axis_z = np.abs(data.geom_xmat[self._feet, 8])  # the capsule axis' (geom z) vertical part
+        return data.geom_xpos[self._feet, 2] - self._foot_half_length * axis_z - self._foot_radius
+
     # ---------------------------------------------------------------------------------- sensing
     @property
     def inclination(self) -> tuple[float, float]:
@@ -296,6 +312,7 @@ class PneumaticQuadrupedBodyEnv(ForceSensingBodyEnv):
             "pitch": pitch,
             "torso_height": float(self.data.xpos[self._torso, 2]),
             "suspension_pull": self.suspension_pull(),
+            "foot_height": self.foot_height(),
             "belt_speed": self.treadmill.speed(self.data),
         }
 
