@@ -29,6 +29,15 @@ extra): on ``TOW_FREE_DESIGN`` a feedback gain large enough to lengthen the CPG 
 (``scripts/pneumatic_lever_scans.py tow_free_gain``). Is there a body near it where both hold? 400 bodies within
 +-30 % of it, on the trolley, with the hind legs' damping and arm over the fore legs' and the gain w drawn too (seed
 70): the pace run (seed 0); for each that paces with the CPG cycle >= 10 % over its own, the pronk run.
+
+``python scripts/pneumatic_body_search.py tow_free_swing`` (thirty-eighth session, ~20 minutes with the ``fast``
+extra): ``TOW_FREE_DESIGN``'s fore feet drag through their swing (0.3-1.5 mm over the belt,
+``claims.pneumatic.swing_height``), so the pace that its switches read is the hind legs'. Was that the search's pick
+or the family's? The ``tow_free`` search again (the same bodies and seeds), each run read for every foot's swing
+(``SWING_CLEARANCE_M``): of the pacers and the pronkers, which lift every foot clear of the belt, and which of those
+also run forward. Third stage: each second-stage body that paces forward with every foot swinging, over seeds 0-7 x
+the in-phase and a perturbed CPG start, the weak and the strong network (``claims.pneumatic.STRINGS_RUNS``): does it
+pace on four stepping legs, and does the strong network fail there?
 """
 
 from __future__ import annotations
@@ -45,6 +54,7 @@ from bioloco_gym.analysis.criteria import is_pace, is_pronk
 from bioloco_gym.analysis.gait import circular_distance
 from bioloco_gym.claims.pneumatic import (
     OWN_CYCLE_S,
+    STRINGS_RUNS,
     SWING_CLEARANCE_M,
     cpg_cycle_s,
     lift_above_hanging_and_feet_share,
@@ -138,7 +148,8 @@ def pronk_and_pace(design: PneumaticDesign, motor_map: str = "fill_in") -> dict[
     """One body's pronk run (no feedback, 1.0 m/s, 20 s) and pace run (feedback, 0.75 m/s, 30 s), seed 0.
 
     The gaits by the issue's criteria (no fall), the pace run's stride label, and per run the strings' tow (share of
-    the weight), with the pace run's speed over the belt and weight on the feet over its last 10 s.
+    the weight), with the pace run's speed over the belt and weight on the feet over its last 10 s, and per run how
+    high the lowest fore and the lowest hind foot swing (``claims.pneumatic.swing_height``).
     """
     unfed, pronk = pneumatic_run(feedback=False, belt_speed=1.0, design=design, motor_map=motor_map)
     fed, pace = pneumatic_run(seconds=30.0, feedback=True, belt_speed=0.75, design=design, motor_map=motor_map)
@@ -255,6 +266,29 @@ def swings(run: dict[str, float | bool | str], gait: str) -> bool:
     return min(float(run[f"fore_swing_{gait}"]), float(run[f"hind_swing_{gait}"])) > SWING_CLEARANCE_M
 
 
+def stepping_pace(p: dict[str, float], coupling: str, seed: int, start: str) -> tuple[bool, str, float, float]:
+    """One pace run of a ``tow_free`` body on the trolley, read for its steps (the ``tow_free_swing`` third stage).
+
+    ``coupling`` and the CPG ``start`` as in ``claims.pneumatic.steady_pace_run`` (feedback on, 0.75 m/s, 30 s):
+    (paces by the criterion without a fall with every foot swinging clear, the stride label, the lowest foot's
+    swing m, the speed over the belt m/s).
+    """
+    kwargs = {} if start == "in_phase" else {"cpg_init": start}
+    run, report = pneumatic_run(
+        30.0,
+        seed=seed,
+        feedback=True,
+        belt_speed=0.75,
+        coupling=coupling,
+        design=on_the_trolley(p),
+        motor_map=drawn_motor_map(p),
+        **kwargs,
+    )
+    lowest = float(np.min(swing_height(run)))
+    paced = bool(is_pace(report) and not run.fallen and lowest > SWING_CLEARANCE_M)
+    return paced, report.label, lowest, float(np.mean(run.x_velocity[-int(10.0 / run.step_dt) :]))
+
+
 def tow_free_swing_search() -> None:
     """The ``tow_free_swing`` search (see the module docstring)."""
 
@@ -278,17 +312,42 @@ def tow_free_swing_search() -> None:
         fore = [float(r["fore_swing_pace"]) for r in runs if r["pace"] and not r["fell"]]
         print(f"  the pacers' fore feet swing {min(fore) * 1000:.1f}-{max(fore) * 1000:.1f} mm (lowest fore foot)")
         forward = [b for b, r in zip(wide, runs, strict=True) if r["pace"] and float(r["speed"]) > FORWARD]
+        stepping: list[dict[str, float]] = []  # the second stage's forward pacers with every foot swinging
         for i, found in enumerate(forward):  # the tow_free search's second stage, read for the swing too
             body = {k: round(v, 3) for k, v in found.items()}
+            print(f"  forward pacer {i + 1}: " + ", ".join(f"{k} {v:.3g}" for k, v in body.items()))
             drawn = random_bodies(
                 within({k: v for k, v in body.items() if k != "synergy"}, 0.3), 150, np.random.default_rng(40 + i)
             )
-            near = list(pool.map(tow_free_runs, [{**b, "synergy": body["synergy"]} for b in drawn], chunksize=4))
+            near_bodies = [{**b, "synergy": body["synergy"]} for b in drawn]
+            near = list(pool.map(tow_free_runs, near_bodies, chunksize=4))
             fore = [float(r["fore_swing_pace"]) for r in near if r["pace"] and not r["fell"]]
             print(
                 f"  150 bodies within +-30 % of forward pacer {i + 1} (seed {40 + i}): {counts(near)}; their pacers' "
                 f"fore feet swing {min(fore) * 1000:.1f}-{max(fore) * 1000:.1f} mm"
             )
+            stepping += [
+                b
+                for b, r in zip(near_bodies, near, strict=True)
+                if r["pace"] and not r["fell"] and swings(r, "pace") and float(r["speed"]) > FORWARD
+            ]
+        # Third stage: do those pace over seeds and CPG starts, and does the strong network fail there?
+        print(f"{len(stepping)} forward pacers with every foot swinging; each over seeds 0-7 x two CPG starts:")
+        for body in stepping:
+            jobs = [(body, coupling, seed, start) for coupling in ("weak", "strong") for seed, start in STRINGS_RUNS]
+            out = list(pool.map(stepping_pace, *zip(*jobs, strict=True)))
+            weak, strong = out[: len(STRINGS_RUNS)], out[len(STRINGS_RUNS) :]
+
+            def tally(rs: list[tuple[bool, str, float, float]]) -> str:
+                swing = [lowest for _, _, lowest, _ in rs]
+                speed = [v for _, _, _, v in rs]
+                return (
+                    f"{sum(paced for paced, _, _, _ in rs)} of {len(rs)} pace on four stepping legs "
+                    f"({sum(paced and label == 'pace' for paced, label, _, _ in rs)} stride by stride), the lowest "
+                    f"foot {min(swing) * 1000:.1f}-{max(swing) * 1000:.1f} mm, {min(speed):.2f}-{max(speed):.2f} m/s"
+                )
+
+            print(f"  {', '.join(f'{k} {v:.3g}' for k, v in body.items())}: weak {tally(weak)}; strong {tally(strong)}")
 
 
 #: The option body's values, as :func:`design_from` reads them (on the trolley: :func:`on_the_trolley`).

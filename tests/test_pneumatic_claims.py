@@ -257,9 +257,9 @@ def test_on_a_belt_at_its_own_speed_the_weak_network_paces_and_the_strong_one_do
 @pytest.mark.xfail(
     strict=True,
     reason="known gap (README, pneumatic quadruped): on the tow-free option body the preset's pace, the mechanism-off "
-    "twin, is the hind legs' alone: the fore feet drag through their swing (0.4-0.7 mm over the belt); at w 0.3 they "
-    "rise 4-9 mm, the hind legs stand 0.89-0.96 of their stance in RG-E, the CPG cycle x1.14-1.54, the body leans over "
-    "(roll sd 9-15 deg) and there is no pace (model card, 'Towed by its strings')",
+    "twin, is the hind legs' alone: the fore feet drag through their swing (0.3-0.7 mm over the belt; seeds 0-3); at w "
+    "0.3 they rise 3-27 mm, the hind legs stand 0.89-0.96 of their stance in RG-E, the CPG cycle x1.14-1.54, the body "
+    "leans over (roll sd 9-15 deg) and there is no pace (model card, 'Towed by its strings')",
 )
 @pytest.mark.parametrize("seed", PACE_SEEDS)
 def test_on_a_belt_at_its_own_speed_too_large_a_feedback_gain_holds_the_leaning_side_in_stance_too_long(seed):
@@ -307,8 +307,8 @@ def test_every_leg_swings_its_foot_clear_of_the_belt(feedback, belt_speed, secon
     # foot rises 41-78 mm (fore) and 7-29 mm (hind; the pronk's hind feet least, 7 mm) in each CPG cycle.
     run, _ = pneumatic_run(seconds=seconds, feedback=feedback, belt_speed=belt_speed)
     assert np.all(swing_height(run) > SWING_CLEARANCE_M), swing_height(run)
-    # The measure tells a dragged foot apart: the tow-free option body's fore feet skim the belt (0.4-0.7 mm) while its
-    # hind feet swing (40-44 mm).
+    # The measure tells a dragged foot apart: the tow-free option body's fore feet skim the belt (0.3-0.7 mm, seeds 0-3)
+    # while its hind feet swing (39-44 mm).
     dragged, _ = tow_free_pace_run(0)
     assert np.all(swing_height(dragged)[:2] < SWING_CLEARANCE_M) and np.all(swing_height(dragged)[2:] > 0.02)
 

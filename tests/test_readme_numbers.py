@@ -146,6 +146,24 @@ def test_pneumatic_too_large_gain():
     )
 
 
+def test_pneumatic_swing_heights():
+    # The claims row "every foot steps": the shipped body's pace (30 s) and pronk (20 s) runs and the tow-free option
+    # body's pace runs, seeds 0-3; the highest each foot rises over the belt in a CPG cycle, mm.
+    def fore_hind(runs: list) -> tuple[list[float], list[float]]:
+        heights = [1000 * pneumatic.swing_height(run) for run in runs]
+        return [h for r in heights for h in r[:2]], [h for r in heights for h in r[2:]]
+
+    runs = [pneumatic.pneumatic_run(30.0, seed=s, feedback=True, belt_speed=0.75)[0] for s in pneumatic.PACE_SEEDS]
+    fore, hind = fore_hind(runs)
+    pronk = 1000 * pneumatic.swing_height(pneumatic.pneumatic_run(feedback=False, belt_speed=1.0)[0])
+    dragged, swung = fore_hind([pneumatic.tow_free_pace_run(s)[0] for s in pneumatic.PACE_SEEDS])
+    _in_readme(
+        f"pacing {min(fore):.0f}-{max(fore):.0f} mm (fore) and {min(hind):.0f}-{max(hind):.0f} mm (hind), pronking "
+        f"{pronk[:2].min():.0f} / {pronk[2:].min():.0f} mm (the hind feet least); the tow-free option body's fore feet "
+        f"{min(dragged):.1f}-{max(dragged):.1f} mm, dragged (its hind feet {min(swung):.0f}-{max(swung):.0f} mm)"
+    )
+
+
 def test_mlcpg_flat_speed_range():
     speeds = [mlcpg.speed(mlcpg.mlcpg_run(seed)[0]) for seed in range(4)]
     _in_readme(f"**{min(speeds):.3f}-{max(speeds):.3f} m/s**, 60 s, seeds 0-3")
