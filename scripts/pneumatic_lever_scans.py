@@ -138,6 +138,7 @@ from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.claims.pneumatic import (
     OWN_CYCLE_S,
     PLACED_AT_S,
+    PaceRun,
     corner_strings_design,
     cpg_cycle_s,
     lean_onto_stance,
@@ -719,9 +720,7 @@ SPREADS: tuple[float | None, ...] = (None, 0.4, 0.5, 0.55, 0.6, 0.7)
 CPG_STARTS = ("in_phase", "perturbed")
 
 
-def roll_stiffness_run(
-    spread: float | None, coupling: str, drive: float, start: str, seed: int
-) -> tuple[bool, str, float]:
+def roll_stiffness_run(spread: float | None, coupling: str, drive: float, start: str, seed: int) -> PaceRun:
     """One run of the ``roll_stiffness`` scan: :func:`~bioloco_gym.claims.pneumatic.steady_pace_run`."""
     return steady_pace_run(corner_strings_design(spread), coupling, seed, start, drive)
 
@@ -750,11 +749,11 @@ def roll_stiffness_scan(seeds: range = range(8)) -> None:
     with ProcessPoolExecutor(2) as pool:
         runs = dict(zip(jobs, pool.map(roll_stiffness_run, *zip(*jobs, strict=True)), strict=True))
 
-    def cell(rs: list[tuple[bool, str, float]]) -> str:
-        labels = [label for _, label, _ in rs]
+    def cell(rs: list[PaceRun]) -> str:
+        labels = [r.label for r in rs]
         others = ", ".join(f"{labels.count(label)} {label}" for label in sorted(set(labels) - {"pace"}))
-        cycle = float(np.median([c for _, _, c in rs]))
-        paced, steady = sum(p for p, _, _ in rs), labels.count("pace")
+        cycle = float(np.median([r.period for r in rs]))
+        paced, steady = sum(r.paced for r in rs), labels.count("pace")
         return f"pace {paced}/{len(rs)}, steady {steady}/{len(rs)} ({others or '-'}), {cycle:.3f} s"
 
     print(
@@ -775,7 +774,7 @@ def roll_stiffness_scan(seeds: range = range(8)) -> None:
             print(f"  {coupling}, d {d}: {cell([runs[(0.5, coupling, d, 'perturbed', s)] for s in seeds])}", flush=True)
 
 
-def placed_run(spread: float | None, coupling: str, start: str, seed: int) -> tuple[bool, str, float]:
+def placed_run(spread: float | None, coupling: str, start: str, seed: int) -> PaceRun:
     """One run of the ``placed`` scan: :func:`~bioloco_gym.claims.pneumatic.steady_pace_run`, set down at 5 s."""
     return steady_pace_run(corner_strings_design(spread), coupling, seed, start, placed_at=PLACED_AT_S)
 
@@ -794,9 +793,9 @@ def placed_scan(seeds: range = range(8)) -> None:
             for st in CPG_STARTS:
                 rs = [runs[(spread, coupling, st, s)] for s in seeds]
                 print(
-                    f"  strings {spread or 'centre'}, {coupling}, {st}: {sum(p for p, _, _ in rs)} / "
-                    f"{sum(label == 'pace' for _, label, _ in rs)} of {len(rs)}, "
-                    f"{float(np.median([c for _, _, c in rs])):.3f} s",
+                    f"  strings {spread or 'centre'}, {coupling}, {st}: {sum(r.paced for r in rs)} / "
+                    f"{sum(r.label == 'pace' for r in rs)} of {len(rs)}, "
+                    f"{float(np.median([r.period for r in rs])):.3f} s",
                     flush=True,
                 )
 

@@ -41,6 +41,7 @@ from bioloco_gym.envs.pneumatic_model import (
     FIRST_BODY_DESIGN,
     LOADED_STANCE_DESIGN,
     TOW_FREE_DESIGN,
+    TOW_FREE_STEPPING_DESIGN,
     PneumaticDesign,
 )
 
@@ -192,7 +193,7 @@ def test_strong_coupling_does_not_hold_a_steady_pace(protocol):
 
 def steady_paces(coupling: str, design: PneumaticDesign) -> int:
     """In how many of the 16 pace runs (``claims.pneumatic.STRINGS_RUNS``) the strides hold the pace."""
-    return pace_counts(design, coupling)[1]
+    return pace_counts(design, coupling).steady
 
 
 def test_on_roll_stiff_strings_the_strong_network_loses_the_steady_pace_that_the_weak_one_holds():
@@ -246,11 +247,27 @@ def test_on_a_belt_at_its_own_speed_the_weak_network_paces_and_the_strong_one_do
     # criterion reads a dragged foot's skips on its switch as footfalls.
     run, _ = tow_free_pace_run(0)
     assert np.all(swing_height(run) > SWING_CLEARANCE_M), swing_height(run)
-    weak, _, runs = pace_counts(TOW_FREE_DESIGN, "weak")
-    strong, _, _ = pace_counts(TOW_FREE_DESIGN, "strong")
-    assert weak >= 14 and strong <= 3, (weak, strong, runs)
+    weak, strong = pace_counts(TOW_FREE_DESIGN, "weak"), pace_counts(TOW_FREE_DESIGN, "strong")
+    assert weak.paced >= 14 and strong.paced <= 3, (weak, strong)
     # Mechanism off, the weak network without its feedback: no pace (the CPGs stay in phase).
     _, unfed = pneumatic_run(seconds=30.0, feedback=False, belt_speed=0.75, design=TOW_FREE_DESIGN)
+    assert not is_pace(unfed), unfed
+
+
+def test_on_a_belt_at_its_own_speed_on_four_stepping_legs_the_weak_network_paces_and_the_strong_one_does_not():
+    # The same claim on legs whose every foot steps. TOW_FREE_STEPPING_DESIGN: strings on the trolley (no tow), legs
+    # from the third stage of scripts/pneumatic_body_search.py tow_free_swing (the first of the 9 bodies that pace
+    # forward with every foot swinging clear; the strong network was not a criterion). Measured over seeds 0-7 x the
+    # in-phase and a perturbed CPG start (30 s, feedback): the weak network paces by the issue's criterion on four
+    # stepping legs in 11 of 16 runs (stride by stride 2; every foot 8.6 mm or more over the belt in its swing, the
+    # hind feet 46-53 mm; 0.54-0.57 m/s over the belt), the strong one in 1 of 16 (its right hind foot drifts to
+    # 0.32-0.37 cycles after LF, the cycle x1.2); no fall (the paper's robot fell). In all 9 bodies of that stage the
+    # weak network paces in 3-12 of 16 runs and the strong in 0-1.
+    weak = pace_counts(TOW_FREE_STEPPING_DESIGN, "weak")
+    strong = pace_counts(TOW_FREE_STEPPING_DESIGN, "strong")
+    assert weak.stepping >= 9 and strong.stepping <= 3, (weak, strong)
+    # Mechanism off, the weak network without its feedback: no pace (the CPGs stay in phase).
+    _, unfed = pneumatic_run(seconds=30.0, feedback=False, belt_speed=0.75, design=TOW_FREE_STEPPING_DESIGN)
     assert not is_pace(unfed), unfed
 
 

@@ -181,9 +181,10 @@ CONDITIONS: dict[str, list[Condition]] = {
             min_seconds=25.0,
         ),
     ]
-    # Both networks on the two option bodies where their strides part the paper's way, the weak network's holding the
-    # pace and the strong one's not (no fall): roll-stiff strings (model card, "The body's own roll") and legs that run
-    # at their own speed on strings that cannot tow (model card, "Towed by its strings").
+    # Both networks on the option bodies where they part the paper's way, the weak network holding the pace and the
+    # strong one not (no fall): roll-stiff strings (model card, "The body's own roll"), and legs that run at their own
+    # speed on strings that cannot tow (model card, "Towed by its strings"), with the fore feet dragged (tow_free) or
+    # every foot stepping (tow_free_stepping).
     + [
         Condition(
             name=f"{design}/{name}",
@@ -191,7 +192,7 @@ CONDITIONS: dict[str, list[Condition]] = {
             paper=paper,
             min_seconds=20.0,
         )
-        for design in ("corner_strings", "tow_free")
+        for design in ("corner_strings", "tow_free", "tow_free_stepping")
         for name, coupling, paper in (("feedback_on", "weak", _PNEUMATIC_PACE), ("strong_coupling", "strong", {}))
     ]
     # Too large a feedback gain on the tow-free legs, whose feet stand in their extensor phase (section 3: the legs

@@ -7,7 +7,7 @@ gait metrics from the foot switches over the last :data:`GAIT_WINDOW_S`; the CPG
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -97,6 +97,24 @@ def corner_strings_design(spread: float | None) -> PneumaticDesign:
     return replace(CORNER_STRINGS_DESIGN, torso=replace(CORNER_STRINGS_DESIGN.torso, string_spread=spread))
 
 
+class PaceRun(NamedTuple):
+    """A pace run (:func:`steady_pace_run`) read three ways."""
+
+    #: Paces by the issue's criterion (the mean pattern), without a fall.
+    paced: bool
+    #: The stride-by-stride label: "pace" where every stride holds the pattern.
+    label: str
+    #: The footfall cycle, s.
+    period: float
+    #: How high the lowest foot swings (:func:`swing_height`), m.
+    lowest_swing: float
+
+    @property
+    def stepping(self) -> bool:
+        """Paces by the criterion with every foot swinging clear of the belt (:data:`SWING_CLEARANCE_M`)."""
+        return self.paced and self.lowest_swing > SWING_CLEARANCE_M
+
+
 def steady_pace_run(
     design: PneumaticDesign,
     coupling: str,
@@ -104,13 +122,13 @@ def steady_pace_run(
     cpg_init: str = "in_phase",
     drive: float | None = None,
     placed_at: float | None = None,
-) -> tuple[bool, str, float]:
-    """A pace run read two ways: (paces by the issue's criterion without a fall, the stride-by-stride label, cycle s).
+) -> PaceRun:
+    """A pace run read three ways: by the issue's criterion, stride by stride, and whether every foot steps.
 
     Feedback on the 0.75 m/s belt, 30 s on it, ``drive`` None: the preset's. ``placed_at`` (s): the robot starts in
     the air and is set down on the belt then (the paper's protocol, :data:`PLACED_AT_S`), and the run is that much
-    longer. The label is "pace" where every stride holds the pattern. The run of the roll-stiffness comparison (model
-    card, "The body's own roll").
+    longer. The run of the roll-stiffness comparison (model card, "The body's own roll") and of the tow-free ones
+    ("Towed by its strings").
     """
     kwargs: dict[str, Any] = {} if cpg_init == "in_phase" else {"cpg_init": cpg_init}
     if drive is not None:
@@ -120,7 +138,8 @@ def steady_pace_run(
     run, report = pneumatic_run(
         30.0 + (placed_at or 0.0), seed=seed, feedback=True, belt_speed=0.75, coupling=coupling, design=design, **kwargs
     )
-    return bool(is_pace(report) and not run.fallen), report.label, float(report.period)
+    lowest = float(np.min(swing_height(run)))  # NaN (not clear) where a leg has no CPG rhythm to time
+    return PaceRun(bool(is_pace(report) and not run.fallen), report.label, float(report.period), lowest)
 
 
 #: The runs of the roll-stiffness comparison, (seed, CPG start): seeds 0-7, each from the in-phase and a perturbed
@@ -128,13 +147,27 @@ def steady_pace_run(
 STRINGS_RUNS = tuple((seed, start) for seed in range(8) for start in ("in_phase", "perturbed"))
 
 
-def pace_counts(design: PneumaticDesign, coupling: str, placed_at: float | None = None) -> tuple[int, int, int]:
-    """(Runs that pace by the issue's criterion, runs whose strides hold the pace, runs) over :data:`STRINGS_RUNS`.
+class PaceCounts(NamedTuple):
+    """Of :data:`STRINGS_RUNS`' pace runs (:func:`pace_counts`), how many pace, and how."""
+
+    #: By the issue's criterion, without a fall.
+    paced: int
+    #: With every stride holding the pattern.
+    steady: int
+    #: By the criterion, on four stepping legs (:attr:`PaceRun.stepping`).
+    stepping: int
+    runs: int
+
+
+def pace_counts(design: PneumaticDesign, coupling: str, placed_at: float | None = None) -> PaceCounts:
+    """How many of the pace runs over :data:`STRINGS_RUNS` pace, hold it stride by stride, and step on every foot.
 
     Each run is :func:`steady_pace_run` of ``design``, ``coupling`` and ``placed_at``.
     """
     runs = [steady_pace_run(design, coupling, seed, start, placed_at=placed_at) for seed, start in STRINGS_RUNS]
-    return sum(paced for paced, _, _ in runs), sum(label == "pace" for _, label, _ in runs), len(runs)
+    return PaceCounts(
+        sum(r.paced for r in runs), sum(r.label == "pace" for r in runs), sum(r.stepping for r in runs), len(runs)
+    )
 
 
 def leg_load_correlation(**kwargs: Any) -> list[float]:

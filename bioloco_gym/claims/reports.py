@@ -22,7 +22,12 @@ from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic, ubot
 from bioloco_gym.claims.runs import crossed, furthest_x, time_at_x
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS, LilibotDesign
 from bioloco_gym.envs.mlcpg_body import SLOPE_COURSE
-from bioloco_gym.envs.pneumatic_model import CORNER_STRINGS_DESIGN, TOW_FREE_DESIGN, PneumaticDesign
+from bioloco_gym.envs.pneumatic_model import (
+    CORNER_STRINGS_DESIGN,
+    TOW_FREE_DESIGN,
+    TOW_FREE_STEPPING_DESIGN,
+    PneumaticDesign,
+)
 
 #: Payload centres along Lilibot's trunk (m; 0 the trunk's middle, the default; -0.022 over the trunk's centre of
 #: mass): the paper does not say where its 1.25 kg sat.
@@ -263,19 +268,23 @@ def pneumatic_report() -> Iterator[str]:
             f"paper_touchdown, w {gain}: pace in {paces} of {len(pneumatic.PACE_SEEDS)} seeds; footfall cycles "
             f"{np.round(cycles, 3)} s; roll peak-to-peak {np.round(rolls, 0)} deg, period {np.round(roll_periods, 2)} s"
         )
-    # Both networks on roll-stiff corner strings, on the shipped ones and on the tow-free option body, stride by stride
-    # (model card, "The body's own roll", "Towed by its strings"): 16 pace runs each, seeds 0-7 from the in-phase and
-    # a perturbed CPG start.
+    # Both networks on roll-stiff corner strings, on the shipped ones and on the two tow-free option bodies, by the
+    # criterion, stride by stride and on four stepping legs (model card, "The body's own roll", "Towed by its
+    # strings"): 16 pace runs each, seeds 0-7 from the in-phase and a perturbed CPG start.
     bodies = (
         ("corner strings", CORNER_STRINGS_DESIGN),
         ("shipped strings", PneumaticDesign()),
         ("tow-free option body", TOW_FREE_DESIGN),
+        ("tow-free stepping option body", TOW_FREE_STEPPING_DESIGN),
     )
     for name, design in bodies:
         counts = []
         for coupling in ("weak", "strong"):
-            paced, steady, runs = pneumatic.pace_counts(design, coupling)
-            counts.append(f"{coupling} network paces in {paced} of {runs} runs, stride by stride in {steady}")
+            n = pneumatic.pace_counts(design, coupling)
+            counts.append(
+                f"{coupling} network paces in {n.paced} of {n.runs} runs, stride by stride in {n.steady}, on four "
+                f"stepping legs in {n.stepping}"
+            )
         yield f"{name}, feedback, belt 0.75 m/s: " + "; ".join(counts)
     # Too large a feedback gain on the tow-free option body (section 3), against the preset's (the claim test's runs).
     for w in (None, pneumatic.TOO_LARGE_GAIN):

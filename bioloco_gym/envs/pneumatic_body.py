@@ -49,7 +49,8 @@ section 3.2; :class:`~bioloco_gym.envs.harness.Harness`; None, the default: it s
 muscles for a study of the body, or the name of one in ``pneumatic_model.DESIGNS``: ``"default"``, the model card's,
 ``"loaded_stance"`` (the option body whose feet stay loaded into the end of their extensor phase),
 ``"corner_strings"`` (the shipped body on roll-stiff strings), ``"tow_free"`` (legs that run at their own speed on
-strings that cannot tow) or ``"first_body"``),
+strings that cannot tow, the fore feet dragged), ``"tow_free_stepping"`` (the same strings, legs whose every foot
+steps) or ``"first_body"``),
 ``target_speed``, ``render_mode``, ``reset_noise_scale`` (a seeded start disturbance, see
 :class:`~bioloco_gym.envs.base.MujocoBodyEnv`; 0 = the exact standing start), ``push`` (a force on the torso over a
 time window: :mod:`bioloco_gym.envs.push`), ``timestep_divisor`` (every body's).

@@ -286,14 +286,14 @@ LOADED_STANCE_DESIGN = PneumaticDesign(
 #: network's longer cycle. An option for studies, not the default: the seed has one string at each end.
 CORNER_STRINGS_DESIGN = PneumaticDesign(torso=PneumaticTorso(string_ends="corners", string_spread=0.5))
 
-#: The designs the ``design`` keyword takes by name (from a config file, a command line or a benchmark condition).
 #: A body whose legs carry it along the belt at their own speed (thirty-sixth session; model card, "Towed by its
 #: strings"): the string anchors on a trolley over the torso (``anchors_follow``, no tow: a belt run at the robot's
 #: speed, as the paper's was), legs found by a random search of tow-free bodies for a pace that runs forward
 #: (``scripts/pneumatic_body_search.py tow_free``): arms 9.8 mm, damping 0.475, stops 0.04 s, +-41.6 deg, two-joint
 #: middle arm ratio 0.2, strings 254 N/m relaxed 112 mm below standing, valves 26 ms. With feedback the weak network
-#: paces at 0.86-0.88 m/s over the belt and the strong network does not hold the pace; without feedback the hind feet
-#: land 0.2 cycles after the fore feet, no pronk. An option for studies, not the default (model card).
+#: paces at 0.86-0.88 m/s over the belt by the criterion and the strong network does not, but the fore feet drag
+#: through their swing (0.3-1.5 mm over the belt): the pace is the hind legs'. Without feedback the hind feet land 0.2
+#: cycles after the fore feet, no pronk. An option for studies, not the default (model card).
 TOW_FREE_DESIGN = PneumaticDesign(
     torso=PneumaticTorso(string_stiffness=254.0, string_sag=0.112, anchors_follow=True),
     muscle=MuscleParams(fill_tau_s=0.026),
@@ -305,12 +305,32 @@ TOW_FREE_DESIGN = PneumaticDesign(
     biarticular_middle_ratio=0.2,
 )
 
+#: A tow-free body whose four feet step (thirty-eighth session; model card, "Towed by its strings"): strings on the
+#: trolley as ``TOW_FREE_DESIGN``'s, legs from the ``tow_free_swing`` search's third stage
+#: (``scripts/pneumatic_body_search.py tow_free_swing``, the first of its forward pacers with every foot swinging,
+#: rounded): arms 14.2 mm, damping 0.755, stops 0.034 s, +-41.7 deg, two-joint middle-arm ratio 0.316, strings 235 N/m
+#: relaxed 91 mm below standing, valves 36 ms. With feedback the weak network paces by the criterion on four stepping
+#: legs (every foot 9-13 mm or more over the belt in its swing) at 0.54-0.57 m/s over the belt, mostly irregular stride
+#: by stride, and the strong network does not; no pronk, the roll not at the pace period. An option for studies.
+TOW_FREE_STEPPING_DESIGN = PneumaticDesign(
+    torso=PneumaticTorso(string_stiffness=235.0, string_sag=0.091, anchors_follow=True),
+    muscle=MuscleParams(fill_tau_s=0.036),
+).with_legs(
+    moment_arm=0.0142,
+    damping=0.755,
+    stop_time_constant=0.034,
+    joint_range=math.radians(41.7),
+    biarticular_middle_ratio=0.316,
+)
+
+#: The designs the ``design`` keyword takes by name (from a config file, a command line or a benchmark condition).
 DESIGNS: dict[str, PneumaticDesign] = {
     "default": PneumaticDesign(),
     "first_body": FIRST_BODY_DESIGN,
     "loaded_stance": LOADED_STANCE_DESIGN,
     "corner_strings": CORNER_STRINGS_DESIGN,
     "tow_free": TOW_FREE_DESIGN,
+    "tow_free_stepping": TOW_FREE_STEPPING_DESIGN,
 }
 
 
