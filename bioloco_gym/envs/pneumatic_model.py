@@ -310,7 +310,7 @@ TOW_FREE_DESIGN = PneumaticDesign(
 #: (``scripts/pneumatic_body_search.py tow_free_swing``, the first of its forward pacers with every foot swinging,
 #: rounded): arms 14.2 mm, damping 0.755, stops 0.034 s, +-41.7 deg, two-joint middle-arm ratio 0.316, strings 235 N/m
 #: relaxed 91 mm below standing, valves 36 ms. With feedback the weak network paces by the criterion on four stepping
-#: legs (every foot 9-13 mm or more over the belt in its swing) at 0.54-0.57 m/s over the belt, mostly irregular stride
+#: legs (every foot 8.6 mm or more over the belt in its swing) at 0.54-0.57 m/s over the belt, mostly irregular stride
 #: by stride, and the strong network does not; no pronk, the roll not at the pace period. An option for studies.
 TOW_FREE_STEPPING_DESIGN = PneumaticDesign(
     torso=PneumaticTorso(string_stiffness=235.0, string_sag=0.091, anchors_follow=True),
