@@ -13,6 +13,7 @@ from bioloco_gym.analysis.criteria import is_trot
 from bioloco_gym.claims import dacbot, lilibot, mlcpg, pneumatic, ubot
 from bioloco_gym.claims.runs import furthest_x
 from bioloco_gym.envs.lilibot_model import LEG_CONFIGS
+from bioloco_gym.envs.pneumatic_model import TOW_FREE_STEPPING_DESIGN
 
 ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()
@@ -162,6 +163,15 @@ def test_pneumatic_swing_heights():
         f"{pronk[:2].min():.0f} / {pronk[2:].min():.0f} mm (the hind feet least); the tow-free option body's fore feet "
         f"{min(dragged):.1f}-{max(dragged):.1f} mm, dragged (its hind feet {min(swung):.0f}-{max(swung):.0f} mm)"
     )
+
+
+def test_pneumatic_tow_free_stepping_counts():
+    # The README's strong-coupling rows (Known gaps, claims): the tow-free stepping option body's 16 runs per network.
+    weak, strong = (pneumatic.pace_counts(TOW_FREE_STEPPING_DESIGN, coupling) for coupling in ("weak", "strong"))
+    _in_readme(
+        f"weak {weak.stepping} of {weak.runs} and strong {strong.stepping} of {strong.runs} on four stepping legs"
+    )
+    _in_readme(f"the weak network paces in {weak.stepping} of {weak.runs} runs (stride by stride {weak.steady};")
 
 
 def test_mlcpg_flat_speed_range():
