@@ -37,7 +37,7 @@ from bioloco_gym.claims.pneumatic import (
 )
 from bioloco_gym.claims.two_level_cpg import extensor_phase_ms, gated_feedback_run, period_ms
 from bioloco_gym.claims.two_level_cpg import network_run as network_alone
-from bioloco_gym.controllers.pneumatic import extensor_phase
+from bioloco_gym.controllers.pneumatic import extensor_onsets, extensor_phase
 from bioloco_gym.envs.base import roll_pitch
 from bioloco_gym.envs.pneumatic_body import PneumaticQuadrupedBodyEnv
 from bioloco_gym.envs.pneumatic_model import (
@@ -248,7 +248,7 @@ def foot_loop(run: dict[str, np.ndarray], label: str) -> None:
     print(f"  {label}:")
     for leg in (0, 2):
         extensor = extensor_phase(run["rg"])[:, leg]
-        onsets = np.flatnonzero(extensor[1:] & ~extensor[:-1]) + 1
+        onsets = extensor_onsets(extensor)
         tenth = np.full(len(extensor), -1)
         for start, end in zip(onsets[:-1], onsets[1:], strict=True):
             tenth[start:end] = (10 * np.arange(end - start)) // (end - start)

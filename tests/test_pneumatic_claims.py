@@ -321,7 +321,7 @@ def test_the_feet_are_on_the_belt_in_the_extensor_phase(feedback, belt_speed):
 def test_every_leg_swings_its_foot_clear_of_the_belt(feedback, belt_speed, seconds):
     # Fig. 4 and section 3: each leg touches down, stands, lifts off and swings; the gait criteria read footfalls from
     # the foot switches, which only mean steps where a foot leaves the belt between them. Measured (seeds 0-3): every
-    # foot rises 41-78 mm (fore) and 7-29 mm (hind; the pronk's hind feet least, 7 mm) in each CPG cycle.
+    # foot rises 40-78 mm (fore) and 7-29 mm (hind; the pronk's hind feet least, 7 mm) in each CPG cycle.
     run, _ = pneumatic_run(seconds=seconds, feedback=feedback, belt_speed=belt_speed)
     assert np.all(swing_height(run) > SWING_CLEARANCE_M), swing_height(run)
     # The measure tells a dragged foot apart: the tow-free option body's fore feet skim the belt (0.3-0.7 mm, seeds 0-3)
@@ -349,6 +349,28 @@ def test_touchdowns_are_read_as_phases_of_each_legs_own_cpg_cycle():
     np.testing.assert_allclose(locking[:3, 0], 0.25, atol=0.02)
     assert locking[0, 1] < 0.01 and locking[1, 1] < 0.01, locking
     assert 0.01 < locking[2, 1] < 0.05 and locking[3, 1] > 0.2, locking
+
+
+def test_swing_height_is_each_foots_highest_lift_in_its_cpgs_cycle():
+    # A synthetic record: CPG cycles of 10 env steps, RG-E leading in the first half. Each foot rises once a cycle:
+    # leg 0 to 40 mm, leg 1 to 2 mm (a dragged foot), leg 2 to 30 mm in every second cycle only (median over cycles:
+    # the higher of the two), leg 3 to 20 mm in its own CPG's cycle, which runs 4 steps late.
+    steps = 300
+    shift = np.array([0, 0, 0, 4])
+    t = np.arange(steps)[:, None] - shift
+    rg_e = (t % 10 < 5).astype(float)
+    cpg = np.stack([1.0 - rg_e, rg_e], axis=-1)
+    cycle, lifted = t // 10, t % 10 == 7
+    height = np.where(lifted, np.array([0.04, 0.002, 0.03, 0.02]), 0.0)
+    height[:, 2] = np.where(cycle[:, 2] % 2 == 0, height[:, 2], 0.01)  # every second cycle it rises 10 mm only
+    run = Rollout(np.zeros((steps, 4), bool), 0.05, 0.05, np.zeros(steps), np.zeros(steps), cpg, False, False, 73.0)
+    run.infos["foot_height"] = height
+    lift = swing_height(run, seconds=10.0)
+    assert lift[0] == pytest.approx(0.04) and lift[1] == pytest.approx(0.002) and lift[3] == pytest.approx(0.02)
+    assert 0.01 <= lift[2] <= 0.03, lift
+    # A foot whose CPG never switches has no cycle to time: NaN.
+    run.cpg[..., 0], run.cpg[..., 1] = 1.0, 0.0
+    assert np.all(np.isnan(swing_height(run, seconds=10.0))), swing_height(run, seconds=10.0)
 
 
 # ---------------------------------------------------------------------------------- the legs carry the body

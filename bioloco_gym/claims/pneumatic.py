@@ -16,7 +16,7 @@ from bioloco_gym.analysis.gait import GaitReport, debounce, gait_report, touchdo
 from bioloco_gym.analysis.oscillators import phase_locking
 from bioloco_gym.bench.rollout import Rollout
 from bioloco_gym.claims.runs import preset_run
-from bioloco_gym.controllers.pneumatic import extensor_phase
+from bioloco_gym.controllers.pneumatic import extensor_onsets, extensor_phase
 from bioloco_gym.envs.pneumatic_model import (
     CORNER_STRINGS_DESIGN,
     LOADED_STANCE_DESIGN,
@@ -253,7 +253,7 @@ def touchdowns_in_extensor_cycle(run: Rollout, seconds: float = 10.0) -> np.ndar
     contacts = debounce(run.contacts[-rows:], run.sample_dt, fill_gap_s=fill_gap_s, min_stance_s=min_stance_s)
     out = np.full((extensor.shape[1], 2), np.nan)
     for leg, landed in enumerate(touchdowns(contacts)):
-        onsets = np.flatnonzero(~extensor[:-1, leg] & extensor[1:, leg]) + 1
+        onsets = extensor_onsets(extensor[:, leg])
         out[leg] = phase_locking(landed * run.sample_dt, onsets * run.step_dt)
     return out
 
@@ -276,7 +276,7 @@ def swing_height(run: Rollout, seconds: float = 10.0) -> np.ndarray:
     height, extensor = run.infos["foot_height"][-steps:], extensor_phase(run.cpg[-steps:])
     out = np.full(height.shape[1], np.nan)
     for leg in range(height.shape[1]):
-        onsets = np.flatnonzero(~extensor[:-1, leg] & extensor[1:, leg]) + 1
+        onsets = extensor_onsets(extensor[:, leg])
         if len(onsets) >= 2:
             out[leg] = np.median([height[a:b, leg].max() for a, b in zip(onsets[:-1], onsets[1:], strict=True)])
     return out

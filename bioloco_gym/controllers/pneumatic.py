@@ -70,6 +70,14 @@ def extensor_phase(cpg: np.ndarray) -> np.ndarray:
     return cpg[..., 1] > cpg[..., 0]
 
 
+def extensor_onsets(extensor: np.ndarray) -> np.ndarray:
+    """The sample indices where a leg's extensor phase begins (RG-E takes the lead), from its :func:`extensor_phase`.
+
+    ``extensor``: (samples,) bools of one leg. The onsets cut its record into the CPG's cycles.
+    """
+    return np.flatnonzero(~extensor[:-1] & extensor[1:]) + 1
+
+
 CPG_INITS = ("in_phase", "perturbed")
 #: When eq. A5's feedback is on: ``"foot_and_extensor"`` (the default) while the foot switch reads >= 5 N and the RG
 #: extensor is the more active, as the lab's robot code gates it (controllers.md 1.4); ``"foot"``: while the foot
