@@ -56,9 +56,11 @@ from bioloco_gym.claims.pneumatic import (
     OWN_CYCLE_S,
     STRINGS_RUNS,
     SWING_CLEARANCE_M,
+    PaceRun,
     cpg_cycle_s,
     lift_above_hanging_and_feet_share,
     pneumatic_run,
+    steady_pace_run,
     swing_height,
     tow_share,
 )
@@ -266,27 +268,10 @@ def swings(run: dict[str, float | bool | str], gait: str) -> bool:
     return min(float(run[f"fore_swing_{gait}"]), float(run[f"hind_swing_{gait}"])) > SWING_CLEARANCE_M
 
 
-def stepping_pace(p: dict[str, float], coupling: str, seed: int, start: str) -> tuple[bool, str, float, float]:
-    """One pace run of a ``tow_free`` body on the trolley, read for its steps (the ``tow_free_swing`` third stage).
-
-    ``coupling`` and the CPG ``start`` as in ``claims.pneumatic.steady_pace_run`` (feedback on, 0.75 m/s, 30 s):
-    (paces by the criterion without a fall with every foot swinging clear, the stride label, the lowest foot's
-    swing m, the speed over the belt m/s).
-    """
-    kwargs = {} if start == "in_phase" else {"cpg_init": start}
-    run, report = pneumatic_run(
-        30.0,
-        seed=seed,
-        feedback=True,
-        belt_speed=0.75,
-        coupling=coupling,
-        design=on_the_trolley(p),
-        motor_map=drawn_motor_map(p),
-        **kwargs,
-    )
-    lowest = float(np.min(swing_height(run)))
-    paced = bool(is_pace(report) and not run.fallen and lowest > SWING_CLEARANCE_M)
-    return paced, report.label, lowest, float(np.mean(run.x_velocity[-int(10.0 / run.step_dt) :]))
+def stepping_pace(p: dict[str, float], coupling: str, seed: int, start: str) -> PaceRun:
+    """One pace run of a ``tow_free`` body on the trolley (the ``tow_free_swing`` third stage): ``coupling`` and the
+    CPG ``start`` as in ``claims.pneumatic.steady_pace_run``, the body's drawn motor map."""
+    return steady_pace_run(on_the_trolley(p), coupling, seed, start, motor_map=drawn_motor_map(p))
 
 
 def tow_free_swing_search() -> None:
@@ -338,12 +323,11 @@ def tow_free_swing_search() -> None:
             out = list(pool.map(stepping_pace, *zip(*jobs, strict=True)))
             weak, strong = out[: len(STRINGS_RUNS)], out[len(STRINGS_RUNS) :]
 
-            def tally(rs: list[tuple[bool, str, float, float]]) -> str:
-                swing = [lowest for _, _, lowest, _ in rs]
-                speed = [v for _, _, _, v in rs]
+            def tally(rs: list[PaceRun]) -> str:
+                swing, speed = [r.lowest_swing for r in rs], [r.speed for r in rs]
                 return (
-                    f"{sum(paced for paced, _, _, _ in rs)} of {len(rs)} pace on four stepping legs "
-                    f"({sum(paced and label == 'pace' for paced, label, _, _ in rs)} stride by stride), the lowest "
+                    f"{sum(r.stepping for r in rs)} of {len(rs)} pace on four stepping legs "
+                    f"({sum(r.stepping and r.label == 'pace' for r in rs)} stride by stride), the lowest "
                     f"foot {min(swing) * 1000:.1f}-{max(swing) * 1000:.1f} mm, {min(speed):.2f}-{max(speed):.2f} m/s"
                 )
 
@@ -414,18 +398,18 @@ def tow_free_gain_search(samples: int = 400) -> None:
         )
 
 
+#: The named searches (``python scripts/pneumatic_body_search.py NAME``; none: the body search).
+SEARCHES = {
+    "tow_free_swing": tow_free_swing_search,
+    "tow_free_gain": tow_free_gain_search,
+    "keeps_up": keeps_up_search,
+    "tow_free": tow_free_search,
+}
+
+
 def main() -> None:
-    if sys.argv[1:] == ["tow_free_swing"]:
-        tow_free_swing_search()
-        return
-    if sys.argv[1:] == ["tow_free_gain"]:
-        tow_free_gain_search()
-        return
-    if sys.argv[1:] == ["keeps_up"]:
-        keeps_up_search()
-        return
-    if sys.argv[1:] == ["tow_free"]:
-        tow_free_search()
+    if len(sys.argv) == 2 and sys.argv[1] in SEARCHES:
+        SEARCHES[sys.argv[1]]()
         return
     rng = np.random.default_rng(0)
     bodies = random_bodies(RANGES, SAMPLES, rng)

@@ -108,6 +108,8 @@ class PaceRun(NamedTuple):
     period: float
     #: How high the lowest foot swings (:func:`swing_height`), m.
     lowest_swing: float
+    #: The mean speed over the belt over the last 10 s, m/s.
+    speed: float
 
     @property
     def stepping(self) -> bool:
@@ -122,15 +124,16 @@ def steady_pace_run(
     cpg_init: str = "in_phase",
     drive: float | None = None,
     placed_at: float | None = None,
+    **env_kwargs: Any,
 ) -> PaceRun:
     """A pace run read three ways: by the issue's criterion, stride by stride, and whether every foot steps.
 
     Feedback on the 0.75 m/s belt, 30 s on it, ``drive`` None: the preset's. ``placed_at`` (s): the robot starts in
     the air and is set down on the belt then (the paper's protocol, :data:`PLACED_AT_S`), and the run is that much
-    longer. The run of the roll-stiffness comparison (model card, "The body's own roll") and of the tow-free ones
-    ("Towed by its strings").
+    longer. ``env_kwargs``: further ``gym.make`` keywords (e.g. ``motor_map``). The run of the roll-stiffness
+    comparison (model card, "The body's own roll") and of the tow-free ones ("Towed by its strings").
     """
-    kwargs: dict[str, Any] = {} if cpg_init == "in_phase" else {"cpg_init": cpg_init}
+    kwargs: dict[str, Any] = dict(env_kwargs) if cpg_init == "in_phase" else {**env_kwargs, "cpg_init": cpg_init}
     if drive is not None:
         kwargs["values"] = (("drive", drive),)
     if placed_at is not None:
@@ -139,7 +142,8 @@ def steady_pace_run(
         30.0 + (placed_at or 0.0), seed=seed, feedback=True, belt_speed=0.75, coupling=coupling, design=design, **kwargs
     )
     lowest = float(np.min(swing_height(run)))  # NaN (not clear) where a leg has no CPG rhythm to time
-    return PaceRun(bool(is_pace(report) and not run.fallen), report.label, float(report.period), lowest)
+    speed = float(np.mean(run.x_velocity[-int(10.0 / run.step_dt) :]))
+    return PaceRun(bool(is_pace(report) and not run.fallen), report.label, float(report.period), lowest, speed)
 
 
 #: The runs of the roll-stiffness comparison, (seed, CPG start): seeds 0-7, each from the in-phase and a perturbed
